@@ -1,0 +1,48 @@
+# bagnold: multiscale DEM-to-continuum toolkit for granular flows.
+#
+# Layout (fixed by the design):
+#   dem/             DEM engine (library bagnold_dem, no deal.II), command-line layer, `bagnold` executable
+#   homogenization/  stresses, statistics of time series (library bagnold_homogenization)
+#   fitting/         closure laws shared by fitting and continuum (header-only bagnold_fitting; Ceres fits later)
+#   continuum/       deal.II continuum solver
+#   studies/         parameter files, drivers and plotting for sweeps, benchmarks and figure reproductions
+#   tests/           GoogleTest suites, labelled unit / invariants / validation
+cmake_minimum_required(VERSION 3.25)
+project(bagnold VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The force loop is the hot path: let the compiler use the host's vector units. Switch off to build
+# a binary that runs on other processors.
+option(BAGNOLD_NATIVE "Compile with -march=native" ON)
+if(BAGNOLD_NATIVE)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=native>)
+endif()
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
+
+# ---- dependencies: all Debian packages (see .ci/setup) ----
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(GSL REQUIRED)
+find_package(GTest REQUIRED)
+find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+include(cmake/BagnoldHDF5.cmake)   # the Open MPI flavour that deal.II links: bagnold::hdf5
+
+# Version and git hash for provenance attributes in every output file.
+include(cmake/BagnoldVersion.cmake)
+
+enable_testing()
+add_subdirectory(dem)
+add_subdirectory(homogenization)
+add_subdirectory(fitting)
+add_subdirectory(continuum)
+add_subdirectory(studies)
+add_subdirectory(tests)

@@ -1,0 +1,15 @@
+# The DEM engine: particles, Lees-Edwards box, neighbour lists, contact laws, integrators, packing.
+# No deal.II here by design.
+add_library(bagnold_dem
+  src/particles.cpp
+  src/lees_edwards_box.cpp
+  src/neighbor_list.cpp
+  src/velocity_verlet.cpp
+  src/restitution.cpp
+  src/packing.cpp
+  src/contact_presets.cpp
+)
+target_include_directories(bagnold_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bagnold_dem PUBLIC OpenMP::OpenMP_CXX)
+
+add_subdirectory(cli)

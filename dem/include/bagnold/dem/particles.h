@@ -1,0 +1,29 @@
+#pragma once
+// Particle storage as a structure of arrays: each attribute is one contiguous array, so that a
+// loop touching only positions and velocities streams only those.
+#include <cstdint>
+#include <vector>
+
+#include "bagnold/dem/vec3.h"
+
+namespace bagnold::dem {
+
+struct ParticleStore {
+  std::vector<Vec3> position;          // m, inside the primary box
+  std::vector<Vec3> velocity;          // m/s, laboratory frame
+  std::vector<Vec3> angular_velocity;  // rad/s
+  std::vector<Vec3> force;             // N
+  std::vector<Vec3> torque;            // N m
+  std::vector<double> radius;          // m
+  std::vector<double> mass;            // kg
+  std::vector<double> inertia;         // kg m^2, moment of inertia of a sphere (2/5 m r^2)
+  std::vector<std::uint32_t> type;     // material / shape type
+  std::vector<std::uint64_t> tag;      // identity that survives reordering
+
+  std::size_t size() const { return position.size(); }
+
+  // Appends a solid sphere of the given radius and density at rest.
+  void add_sphere(const Vec3& x, double r, double density, std::uint32_t type_id = 0);
+};
+
+}  // namespace bagnold::dem

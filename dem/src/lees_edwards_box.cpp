@@ -1,0 +1,52 @@
+#include "bagnold/dem/lees_edwards_box.h"
+
+#include <stdexcept>
+
+namespace bagnold::dem {
+
+LeesEdwardsBox::LeesEdwardsBox(const Vec3& lengths, double shear_rate)
+    : length_(lengths), shear_rate_(shear_rate) {
+  if (!(lengths.x > 0 && lengths.y > 0 && lengths.z > 0))
+    throw std::invalid_argument("LeesEdwardsBox: box lengths must be positive");
+  update_derived();
+}
+
+void LeesEdwardsBox::update_derived() {
+  half_ = 0.5 * length_;
+  inverse_ = {1.0 / length_.x, 1.0 / length_.y, 1.0 / length_.z};
+}
+
+void LeesEdwardsBox::advance(double dt) {
+  offset_ += shear_rate_ * length_.y * dt;
+  offset_ -= length_.x * std::floor(offset_ * inverse_.x);
+  strain_ += shear_rate_ * dt;
+}
+
+void LeesEdwardsBox::scale_height(double scale) {
+  length_.y *= scale;
+  update_derived();
+}
+
+bool LeesEdwardsBox::wrap(Vec3& x, Vec3& v) const {
+  bool crossed = false;
+  if (x.y >= length_.y) {         // left through the top: re-enter at the bottom, from the image below
+    x.y -= length_.y;
+    x.x -= offset_;
+    v.x -= shear_rate_ * length_.y;
+    crossed = true;
+  } else if (x.y < 0.0) {
+    x.y += length_.y;
+    x.x += offset_;
+    v.x += shear_rate_ * length_.y;
+    crossed = true;
+  }
+  x.x -= length_.x * std::floor(x.x * inverse_.x);
+  x.z -= length_.z * std::floor(x.z * inverse_.z);
+  // floor() of a value a rounding error below L maps to L itself: fold it back.
+  if (x.x >= length_.x) x.x -= length_.x;
+  if (x.z >= length_.z) x.z -= length_.z;
+  if (x.y >= length_.y) x.y -= length_.y;
+  return crossed;
+}
+
+}  // namespace bagnold::dem

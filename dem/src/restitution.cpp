@@ -1,0 +1,53 @@
+#include "bagnold/dem/contact/restitution.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace bagnold::dem::contact {
+
+double restitution_for_damping(double alpha, ElasticExponent kind) {
+  const double p = kind == ElasticExponent::linear ? 1.0 : 1.5;
+  const auto acceleration = [&](double x, double v) {
+    if (x <= 0.0) return 0.0;
+    const double f = std::pow(x, p) + alpha * std::sqrt(p * std::pow(x, p - 1.0)) * v;
+    return f > 0.0 ? -f : 0.0;
+  };
+  // The elastic contact lasts 3.2 (linear: pi) time units; 2e4 RK4 steps per unit resolve the
+  // delta^(1/4) onset of the Hertz dashpot to well below 1e-7 in e.
+  const double h = 5e-5;
+  double x = 0.0, v = 1.0;
+  for (int step = 0; step < 10'000'000; ++step) {
+    const double k1x = v, k1v = acceleration(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = acceleration(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = acceleration(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = acceleration(x + h * k3x, v + h * k3v);
+    const double x_new = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double v_new = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (step > 0 && x_new <= 0.0) {
+      // Separation inside this step: the force is nearly zero here, so v is nearly constant.
+      return -v_new;
+    }
+    // Once the clamp holds the force at zero, the bodies coast apart at constant speed.
+    if (v_new < 0.0 && acceleration(x_new, v_new) == 0.0) return -v_new;
+    x = x_new;
+    v = v_new;
+  }
+  throw std::runtime_error("restitution_for_damping: impact did not end (alpha = " + std::to_string(alpha) + ")");
+}
+
+double damping_for_restitution(double e, ElasticExponent kind) {
+  if (!(e > 0.0 && e <= 1.0))
+    throw std::invalid_argument("coefficient of restitution " + std::to_string(e) + " is outside (0, 1]");
+  if (e == 1.0) return 0.0;
+  // e(alpha) decreases monotonically from 1; bracket, then bisect.
+  double lo = 0.0, hi = 1.0;
+  while (restitution_for_damping(hi, kind) > e) hi *= 2.0;
+  for (int it = 0; it < 60 && hi - lo > 1e-10 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (restitution_for_damping(mid, kind) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace bagnold::dem::contact

@@ -1,0 +1,1 @@
+# Studies are driven by scripts and parameter files; nothing to compile yet.

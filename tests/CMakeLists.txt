@@ -1,0 +1,17 @@
+# Tests are GoogleTest executables registered per test case with ctest labels:
+#   unit        exact results of single functions (milliseconds each)
+#   invariants  physics against closed-form results (seconds each)
+#   validation  statistical comparisons with theory or literature (minutes; not in the default run)
+include(GoogleTest)
+
+# bagnold_add_test(NAME LABEL label SOURCES file... LIBS target...)
+function(bagnold_add_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(invariants)
+add_subdirectory(validation)

@@ -1,0 +1,2 @@
+# Physical invariants against closed-form results (seconds each).
+bagnold_add_test(invariants_two_body_impact LABEL invariants SOURCES test_two_body_impact.cpp LIBS bagnold_dem)

@@ -1,0 +1,1 @@
+# Test executables of label 'validation' (see ../CMakeLists.txt).
