@@ -13,3 +13,4 @@ target_include_directories(bagnold_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(bagnold_dem PUBLIC OpenMP::OpenMP_CXX)
 
 add_subdirectory(cli)
+add_subdirectory(app)

@@ -1,2 +1,4 @@
 # Physical invariants against closed-form results (seconds each).
 bagnold_add_test(invariants_two_body_impact LABEL invariants SOURCES test_two_body_impact.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_conservation LABEL invariants SOURCES test_conservation.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_lees_edwards LABEL invariants SOURCES test_lees_edwards.cpp LIBS bagnold_dem)

@@ -1,0 +1,34 @@
+#pragma once
+// A thin RAII wrapper over the HDF5 C API for result files: datasets of doubles addressed by path
+// (intermediate groups created on the way) and string/number attributes.
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace bagnold::app {
+
+class Hdf5File {
+ public:
+  explicit Hdf5File(const std::string& path);  // creates or truncates
+  ~Hdf5File();
+  Hdf5File(const Hdf5File&) = delete;
+  Hdf5File& operator=(const Hdf5File&) = delete;
+
+  void write(const std::string& path, double value, const std::string& unit = "");
+  void write(const std::string& path, const std::vector<double>& values, const std::string& unit = "");
+  void write_matrix(const std::string& path, const double* row_major, std::size_t rows, std::size_t cols,
+                    const std::string& unit = "");
+  // Attribute on the object at object_path ("/" for the file).
+  void attribute(const std::string& object_path, const std::string& name, const std::string& value);
+  void attribute(const std::string& object_path, const std::string& name, double value);
+  void close();
+
+ private:
+  hid_t dataset(const std::string& path, hid_t space);
+  hid_t file_ = -1;
+  hid_t link_properties_ = -1;
+  std::string path_;
+};
+
+}  // namespace bagnold::app

@@ -1,0 +1,251 @@
+#include "shear_cell.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "bagnold/dem/packing.h"
+#include "bagnold/dem/random.h"
+#include "bagnold/dem/sphere_simulation.h"
+#include "bagnold/dem/time_step.h"
+#include "bagnold/fitting/kinetic_theory.h"
+#include "bagnold/homogenization/stress.h"
+#include "bagnold/homogenization/time_series_statistics.h"
+
+namespace bagnold::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace hom = bagnold::homogenization;
+namespace kt = bagnold::fitting::kinetic_theory;
+
+// Typical normal speed of impacts in simple shear: at least the shear velocity across one diameter,
+// and for dilute inelastic flow the thermal speed 2 sqrt(T) of smooth-sphere kinetic theory (Lun et
+// al. 1984 with the Carnahan-Starling g0), which is far larger there (T/(d gamma)^2 ~ 1/(nu^2 (1-e^2))).
+// Frictional spheres are cooler, so this errs on the side of a smaller time step.
+double impact_speed_scale(const ShearCellSettings& s, double box_height) {
+  const double shear_speed = s.shear_rate * s.diameter;
+  double v = shear_speed;
+  if (s.material.restitution < 1.0) {
+    const double nu = s.solid_fraction;
+    const auto c = kt::lun_1984(nu, s.material.restitution, kt::g0_carnahan_starling(nu));
+    v = std::max(v, 2.0 * std::sqrt(kt::simple_shear(c).temperature) * shear_speed);
+  }
+  return std::min(v, s.shear_rate * box_height);  // no impact is faster than the box's velocity difference
+}
+
+struct Sample {
+  Tensor3 kinetic, collisional;
+  double temperature, coordination, solid_fraction, box_height, max_overlap;
+};
+
+double sum_volume(const dem::ParticleStore& p) {
+  double v = 0.0;
+  for (double r : p.radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return v;
+}
+
+template <class Law>
+ShearCellResult run_with_law(const ShearCellSettings& s, const Law& law, dem::Packing packing,
+                             ShearCellResult result,
+                             const std::function<void(const ShearCellProgress&)>& progress) {
+  const Clock::time_point start = Clock::now();
+  dem::SphereSimulation<Law> sim(std::move(packing.particles), dem::LeesEdwardsBox(packing.box_lengths, s.shear_rate),
+                                 law, result.time_step, s.neighbor_skin * s.diameter, s.threads);
+  const double dt = result.time_step;
+  const double solid_volume = sum_volume(sim.particles());
+  const std::uint64_t steps_per_sample =
+      std::max<std::uint64_t>(1, std::llround(s.sample_strain / (s.shear_rate * dt)));
+  const bool servo = s.control == ShearControl::fixed_pressure;
+  const std::uint64_t servo_interval = std::min<std::uint64_t>(steps_per_sample, 10);
+  const std::size_t samples_per_check = std::max<std::size_t>(1, std::llround(1.0 / s.sample_strain));
+
+  std::vector<Sample> samples;
+  ShearCellTimeSeries& ts = result.series;
+  Clock::time_point last_report = start;
+  std::string stop_reason;
+  hom::SteadyStateAverage p_avg{}, tau_avg{};
+
+  const auto sample_now = [&]() {
+    const auto& box = sim.box();
+    const dem::ContactSums& c = sim.contact_sums();
+    Sample smp{hom::kinetic_stress(sim.particles(), box), hom::collisional_stress(c.virial, box.volume()),
+               hom::granular_temperature(sim.particles(), box), 2.0 * double(c.contacts) / double(sim.particles().size()),
+               solid_volume / box.volume(), box.lengths().y, c.max_overlap_ratio};
+    Tensor3 total = smp.kinetic;
+    total += smp.collisional;
+    const double p = hom::pressure(total), tau = hom::shear_stress(total);
+    result.max_overlap = std::max(result.max_overlap, c.max_overlap_ratio);
+    result.max_approach_speed = std::max(result.max_approach_speed, c.max_approach_speed);
+    if (!std::isfinite(p) || !std::isfinite(tau) || c.max_overlap_ratio > 0.05) {
+      std::ostringstream m;
+      m << "the run became unstable at step " << sim.steps() << " (strain " << box.strain() << "): ";
+      if (!std::isfinite(p) || !std::isfinite(tau))
+        m << "the stress is not finite";
+      else
+        m << "an overlap reached " << 100.0 * c.max_overlap_ratio << "% of a diameter (limit 5%)";
+      m << ". The time step " << dt << " s resolves the contact time " << result.contact_time
+        << " s at the impact speed scale " << result.impact_speed_scale << " m/s in "
+        << result.contact_time / dt << " steps; the fastest impact seen was " << c.max_approach_speed
+        << " m/s. Keep at least 20 steps per contact: lower Run/Time step factor (now " << dt / result.contact_time
+        << ") or Run/Time step";
+      if (s.normal_model == dem::contact::NormalModel::linear) m << ", or stiffen Material/Normal stiffness";
+      m << ".";
+      throw NumericalInstability(m.str());
+    }
+    samples.push_back(smp);
+    ts.strain.push_back(box.strain());
+    ts.pressure.push_back(p);
+    ts.shear_stress.push_back(tau);
+    ts.pressure_kinetic.push_back(hom::pressure(smp.kinetic));
+    ts.shear_stress_kinetic.push_back(hom::shear_stress(smp.kinetic));
+    ts.granular_temperature.push_back(smp.temperature);
+    ts.coordination_number.push_back(smp.coordination);
+    ts.solid_fraction.push_back(smp.solid_fraction);
+    ts.box_height.push_back(smp.box_height);
+    ts.max_overlap.push_back(smp.max_overlap);
+  };
+
+  while (true) {
+    for (std::uint64_t k = 1; k <= steps_per_sample; ++k) {
+      const bool servo_step = servo && k % servo_interval == 0;
+      sim.step(k == steps_per_sample || servo_step);
+      if (servo_step) {
+        // Height servo on sigma_yy: relative height rate = gain * shear_rate * (sigma_yy - P) / P,
+        // limited to 0.1% per update so that a stress spike cannot collapse the box.
+        const auto& box = sim.box();
+        const double syy = hom::kinetic_stress(sim.particles(), box).a[1][1] +
+                           sim.contact_sums().virial.a[1][1] / box.volume();
+        const double rate = s.servo_gain * s.shear_rate * (syy - s.pressure) / s.pressure;
+        sim.scale_height(1.0 + std::clamp(rate * dt * double(servo_interval), -1e-3, 1e-3));
+      }
+    }
+    sample_now();
+    const double strain = sim.box().strain();
+
+    if (samples.size() % samples_per_check == 0) {
+      p_avg = hom::steady_state_average(ts.pressure);
+      tau_avg = hom::steady_state_average(ts.shear_stress);
+      const bool steady = p_avg.detection.steady && tau_avg.detection.steady;
+      const std::size_t first = std::max(p_avg.detection.first_steady_sample, tau_avg.detection.first_steady_sample);
+      const double steady_strain = strain - ts.strain[first];
+      if (steady && steady_strain >= s.min_steady_strain && p_avg.average.plateau && tau_avg.average.plateau &&
+          p_avg.relative_error() <= s.target_relative_error && tau_avg.relative_error() <= s.target_relative_error) {
+        result.converged = true;
+        stop_reason = "target relative error reached";
+      }
+    }
+    if (progress && (Clock::now() - last_report > std::chrono::seconds(2) || !stop_reason.empty())) {
+      last_report = Clock::now();
+      progress({sim.steps(), strain, strain / s.shear_rate, s.max_strain, ts.pressure.back(), ts.shear_stress.back(),
+                std::chrono::duration<double>(last_report - start).count()});
+    }
+    if (!stop_reason.empty()) break;
+    if (strain >= s.max_strain) { stop_reason = "maximum strain reached"; break; }
+    if (sim.steps() >= s.max_steps) { stop_reason = "maximum number of steps reached"; break; }
+  }
+
+  // ---- steady-state averages ----
+  p_avg = hom::steady_state_average(ts.pressure);
+  tau_avg = hom::steady_state_average(ts.shear_stress);
+  const std::size_t first = std::max(p_avg.detection.first_steady_sample, tau_avg.detection.first_steady_sample);
+  std::vector<double> mu(ts.pressure.size());
+  for (std::size_t k = 0; k < mu.size(); ++k) mu[k] = ts.shear_stress[k] / ts.pressure[k];
+  const auto steady = [&](const std::vector<double>& x) {
+    return hom::block_average(std::span<const double>(x).subspan(first));
+  };
+  const auto est = [](const hom::BlockAverage& b) { return Estimate{b.mean, b.standard_error}; };
+  const double stress_unit = s.material.density * s.diameter * s.diameter * s.shear_rate * s.shear_rate;
+  result.pressure = est(steady(ts.pressure));
+  result.shear_stress = est(steady(ts.shear_stress));
+  result.normalized_pressure = {result.pressure.mean / stress_unit, result.pressure.standard_error / stress_unit};
+  result.normalized_shear_stress = {result.shear_stress.mean / stress_unit,
+                                    result.shear_stress.standard_error / stress_unit};
+  result.friction_coefficient = est(steady(mu));
+  result.granular_temperature = est(steady(ts.granular_temperature));
+  result.coordination_number = est(steady(ts.coordination_number));
+  result.solid_fraction = est(steady(ts.solid_fraction));
+  const double inertial = s.shear_rate * s.diameter / std::sqrt(result.pressure.mean / s.material.density);
+  result.inertial_number = {inertial, 0.5 * inertial * result.pressure.standard_error / result.pressure.mean};
+  const hom::BlockAverage tau_block = steady(ts.shear_stress);
+  result.correlation_strain = tau_block.correlation_time_samples * s.sample_strain;
+  for (std::size_t k = first; k < samples.size(); ++k) {
+    result.stress_kinetic += samples[k].kinetic;
+    result.stress_collisional += samples[k].collisional;
+  }
+  const double n_steady = double(samples.size() - first);
+  result.stress_kinetic *= 1.0 / n_steady;
+  result.stress_collisional *= 1.0 / n_steady;
+  result.stress = result.stress_kinetic;
+  result.stress += result.stress_collisional;
+  result.steady_from_strain = ts.strain[first];
+  result.stop_reason = stop_reason;
+  result.strain = sim.box().strain();
+  result.steps = sim.steps();
+  result.neighbor_builds = sim.neighbors().builds();
+  result.box_lengths = sim.box().lengths();
+  result.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
+  result.particle_steps_per_second = double(result.steps) * double(s.number) / result.wall_time;
+  return result;
+}
+
+}  // namespace
+
+ShearCellResult run_shear_cell(const ShearCellSettings& s, const std::function<void(const ShearCellProgress&)>& progress) {
+  dem::PackingRequest request;
+  request.number = s.number;
+  request.diameter = s.diameter;
+  request.size_spread = s.size_spread;
+  request.density = s.material.density;
+  request.solid_fraction = s.solid_fraction;
+  request.box_aspect = s.box_aspect;
+  request.seed = s.seed;
+  request.threads = s.threads;
+  dem::Packing packing = dem::generate_packing(request);
+
+  ShearCellResult result;
+  result.shear_rate = s.shear_rate;
+  const double r = 0.5 * s.diameter;
+  const double m = s.material.density * std::numbers::pi / 6.0 * s.diameter * s.diameter * s.diameter;
+  const double m_eff = 0.5 * m, r_eff = 0.5 * r;
+  const double e_star = dem::contact::effective_modulus(s.material);
+  result.impact_speed_scale = impact_speed_scale(s, packing.box_lengths.y);
+  result.rayleigh_time = dem::rayleigh_time(r, s.material.density, s.material.young_modulus, s.material.poisson_ratio);
+  if (s.normal_model == dem::contact::NormalModel::hertz) {
+    result.contact_time = dem::hertz_contact_time(m_eff, r_eff, e_star, result.impact_speed_scale);
+  } else {
+    result.normal_stiffness = s.normal_stiffness > 0.0
+                                  ? s.normal_stiffness
+                                  : dem::hertz_equivalent_stiffness(m_eff, r_eff, e_star, result.impact_speed_scale);
+    result.contact_time = dem::linear_contact_time(m_eff, result.normal_stiffness);
+  }
+  result.time_step = s.time_step > 0.0 ? s.time_step : s.time_step_factor * result.contact_time;
+  const dem::contact::PresetLaw law = dem::contact::make_contact_law(s.normal_model, s.material, result.normal_stiffness);
+  result.contact_law = dem::contact::describe(law);
+
+  // Start from the mean shear flow plus small random fluctuations (10% of the shear velocity across a
+  // diameter), so the first collisions are not all synchronous.
+  dem::Random rng(s.seed ^ 0x5DEECE66DULL);
+  auto& p = packing.particles;
+  const double fluctuation = 0.1 * s.shear_rate * s.diameter;
+  std::vector<Vec3> noise(p.size());
+  Vec3 mean{};
+  for (Vec3& n : noise) {
+    n = fluctuation * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    mean += (1.0 / double(p.size())) * n;
+  }
+  // Zero momentum relative to the mean flow: Lees-Edwards dynamics conserve it, so the mean flow
+  // cannot drift.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.velocity[i] = Vec3{s.shear_rate * (p.position[i].y - 0.5 * packing.box_lengths.y), 0, 0} + noise[i] - mean;
+    p.angular_velocity[i] = {0, 0, -0.5 * s.shear_rate};
+  }
+  return std::visit([&](const auto& l) { return run_with_law(s, l, std::move(packing), std::move(result), progress); },
+                    law);
+}
+
+}  // namespace bagnold::app

@@ -1,0 +1,92 @@
+#pragma once
+// Simple shear of spheres in a Lees-Edwards box: set-up, run to a statistically converged steady
+// state, and the averaged stresses. Plain structs in and out; parameter files are parsed elsewhere.
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bagnold/dem/contact/presets.h"
+#include "bagnold/dem/vec3.h"
+
+namespace bagnold::app {
+
+using dem::Tensor3;
+using dem::Vec3;
+
+enum class ShearControl { fixed_solid_fraction, fixed_pressure };
+
+struct ShearCellSettings {
+  // Particles
+  std::size_t number = 1000;
+  double diameter = 1e-3;      // m
+  double size_spread = 0.0;    // diameters uniform in d (1 +- spread)
+  // Material (density included)
+  dem::contact::Material material;
+  dem::contact::NormalModel normal_model = dem::contact::NormalModel::hertz;
+  double normal_stiffness = 0.0;   // linear model only, N/m; 0: Hertz-equivalent at the impact speed scale
+  // Shear cell
+  ShearControl control = ShearControl::fixed_solid_fraction;
+  double solid_fraction = 0.3;     // imposed (fixed_solid_fraction) or initial (fixed_pressure)
+  double pressure = 1e3;           // imposed sigma_yy for fixed_pressure, Pa
+  double shear_rate = 1000.0;      // 1/s
+  Vec3 box_aspect{1, 1, 1};
+  double servo_gain = 1.0;         // relative height change per unit strain per unit relative pressure error
+  // Run
+  double time_step_factor = 0.02;  // dt = factor * Hertz contact time at the impact speed scale
+  double time_step = 0.0;          // s; > 0 imposes dt
+  double neighbor_skin = 0.2;      // in diameters
+  std::uint64_t max_steps = 100'000'000;
+  double max_strain = 200.0;
+  double min_steady_strain = 20.0; // shortest steady averaging window, strain units
+  double target_relative_error = 0.02;
+  double sample_strain = 0.01;     // strain between samples of the time series
+  std::uint64_t seed = 1;
+  int threads = 1;
+};
+
+struct Estimate {
+  double mean = 0.0;
+  double standard_error = 0.0;
+};
+
+struct ShearCellTimeSeries {
+  std::vector<double> strain, pressure, shear_stress, pressure_kinetic, shear_stress_kinetic,
+      granular_temperature, coordination_number, solid_fraction, box_height, max_overlap;
+};
+
+struct ShearCellResult {
+  // Averages over the steady part
+  Tensor3 stress, stress_kinetic, stress_collisional;  // Pa, compressive positive
+  Estimate pressure, shear_stress, normalized_pressure, normalized_shear_stress, friction_coefficient,
+      granular_temperature, coordination_number, solid_fraction, inertial_number;
+  double steady_from_strain = 0.0;
+  double correlation_strain = 0.0;  // integrated correlation time of the shear stress, strain units
+  bool converged = false;           // target relative error reached
+  std::string stop_reason;
+  // Run facts
+  std::string contact_law;
+  double time_step = 0.0, contact_time = 0.0, rayleigh_time = 0.0, impact_speed_scale = 0.0;
+  double normal_stiffness = 0.0;    // linear model, N/m
+  double shear_rate = 0.0, strain = 0.0, max_overlap = 0.0, max_approach_speed = 0.0;
+  std::uint64_t steps = 0, neighbor_builds = 0;
+  double wall_time = 0.0, particle_steps_per_second = 0.0;
+  Vec3 box_lengths;
+  ShearCellTimeSeries series;
+};
+
+struct ShearCellProgress {
+  std::uint64_t step;
+  double strain, time, max_strain, pressure, shear_stress, elapsed_seconds;
+};
+
+// The run became numerically unstable (NaN, overlap beyond 5% of a diameter).
+struct NumericalInstability : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+ShearCellResult run_shear_cell(const ShearCellSettings& settings,
+                               const std::function<void(const ShearCellProgress&)>& progress = {});
+
+}  // namespace bagnold::app

@@ -1,0 +1,90 @@
+#include "shear_cell_output.h"
+
+#include <filesystem>
+
+#include "bagnold/version.h"
+#include "hdf5_file.h"
+
+namespace bagnold::app {
+
+namespace {
+
+void write_estimate(Hdf5File& f, const std::string& name, const Estimate& e, const std::string& unit) {
+  f.write("/summary/" + name, e.mean, unit);
+  f.write("/summary/" + name + "_stderr", e.standard_error, unit);
+}
+
+void write_tensor(Hdf5File& f, const std::string& path, const Tensor3& t) {
+  f.write_matrix(path, &t.a[0][0], 3, 3, "Pa");
+  f.attribute(path, "convention", "compressive positive; rows i, columns j of sigma_ij; x flow, y gradient, z vorticity");
+}
+
+}  // namespace
+
+void write_shear_cell_results(const std::string& path, const ShearCellResult& r, const Provenance& prov) {
+  const std::string tmp = path + ".tmp";
+  {
+    Hdf5File f(tmp);
+    write_estimate(f, "pressure", r.pressure, "Pa");
+    write_estimate(f, "shear_stress", r.shear_stress, "Pa");
+    write_estimate(f, "normalized_pressure", r.normalized_pressure, "1");
+    write_estimate(f, "normalized_shear_stress", r.normalized_shear_stress, "1");
+    write_estimate(f, "friction_coefficient", r.friction_coefficient, "1");
+    write_estimate(f, "granular_temperature", r.granular_temperature, "m^2/s^2");
+    write_estimate(f, "coordination_number", r.coordination_number, "1");
+    write_estimate(f, "solid_fraction", r.solid_fraction, "1");
+    write_estimate(f, "inertial_number", r.inertial_number, "1");
+    write_tensor(f, "/summary/stress", r.stress);
+    write_tensor(f, "/summary/stress_kinetic", r.stress_kinetic);
+    write_tensor(f, "/summary/stress_collisional", r.stress_collisional);
+    f.write("/summary/shear_rate", r.shear_rate, "1/s");
+    f.write("/summary/strain", r.strain, "1");
+    f.write("/summary/steady_from_strain", r.steady_from_strain, "1");
+    f.write("/summary/correlation_strain", r.correlation_strain, "1");
+    f.write("/summary/converged", r.converged ? 1.0 : 0.0, "1");
+    f.write("/summary/steps", double(r.steps), "1");
+    f.write("/summary/neighbor_builds", double(r.neighbor_builds), "1");
+    f.write("/summary/wall_time", r.wall_time, "s");
+    f.write("/summary/particle_steps_per_second", r.particle_steps_per_second, "1/s");
+    f.write("/summary/time_step", r.time_step, "s");
+    f.write("/summary/contact_time", r.contact_time, "s");
+    f.write("/summary/rayleigh_time", r.rayleigh_time, "s");
+    f.write("/summary/impact_speed_scale", r.impact_speed_scale, "m/s");
+    f.write("/summary/max_overlap", r.max_overlap, "diameters");
+    f.write("/summary/max_approach_speed", r.max_approach_speed, "m/s");
+    const double box[3] = {r.box_lengths.x, r.box_lengths.y, r.box_lengths.z};
+    f.write_matrix("/summary/box_lengths", box, 3, 1, "m");
+    if (r.normal_stiffness > 0) f.write("/summary/normal_stiffness", r.normal_stiffness, "N/m");
+    f.attribute("/summary", "stop_reason", r.stop_reason);
+    f.attribute("/summary", "contact_law", r.contact_law);
+    f.attribute("/summary", "normalization",
+                "normalized_* = value / (rho d^2 shear_rate^2); shear_stress = -sigma_xy; pressure = tr(sigma)/3");
+
+    const ShearCellTimeSeries& s = r.series;
+    f.write("/timeseries/strain", s.strain, "1");
+    f.write("/timeseries/pressure", s.pressure, "Pa");
+    f.write("/timeseries/shear_stress", s.shear_stress, "Pa");
+    f.write("/timeseries/pressure_kinetic", s.pressure_kinetic, "Pa");
+    f.write("/timeseries/shear_stress_kinetic", s.shear_stress_kinetic, "Pa");
+    f.write("/timeseries/granular_temperature", s.granular_temperature, "m^2/s^2");
+    f.write("/timeseries/coordination_number", s.coordination_number, "1");
+    f.write("/timeseries/solid_fraction", s.solid_fraction, "1");
+    f.write("/timeseries/box_height", s.box_height, "m");
+    f.write("/timeseries/max_overlap", s.max_overlap, "diameters");
+
+    f.attribute("/", "program", "bagnold shear-cell");
+    f.attribute("/", "version", bagnold::version);
+    f.attribute("/", "git_hash", bagnold::git_hash);
+    f.attribute("/", "parameters", prov.parameters);
+    f.attribute("/", "command_line", prov.command_line);
+    f.attribute("/", "host", prov.host);
+    f.attribute("/", "start_time", prov.start_time);
+    f.attribute("/", "end_time", prov.end_time);
+    f.attribute("/", "threads", double(prov.threads));
+    f.attribute("/", "seed", std::to_string(prov.seed));
+    f.close();
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace bagnold::app

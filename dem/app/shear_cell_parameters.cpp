@@ -1,0 +1,157 @@
+#include "shear_cell_parameters.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "bagnold/dem/packing.h"
+
+namespace bagnold::app {
+
+using cli::Pattern;
+
+namespace {
+constexpr double inf = std::numeric_limits<double>::infinity();
+}
+
+void declare_shear_cell_parameters(cli::ParameterHandler& prm) {
+  prm.enter_subsection("Particles");
+  prm.declare_entry("Shape", "sphere", Pattern::selection({"sphere"}),
+                    "Particle shape. Spheres for now; cylinders, spherocylinders, glued spheres and superquadrics "
+                    "join with the non-spherical shapes.");
+  prm.declare_entry("Aspect ratio", "1", Pattern::real(0, inf, true),
+                    "Length over diameter of elongated shapes; must be 1 for spheres.");
+  prm.declare_entry("Equivalent diameter", "1e-3", Pattern::real(0, inf, true),
+                    "Diameter of the sphere of equal volume (the mean diameter for a size spread).", "m");
+  prm.declare_entry("Size spread", "0", Pattern::real(0, 0.5, false, true),
+                    "Relative half-width s of a uniform diameter distribution d (1 +- s); 0 for monodisperse.");
+  prm.declare_entry("Density", "2500", Pattern::real(0, inf, true), "Material density of the particles.", "kg/m^3");
+  prm.declare_entry("Number", "1000", Pattern::integer(2, 100'000'000), "Number of particles in the cell.");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Material");
+  prm.declare_entry("Contact model", "hertz-mindlin", Pattern::selection({"hertz-mindlin", "linear"}),
+                    "Normal force law: Hertz with Mindlin's tangential stiffness, or linear springs. Both use the "
+                    "damping that gives the restitution below for every impact speed, and a Coulomb slider.");
+  prm.declare_entry("Young modulus", "8.7e9", Pattern::real(0, inf, true), "Young's modulus E.", "Pa");
+  prm.declare_entry("Poisson ratio", "0.3", Pattern::real(-1, 0.5, true, true), "Poisson's ratio.");
+  prm.declare_entry("Restitution", "0.95", Pattern::real(0, 1, true, false),
+                    "Coefficient of normal restitution e of a head-on impact.");
+  prm.declare_entry("Friction", "0.5", Pattern::real(0, inf), "Coulomb friction coefficient between particles.");
+  prm.declare_entry("Rolling friction", "0", Pattern::real(0, inf),
+                    "Rolling-resistance coefficient mu_r (torque limit mu_r R* F_n); 0 switches rolling "
+                    "resistance off.");
+  prm.declare_entry("Normal stiffness", "0", Pattern::real(0, inf),
+                    "Spring constant k_n of the linear model; 0 chooses the stiffness that gives Hertz's largest "
+                    "overlap at the impact speed scale. Ignored by hertz-mindlin.",
+                    "N/m");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Shear cell");
+  prm.declare_entry("Control", "fixed solid fraction", Pattern::selection({"fixed solid fraction", "fixed pressure"}),
+                    "Hold the solid fraction (the box is rigid), or hold sigma_yy at the pressure below by a servo "
+                    "on the box height (the mu(I) protocol).");
+  std::ostringstream nu_doc;
+  nu_doc << "Solid fraction of the cell (fixed solid fraction), or of the initial packing (fixed pressure). The "
+            "packer reaches at most " << dem::max_packing_fraction << ".";
+  prm.declare_entry("Solid fraction", "0.3", Pattern::real(0, dem::max_packing_fraction, true, false), nu_doc.str());
+  prm.declare_entry("Pressure", "1000", Pattern::real(0, inf, true),
+                    "Imposed normal stress sigma_yy for fixed pressure control.", "Pa");
+  prm.declare_entry("Shear rate", "1000", Pattern::real(0, inf, true), "Imposed shear rate du_x/dy.", "1/s");
+  prm.declare_entry("Box aspect", "1, 1, 1", Pattern::list_of_reals(0.1, 10),
+                    "Box length ratios L_x : L_y : L_z (x flow, y gradient, z vorticity).");
+  prm.declare_entry("Servo gain", "1", Pattern::real(0, 100, true),
+                    "Pressure servo: relative height rate per shear rate per relative pressure error.");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Run");
+  prm.declare_entry("Time step factor", "0.02", Pattern::real(0, 0.2, true, false),
+                    "Time step as a fraction of the contact time at the impact speed scale (Hertz: t_c at the larger "
+                    "of the shear speed across a diameter and the kinetic-theory thermal speed).");
+  prm.declare_entry("Time step", "0", Pattern::real(0, inf),
+                    "Imposed time step; 0 derives it from the time step factor.", "s");
+  prm.declare_entry("Neighbor skin", "0.2", Pattern::real(0, 2, true, false),
+                    "Verlet-list skin in equivalent diameters.");
+  prm.declare_entry("Max steps", "1e8", Pattern::integer(1, std::numeric_limits<long long>::max()),
+                    "Stop after this many steps.");
+  prm.declare_entry("Max strain", "200", Pattern::real(0, inf, true), "Stop at this accumulated shear strain.");
+  prm.declare_entry("Min steady strain", "20", Pattern::real(0, inf),
+                    "Average over at least this much strain of steady shear before stopping on the error target.");
+  prm.declare_entry("Target relative error", "0.02", Pattern::real(0, 1, true, false),
+                    "Stop when the standard errors of pressure and shear stress fall below this fraction of "
+                    "their means.");
+  prm.declare_entry("Sample strain", "0.01", Pattern::real(0, 1, true, false),
+                    "Strain between samples of the time series.");
+  prm.declare_entry("Seed", "1", Pattern::integer(0, std::numeric_limits<long long>::max()),
+                    "Seed of the packing and initial velocities: the same seed gives the same run.");
+  prm.declare_entry("Threads", "1", Pattern::integer(1, 1024), "OpenMP threads.");
+  prm.leave_subsection();
+}
+
+ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) {
+  ShearCellSettings s;
+  const auto fail = [](const std::string& key, const std::string& value, const std::string& why) {
+    throw cli::ParameterError("Parameter \"" + key + "\" = \"" + value + "\" " + why);
+  };
+  if (prm.get_double("Particles/Aspect ratio") != 1.0)
+    fail("Particles/Aspect ratio", prm.get("Particles/Aspect ratio"), "must be 1 for Shape = sphere");
+  s.diameter = prm.get_double("Particles/Equivalent diameter");
+  s.size_spread = prm.get_double("Particles/Size spread");
+  s.material.density = prm.get_double("Particles/Density");
+  s.number = std::size_t(prm.get_integer("Particles/Number"));
+
+  s.normal_model = prm.get("Material/Contact model") == "linear" ? dem::contact::NormalModel::linear
+                                                                   : dem::contact::NormalModel::hertz;
+  s.material.young_modulus = prm.get_double("Material/Young modulus");
+  s.material.poisson_ratio = prm.get_double("Material/Poisson ratio");
+  s.material.restitution = prm.get_double("Material/Restitution");
+  s.material.friction = prm.get_double("Material/Friction");
+  s.material.rolling_friction = prm.get_double("Material/Rolling friction");
+  s.normal_stiffness = prm.get_double("Material/Normal stiffness");
+  if (s.material.rolling_friction > 0.0 && s.material.friction == 0.0)
+    fail("Material/Rolling friction", prm.get("Material/Rolling friction"),
+         "needs Material/Friction > 0 (rolling resistance is only composed with frictional contacts)");
+
+  s.control = prm.get("Shear cell/Control") == "fixed pressure" ? ShearControl::fixed_pressure
+                                                                 : ShearControl::fixed_solid_fraction;
+  s.solid_fraction = prm.get_double("Shear cell/Solid fraction");
+  s.pressure = prm.get_double("Shear cell/Pressure");
+  s.shear_rate = prm.get_double("Shear cell/Shear rate");
+  const std::vector<double> aspect = prm.get_list_of_doubles("Shear cell/Box aspect");
+  if (aspect.size() != 3) fail("Shear cell/Box aspect", prm.get("Shear cell/Box aspect"), "must hold three ratios");
+  s.box_aspect = {aspect[0], aspect[1], aspect[2]};
+  s.servo_gain = prm.get_double("Shear cell/Servo gain");
+
+  s.time_step_factor = prm.get_double("Run/Time step factor");
+  s.time_step = prm.get_double("Run/Time step");
+  s.neighbor_skin = prm.get_double("Run/Neighbor skin");
+  s.max_steps = std::uint64_t(prm.get_integer("Run/Max steps"));
+  s.max_strain = prm.get_double("Run/Max strain");
+  s.min_steady_strain = prm.get_double("Run/Min steady strain");
+  s.target_relative_error = prm.get_double("Run/Target relative error");
+  s.sample_strain = prm.get_double("Run/Sample strain");
+  s.seed = std::uint64_t(prm.get_integer("Run/Seed"));
+  s.threads = int(prm.get_integer("Run/Threads"));
+
+  // The periodic box must exceed twice the pair range 2 d_max + skin in every direction, so that
+  // each pair has one nearest image.
+  const double d_max = s.diameter * (1.0 + s.size_spread);
+  const double volume = double(s.number) * std::numbers::pi / 6.0 * std::pow(s.diameter, 3) *
+                        (1.0 + s.size_spread * s.size_spread) / s.solid_fraction;
+  const double scale = std::cbrt(volume / (s.box_aspect.x * s.box_aspect.y * s.box_aspect.z));
+  const double shortest = scale * std::min({s.box_aspect.x, s.box_aspect.y, s.box_aspect.z});
+  const double needed = 2.0 * (d_max + s.neighbor_skin * s.diameter);
+  if (shortest <= needed) {
+    const double min_number = double(s.number) * std::pow(needed / shortest, 3);
+    std::ostringstream why;
+    why << "is too small: the shortest box side would be " << shortest / s.diameter << " diameters, and it must exceed "
+        << needed / s.diameter << " (twice the pair range); use at least " << std::ceil(min_number) + 1 << " particles";
+    fail("Particles/Number", prm.get("Particles/Number"), why.str());
+  }
+  if (s.min_steady_strain > s.max_strain)
+    fail("Run/Min steady strain", prm.get("Run/Min steady strain"), "must not exceed Run/Max strain");
+  return s;
+}
+
+}  // namespace bagnold::app
