@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Bad input gets one clear message naming the parameter, its value and the allowed range, exit code 2,
+# and nothing written; an unstable run exits with 3, says what to change and leaves no partial result.
+set -u
+bagnold=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fails=0
+base='subsection Particles
+  set Number = 300
+end
+subsection Run
+  set Max strain = 0.5
+  set Min steady strain = 0.1
+end'
+
+expect() {  # expect NAME CODE PATTERN... -- ARGS...
+  local name=$1 code=$2; shift 2
+  local patterns=()
+  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
+  shift
+  "$bagnold" "$@" > out.txt 2> err.txt
+  local rc=$?
+  if [ $rc != "$code" ]; then echo "FAIL $name: exit $rc, expected $code"; cat err.txt; fails=$((fails+1)); return; fi
+  for p in "${patterns[@]}"; do
+    grep -qF -- "$p" err.txt out.txt || { echo "FAIL $name: output lacks \"$p\""; cat err.txt; fails=$((fails+1)); return; }
+  done
+  echo "ok   $name"
+}
+
+echo "$base" > run.prm
+printf 'subsection Particles\n  set Densty = 2500\nend\n' > typo.prm
+expect unknown-key 2 'Particles/Densty' 'Particles/Density' 'typo.prm line 2' -- shear-cell typo.prm
+[ ! -e typo ] || { echo "FAIL unknown-key: output folder created"; fails=$((fails+1)); }
+expect negative-density 2 'Particles/Density' '"-1"' '(0, inf)' 'kg/m^3' -- shear-cell run.prm --set "Particles/Density=-1"
+expect poisson-half 2 'Material/Poisson ratio' '"0.5"' '(-1, 0.5)' -- shear-cell run.prm --set "Material/Poisson ratio=0.5"
+expect restitution 2 'Material/Restitution' '"1.2"' '(0, 1]' -- shear-cell run.prm --set "Material/Restitution=1.2"
+expect solid-fraction 2 'Shear cell/Solid fraction' '"0.7"' '0.62' -- shear-cell run.prm --set "Shear cell/Solid fraction=0.7"
+expect wrong-type 2 'Run/Threads' '"two"' 'integer' -- shear-cell run.prm --set "Run/Threads=two"
+expect too-few 2 'Particles/Number' 'use at least' -- shear-cell run.prm --set "Particles/Number=5"
+expect unknown-command 2 'unknown command' -- shear-box run.prm
+[ ! -e run ] || { echo "FAIL: a rejected run created its output folder"; fails=$((fails+1)); }
+expect unstable 3 'unstable' 'Time step' -- shear-cell run.prm --set "Run/Time step=2e-5" --output unstable
+[ ! -e unstable/results.h5 ] && [ ! -e unstable/results.h5.tmp ] || { echo "FAIL unstable: partial result left"; fails=$((fails+1)); }
+expect params 0 'Young modulus' 'Pa' 'allowed' -- params shear-cell
+# An output folder that cannot be created (its parent is a file) is reported before the run.
+expect unwritable 4 'cannot write' -- shear-cell run.prm --output run.prm/out
+[ $fails = 0 ] && echo "all command-line checks passed" || exit 1
