@@ -14,12 +14,11 @@ peers=$root/../shared/benchmarks/peers
 work=$(mktemp -d)
 cp -r "$peers/." "$work/" && chmod -R u+w "$work" && mkdir -p "$work/data" "$work/logs"
 cd "$work"
-[ -f data/rsa.N$N.data ] || python3 gen_rsa.py "$N" 0.15 "$N" "data/rsa.N$N.data" > /dev/null
+[ -f data/rsa.N$N.data ] || /usr/bin/python3 gen_rsa.py "$N" 0.15 "$N" "data/rsa.N$N.data" > /dev/null
 (cd lammps && mpirun --allow-run-as-root -np 2 lmp -in in.prep -var N "$N" -var nu "$NU" \
    -log ../logs/prep.log -screen none)
 
-rho_d2g2=2.5   # rho d^2 gdot^2 = 2500 * 1e-6 * 1e6 Pa
-strain=$(python3 -c "print($STEPS * 1.25e-7 * 1000)")
+strain=$(/usr/bin/python3 -c "print($STEPS * 1.25e-7 * 1000)")
 printf "%-22s %12s %10s %10s %8s %8s\n" code "p-steps/s" "peak MiB" "vs LAMMPS" "p*" "tau*"
 for np in 1 2; do
   (cd lammps
@@ -27,34 +26,34 @@ for np in 1 2; do
    /usr/bin/time -f "%M" -o ../logs/lmp.np$np.rss "${runner[@]}" lmp -in in.shear -var N "$N" -var nu "$NU" \
      -var steps "$STEPS" -var tag lmp.np$np -log ../logs/lmp.np$np.log -screen none)
   loop=$(awk '/^Loop time/{print $4}' logs/lmp.np$np.log)
-  lmp_rate=$(python3 -c "print($N * $STEPS / $loop)")
+  lmp_rate=$(/usr/bin/python3 -c "print($N * $STEPS / $loop)")
   # stresses: mean of the ave/time rows (virial P_ij + kinetic sums / V); LAMMPS P = -sigma
-  read -r lp lt < <(python3 - "$work/logs/lmp.np$np.stress" "$NU" "$N" <<'PY'
+  read -r lp lt < <(/usr/bin/python3 - "$work/logs/lmp.np$np.stress" "$NU" "$N" <<'PY'
 import sys, math
 rows = [list(map(float, l.split())) for l in open(sys.argv[1]) if not l.startswith('#')]
 nu, n = float(sys.argv[2]), int(sys.argv[3])
 V = n * math.pi / 6 * 1e-9 / nu
 p = sum((r[1] + r[2] + r[3]) / 3 + (r[5] + r[6] + r[7]) / (3 * V) for r in rows) / len(rows)
 t = sum(-r[9] for r in rows) / len(rows)
-print(p / 2.5, t / 2.5)
+print(p / 2500.0, t / 2500.0)   # rho d^2 gdot^2 = 2500 Pa
 PY
 )
   rss=$(awk 'NR==1{print $1}' logs/lmp.np$np.rss)
-  printf "%-22s %12.3g %10.1f %10s %8.4f %8.4f\n" "LAMMPS ($np rank)" "$lmp_rate" "$(python3 -c "print($rss/1024)")" 1.00 "$lp" "$lt"
+  printf "%-22s %12.3g %10.1f %10s %8.4f %8.4f\n" "LAMMPS ($np rank)" "$lmp_rate" "$(/usr/bin/python3 -c "print($rss/1024)")" 1.00 "$lp" "$lt"
 
   /usr/bin/time -f "%M" -o logs/bagnold.np$np.rss "$root/build/bagnold" shear-cell \
     "$root/studies/performance/shear_N10000_nu0.5.prm" --output "logs/bagnold.np$np" \
     --set "Particles/Number=$N" --set "Shear cell/Solid fraction=$NU" --set "Run/Threads=$np" \
-    --set "Run/Max strain=$(python3 -c "print(max($strain, 2.0))")" --set "Run/Min steady strain=1" \
+    --set "Run/Max strain=$(/usr/bin/python3 -c "print(max($strain, 2.0))")" --set "Run/Min steady strain=1" \
     > logs/bagnold.np$np.out 2> logs/bagnold.np$np.err
-  read -r rate bp bt < <(python3 - "logs/bagnold.np$np/results.h5" <<'PY'
+  read -r rate bp bt < <(/usr/bin/python3 - "logs/bagnold.np$np/results.h5" <<'PY'
 import sys, h5py
 f = h5py.File(sys.argv[1], 'r')['summary']
 print(f['particle_steps_per_second'][()], f['normalized_pressure'][()], f['normalized_shear_stress'][()])
 PY
 )
   rss=$(awk 'NR==1{print $1}' logs/bagnold.np$np.rss)
-  printf "%-22s %12.3g %10.1f %10.2f %8.4f %8.4f\n" "bagnold ($np thread)" "$rate" "$(python3 -c "print($rss/1024)")" \
-    "$(python3 -c "print($rate/$lmp_rate)")" "$bp" "$bt"
+  printf "%-22s %12.3g %10.1f %10.2f %8.4f %8.4f\n" "bagnold ($np thread)" "$rate" "$(/usr/bin/python3 -c "print($rss/1024)")" \
+    "$(/usr/bin/python3 -c "print($rate/$lmp_rate)")" "$bp" "$bt"
 done
 echo "logs: $work/logs"
