@@ -9,8 +9,10 @@
 
 namespace bagnold::dem {
 
-NeighborList::NeighborList(int history_size, double skin) : history_size_(history_size), skin_(skin) {
+NeighborList::NeighborList(int history_size, double skin, int threads)
+    : history_size_(history_size), skin_(skin), threads_(threads) {
   if (!(skin > 0.0)) throw std::invalid_argument("NeighborList: skin must be positive");
+  if (threads < 1) throw std::invalid_argument("NeighborList: threads must be at least 1");
 }
 
 bool NeighborList::needs_rebuild(const LeesEdwardsBox& box) const {
@@ -70,7 +72,7 @@ void NeighborList::build(const ParticleStore& particles, const LeesEdwardsBox& b
 
   // ---- rows, built in parallel over contiguous blocks of i and concatenated in order, so the
   // list does not depend on the thread count ----
-  const int threads = omp_get_max_threads();
+  const int threads = threads_;
   std::vector<std::vector<std::uint32_t>> block_neighbors(threads), block_counts(threads);
   const double offset = box.offset();
 #pragma omp parallel num_threads(threads)
@@ -143,7 +145,7 @@ void NeighborList::build(const ParticleStore& particles, const LeesEdwardsBox& b
   const std::size_t h = std::size_t(history_size_);
   std::vector<double> new_history(new_neighbor.size() * h, 0.0);
   if (h > 0 && row_begin_.size() == n + 1) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t a = row_begin_[i];
       const std::uint32_t a_end = row_begin_[i + 1];

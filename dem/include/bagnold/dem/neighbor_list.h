@@ -22,8 +22,9 @@ namespace bagnold::dem {
 
 class NeighborList {
  public:
-  // history_size: doubles of contact history per pair (from the contact law).
-  NeighborList(int history_size, double skin);
+  // history_size: doubles of contact history per pair (from the contact law); threads: OpenMP
+  // threads of the build (the list itself does not depend on them).
+  NeighborList(int history_size, double skin, int threads = 1);
 
   // Builds the list for the current configuration, carrying over the history of pairs that stay in
   // the list. Throws std::invalid_argument when the box is too small for a unique nearest image.
@@ -56,6 +57,7 @@ class NeighborList {
  private:
   int history_size_;
   double skin_;
+  int threads_;
   std::vector<std::uint32_t> row_begin_;
   std::vector<std::uint32_t> neighbor_;
   std::vector<double> history_;

@@ -14,7 +14,7 @@ template <class Law>
 class SphereSimulation {
  public:
   SphereSimulation(ParticleStore particles, LeesEdwardsBox box, Law law, double dt, double skin, int threads)
-      : particles_(std::move(particles)), box_(box), law_(law), list_(Law::history_size, skin), dt_(dt),
+      : particles_(std::move(particles)), box_(box), law_(law), list_(Law::history_size, skin, threads), dt_(dt),
         threads_(threads) {
     list_.build(particles_, box_);
     compute_forces(false);
