@@ -67,14 +67,12 @@ TEST(LeesEdwardsBox, ContactAcrossShearedFaceEqualsInteriorContact) {
   const Vec3 rel{0.2 * d, 0.9 * d, 0.1 * d}, vj{-0.3, 0.0, 0.1};
   // Interior: both inside, j above i.
   const auto [f_in, t_in] = forces(xi + Vec3{0, 4 * d, 0}, vi, xi + Vec3{0, 4 * d, 0} + rel, vj);
-  // Across the bottom face: i near y = 0, j's image above the top maps to j below it.
-  Vec3 xj = xi + rel;  // y = 1.2 d: put i at the top instead and j's image through the top face
+  // Across the faces: i just below the top, j's position above the top face mapped into the box.
   Vec3 xi_top = xi + Vec3{0, L.y - 0.95 * d, 0};
   Vec3 xj_img = xi_top + rel;  // lies above the top face (y > L_y)
   Vec3 vj_img = vj;
   box.wrap(xj_img, vj_img);     // the same particle, represented inside the box
   ASSERT_LT(xj_img.y, L.y);
-  (void)xj;
   const auto [f_b, t_b] = forces(xi_top, vi + Vec3{box.shear_rate() * (L.y - 0.95 * d - 4 * d), 0, 0}, xj_img,
                                  vj_img + Vec3{box.shear_rate() * (L.y - 0.95 * d - 4 * d), 0, 0});
   EXPECT_GT(norm(f_in), 0.0);
