@@ -33,6 +33,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(GSL REQUIRED)
 find_package(GTest REQUIRED)
+# nlohmann-json: a well-kept header-only JSON library for closure.json and per-run summaries; a
+# hand-written JSON reader with the same checks would be more code than its users.
+find_package(nlohmann_json 3.10 REQUIRED)
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 include(cmake/BagnoldHDF5.cmake)   # the Open MPI flavour that deal.II links: bagnold::hdf5
 

@@ -19,3 +19,5 @@ add_subdirectory(validation)
 # Command-line behaviour on bad input and unstable runs (a script driving the executable).
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS unit)
+add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.sweep PROPERTIES LABELS unit)

@@ -1,16 +1,14 @@
 // bagnold: the command-line front end of the toolkit.
 //
 //   bagnold shear-cell FILE.prm [--set "Section/Key=value"]... [--output DIR]
-//   bagnold params shear-cell
+//   bagnold sweep FILE.prm [--set "Section/Key=value"]... [--output DIR]   (also under mpirun)
+//   bagnold params shear-cell|sweep
 //   bagnold version
 //
 // Exit codes: 0 success, 2 bad input (parameters, command line), 3 numerical failure (the run went
 // unstable), 4 input/output failure.
-#include <unistd.h>
-
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,8 +18,10 @@
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
 #include "shear_cell.h"
-#include "shear_cell_output.h"
+#include "shear_cell_command.h"
 #include "shear_cell_parameters.h"
+#include "sweep_definition.h"
+#include "sweep_runner.h"
 
 namespace {
 
@@ -39,109 +39,84 @@ const char* usage =
     "  shear-cell FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
     "                      simple shear in a Lees-Edwards cell; writes DIR/results.h5 (DIR defaults to\n"
     "                      the parameter file's name without .prm)\n"
-    "  params shear-cell   every parameter with default, unit, allowed range and documentation\n"
+    "  sweep FILE.prm [--set ...]... [--output DIR]\n"
+    "                      shear-cell runs over a grid or list of parameter values, resumable; runs\n"
+    "                      points as local processes, or as an MPI task farm under mpirun; writes\n"
+    "                      DIR/sweep.h5 and DIR/sweep.csv (one row per point) and DIR/points/NNNN/\n"
+    "  params shear-cell|sweep\n"
+    "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
 
-std::string now_iso() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
+// Splits the options shared by the commands that take a parameter file.
+struct CommandArguments {
+  std::string prm_file, output;
+  std::vector<std::string> overrides;
+};
+
+CommandArguments parse_command_arguments(const std::string& command, const std::vector<std::string>& args) {
+  CommandArguments a;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--set" && k + 1 < args.size()) a.overrides.push_back(args[++k]);
+    else if (args[k] == "--output" && k + 1 < args.size()) a.output = args[++k];
+    else if (args[k].rfind("--", 0) == 0) throw UsageError("unknown or incomplete option \"" + args[k] + "\"");
+    else if (a.prm_file.empty()) a.prm_file = args[k];
+    else throw UsageError("more than one parameter file given (\"" + a.prm_file + "\", \"" + args[k] + "\")");
+  }
+  if (a.prm_file.empty()) throw UsageError(command + " needs a parameter file");
+  return a;
 }
 
-std::string hostname() {
-  char buf[256] = {};
-  gethostname(buf, sizeof buf - 1);
-  return buf;
-}
-
-// Progress on stderr: one line every few seconds (a terminal shows it in place).
-void report_progress(const app::ShearCellProgress& p, double stress_unit) {
-  const double eta = p.strain > 0 ? p.elapsed_seconds * (p.max_strain - p.strain) / p.strain : 0.0;
-  const bool tty = isatty(STDERR_FILENO);
-  std::fprintf(stderr, "%sstep %llu  strain %.2f/%g  t %.4g s  p* %.4g  tau* %.4g  elapsed %.0f s  ETA <= %.0f s%s",
-               tty ? "\r" : "", static_cast<unsigned long long>(p.step), p.strain, p.max_strain, p.time,
-               p.pressure / stress_unit, p.shear_stress / stress_unit, p.elapsed_seconds, eta, tty ? "   " : "\n");
-  std::fflush(stderr);
+bool wants_help(const std::vector<std::string>& args) {
+  return std::any_of(args.begin(), args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
 }
 
 int shear_cell(const std::vector<std::string>& args, const std::string& command_line) {
-  std::string prm_file, output;
-  std::vector<std::string> overrides;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--set" && k + 1 < args.size()) overrides.push_back(args[++k]);
-    else if (args[k] == "--output" && k + 1 < args.size()) output = args[++k];
-    else if (args[k] == "--help" || args[k] == "-h") { std::cout << usage; return ok; }
-    else if (args[k].rfind("--", 0) == 0) throw UsageError("unknown or incomplete option \"" + args[k] + "\"");
-    else if (prm_file.empty()) prm_file = args[k];
-    else throw UsageError("more than one parameter file given (\"" + prm_file + "\", \"" + args[k] + "\")");
-  }
-  if (prm_file.empty()) throw UsageError("shear-cell needs a parameter file");
-
-  // Everything is validated before anything is written.
-  cli::ParameterHandler prm;
-  app::declare_shear_cell_parameters(prm);
-  prm.parse_file(prm_file);
-  for (const std::string& o : overrides) prm.set_override(o);
-  const app::ShearCellSettings settings = app::parse_shear_cell_parameters(prm);
-  if (output.empty()) output = std::filesystem::path(prm_file).stem().string();
-
-  // Fail on an unwritable output folder now, not after the run.
-  std::error_code ec;
-  std::filesystem::create_directories(output, ec);
-  const std::string results = (std::filesystem::path(output) / "results.h5").string();
-  {
-    std::ofstream probe(results + ".tmp");
-    if (ec || !probe) {
-      std::cerr << "bagnold: cannot write to output folder \"" << output << "\""
-                << (ec ? ": " + ec.message() : std::string()) << "\n";
-      return io_failure;
-    }
-  }
-  std::filesystem::remove(results + ".tmp");
-
-  app::Provenance prov;
-  prov.parameters = prm.print_parameters();
-  prov.command_line = command_line;
-  prov.host = hostname();
-  prov.start_time = now_iso();
-  prov.threads = settings.threads;
-  prov.seed = settings.seed;
-  const double stress_unit = settings.material.density * settings.diameter * settings.diameter *
-                             settings.shear_rate * settings.shear_rate;
-  std::cerr << "bagnold shear-cell: " << settings.number << " spheres, solid fraction " << settings.solid_fraction
-            << ", shear rate " << settings.shear_rate << " 1/s, " << settings.threads << " thread(s)\n";
-  const app::ShearCellResult r =
-      app::run_shear_cell(settings, [&](const app::ShearCellProgress& p) { report_progress(p, stress_unit); });
-  prov.end_time = now_iso();
-  if (isatty(STDERR_FILENO)) std::cerr << "\n";
-  write_shear_cell_results(results, r, prov);
-
-  std::printf("contact law      %s\n", r.contact_law.c_str());
-  std::printf("time step        %.4g s  (contact time %.4g s at %.3g m/s: %.1f steps; Rayleigh time %.4g s)\n",
-              r.time_step, r.contact_time, r.impact_speed_scale, r.contact_time / r.time_step, r.rayleigh_time);
-  std::printf("stopped          %s after %llu steps, strain %.2f (steady from %.2f)\n", r.stop_reason.c_str(),
-              static_cast<unsigned long long>(r.steps), r.strain, r.steady_from_strain);
-  std::printf("pressure         %.6g +- %.2g Pa   p/(rho d^2 g^2)    = %.5g +- %.2g\n", r.pressure.mean,
-              r.pressure.standard_error, r.normalized_pressure.mean, r.normalized_pressure.standard_error);
-  std::printf("shear stress     %.6g +- %.2g Pa   -s_xy/(rho d^2 g^2) = %.5g +- %.2g\n", r.shear_stress.mean,
-              r.shear_stress.standard_error, r.normalized_shear_stress.mean, r.normalized_shear_stress.standard_error);
-  std::printf("friction tau/p   %.4f +- %.4f   inertial number %.4g   solid fraction %.4f\n",
-              r.friction_coefficient.mean, r.friction_coefficient.standard_error, r.inertial_number.mean,
-              r.solid_fraction.mean);
-  std::printf("coordination     %.3f   granular temperature %.4g m^2/s^2\n", r.coordination_number.mean,
-              r.granular_temperature.mean);
-  std::printf("speed            %.3g particle-steps/s (%llu neighbour builds)\n", r.particle_steps_per_second,
-              static_cast<unsigned long long>(r.neighbor_builds));
-  std::printf("results          %s\n", results.c_str());
+  if (wants_help(args)) { std::cout << usage; return ok; }
+  const CommandArguments a = parse_command_arguments("shear-cell", args);
+  app::run_shear_cell_job({a.prm_file, a.overrides, a.output, command_line, /*show_progress=*/true});
   return ok;
 }
 
-int params(const std::vector<std::string>& args) {
-  if (args.size() != 1 || args[0] != "shear-cell") throw UsageError("params takes one command name: shear-cell");
+int sweep(const std::vector<std::string>& args, const std::string& command_line, const char* argv0) {
+  if (wants_help(args)) { std::cout << usage; return ok; }
+  const CommandArguments a = parse_command_arguments("sweep", args);
   cli::ParameterHandler prm;
-  app::declare_shear_cell_parameters(prm);
+  app::declare_sweep_parameters(prm);
+  prm.parse_file(a.prm_file);
+  for (const std::string& o : a.overrides) prm.set_override(o);
+  const app::SweepDefinition definition = app::parse_sweep_parameters(prm, a.prm_file);
+
+  app::SweepRunOptions options;
+  options.output = a.output.empty() ? std::filesystem::path(a.prm_file).stem().string() : a.output;
+  // Child processes run this same program; /proc/self/exe survives a relative argv[0] and a cd.
+  std::error_code ec;
+  options.executable = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  if (ec) options.executable = std::filesystem::absolute(argv0).string();
+  std::ifstream base(definition.base_file);
+  options.provenance = {{"program", "bagnold sweep"},
+                        {"code_version", bagnold::version},
+                        {"git_hash", bagnold::git_hash},
+                        {"sweep_parameters", prm.print_parameters()},
+                        {"base_file", definition.base_file},
+                        {"base_parameters", std::string(std::istreambuf_iterator<char>(base), {})},
+                        {"command_line", command_line}};
+  const app::SweepOutcome outcome = app::run_sweep(definition, options);
+  if (!outcome.is_manager) return ok;
+  std::printf("sweep            %zu points: %zu finished, %zu failed, %zu not run\n", definition.points.size(),
+              outcome.finished, outcome.failed, outcome.not_run);
+  std::printf("table            %s/sweep.h5, %s/sweep.csv\n", options.output.c_str(), options.output.c_str());
+  if (outcome.failed > 0)
+    std::printf("failed points    see %s/points/NNNN/failed.json and log.txt\n", options.output.c_str());
+  return outcome.failed + outcome.not_run > 0 ? numerical_failure : ok;
+}
+
+int params(const std::vector<std::string>& args) {
+  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep");
+  cli::ParameterHandler prm;
+  if (args[0] == "shear-cell") app::declare_shear_cell_parameters(prm);
+  else if (args[0] == "sweep") app::declare_sweep_parameters(prm);
+  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep)");
   std::cout << prm.print_declarations();
   return ok;
 }
@@ -160,6 +135,7 @@ int main(int argc, char** argv) {
     const std::string command = args[0];
     args.erase(args.begin());
     if (command == "shear-cell") return shear_cell(args, command_line);
+    if (command == "sweep") return sweep(args, command_line, argv[0]);
     if (command == "params") return params(args);
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";

@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # Bad input gets one clear message naming the parameter, its value and the allowed range, exit code 2,
 # and nothing written; an unstable run exits with 3, says what to change and leaves no partial result.
-set -u
-bagnold=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0
+source "$(dirname "$0")/scratch_folder.sh"
 base='subsection Particles
   set Number = 300
 end

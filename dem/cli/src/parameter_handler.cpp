@@ -490,6 +490,12 @@ std::string ParameterHandler::get(const std::string& path) const {
   return entry_named_in_code(path).value;
 }
 
+std::string ParameterHandler::unit(const std::string& path) const { return entry_named_in_code(path).unit; }
+
+std::string ParameterHandler::documentation(const std::string& path) const {
+  return entry_named_in_code(path).documentation;
+}
+
 double ParameterHandler::get_double(const std::string& path) const {
   const Entry& entry = entry_named_in_code(path);
   if (const auto number = parse_real(entry.value)) return *number;

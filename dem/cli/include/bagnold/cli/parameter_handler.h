@@ -84,6 +84,9 @@ class ParameterHandler {
   std::vector<double> get_list_of_doubles(const std::string& path) const;
   /// Whether a file or an override set the entry, rather than it keeping its default.
   bool was_set(const std::string& path) const;
+  /// Unit and documentation declared for an entry (for tables and plots built from parameters).
+  std::string unit(const std::string& path) const;
+  std::string documentation(const std::string& path) const;
 
   // ---- output ----
   /// Human listing for `bagnold params CMD`: every entry by section with default, unit, allowed

@@ -1,0 +1,153 @@
+#include "shear_cell_command.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "bagnold/cli/parameter_handler.h"
+#include "bagnold/version.h"
+#include "shear_cell_output.h"
+#include "shear_cell_parameters.h"
+
+namespace bagnold::app {
+
+namespace {
+
+std::string now_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string hostname() {
+  char buf[256] = {};
+  gethostname(buf, sizeof buf - 1);
+  return buf;
+}
+
+// Progress on stderr: one line every few seconds (a terminal shows it in place).
+void report_progress(const ShearCellProgress& p, double stress_unit) {
+  const double eta = p.strain > 0 ? p.elapsed_seconds * (p.max_strain - p.strain) / p.strain : 0.0;
+  const bool tty = isatty(STDERR_FILENO);
+  std::fprintf(stderr, "%sstep %llu  strain %.2f/%g  t %.4g s  p* %.4g  tau* %.4g  elapsed %.0f s  ETA <= %.0f s%s",
+               tty ? "\r" : "", static_cast<unsigned long long>(p.step), p.strain, p.max_strain, p.time,
+               p.pressure / stress_unit, p.shear_stress / stress_unit, p.elapsed_seconds, eta, tty ? "   " : "\n");
+  std::fflush(stderr);
+}
+
+void print_report(const ShearCellResult& r, const std::string& results) {
+  std::printf("contact law      %s\n", r.contact_law.c_str());
+  std::printf("time step        %.4g s  (contact time %.4g s at %.3g m/s: %.1f steps; Rayleigh time %.4g s)\n",
+              r.time_step, r.contact_time, r.impact_speed_scale, r.contact_time / r.time_step, r.rayleigh_time);
+  std::printf("stopped          %s after %llu steps, strain %.2f (steady from %.2f)\n", r.stop_reason.c_str(),
+              static_cast<unsigned long long>(r.steps), r.strain, r.steady_from_strain);
+  std::printf("pressure         %.6g +- %.2g Pa   p/(rho d^2 g^2)    = %.5g +- %.2g\n", r.pressure.mean,
+              r.pressure.standard_error, r.normalized_pressure.mean, r.normalized_pressure.standard_error);
+  std::printf("shear stress     %.6g +- %.2g Pa   -s_xy/(rho d^2 g^2) = %.5g +- %.2g\n", r.shear_stress.mean,
+              r.shear_stress.standard_error, r.normalized_shear_stress.mean, r.normalized_shear_stress.standard_error);
+  std::printf("friction tau/p   %.4f +- %.4f   inertial number %.4g   solid fraction %.4f\n",
+              r.friction_coefficient.mean, r.friction_coefficient.standard_error, r.inertial_number.mean,
+              r.solid_fraction.mean);
+  std::printf("coordination     %.3f   granular temperature %.4g m^2/s^2\n", r.coordination_number.mean,
+              r.granular_temperature.mean);
+  std::printf("speed            %.3g particle-steps/s (%llu neighbour builds)\n", r.particle_steps_per_second,
+              static_cast<unsigned long long>(r.neighbor_builds));
+  std::printf("results          %s\n", results.c_str());
+}
+
+// The flat record a sweep table row is made of: the run's fixed inputs that closures depend on and
+// every steady-state mean with its standard error. JSON has no NaN, so a missing value is null.
+void write_summary(const std::filesystem::path& path, const ShearCellSettings& s, const ShearCellResult& r) {
+  nlohmann::json j;
+  const auto number = [&](const std::string& key, double v) { j[key] = std::isfinite(v) ? nlohmann::json(v) : nullptr; };
+  const auto estimate = [&](const std::string& key, const Estimate& e) {
+    number(key, e.mean);
+    number(key + "_stderr", e.standard_error);
+  };
+  number("shear_rate", r.shear_rate);
+  number("diameter", s.diameter);
+  number("density", s.material.density);
+  number("friction", s.material.friction);
+  number("restitution", s.material.restitution);
+  number("aspect_ratio", 1.0);
+  number("a_eff", 1.0);
+  number("number", double(s.number));
+  estimate("pressure", r.pressure);
+  estimate("shear_stress", r.shear_stress);
+  estimate("normalized_pressure", r.normalized_pressure);
+  estimate("normalized_shear_stress", r.normalized_shear_stress);
+  estimate("friction_coefficient", r.friction_coefficient);
+  estimate("inertial_number", r.inertial_number);
+  estimate("solid_fraction", r.solid_fraction);
+  estimate("granular_temperature", r.granular_temperature);
+  estimate("coordination_number", r.coordination_number);
+  number("converged", r.converged ? 1.0 : 0.0);
+  number("strain", r.strain);
+  number("steady_from_strain", r.steady_from_strain);
+  number("wall_time", r.wall_time);
+  j["stop_reason"] = r.stop_reason;
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << '\n';
+    if (!out.flush()) throw std::filesystem::filesystem_error("cannot write", tmp, std::make_error_code(std::errc::io_error));
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
+  cli::ParameterHandler prm;
+  declare_shear_cell_parameters(prm);
+  prm.parse_file(job.parameter_file);
+  for (const std::string& o : job.overrides) prm.set_override(o);
+  const ShearCellSettings settings = parse_shear_cell_parameters(prm);
+  const std::filesystem::path output =
+      job.output.empty() ? std::filesystem::path(job.parameter_file).stem() : std::filesystem::path(job.output);
+
+  // Fail on an unwritable output folder now, not after the run.
+  const std::filesystem::path results = output / "results.h5";
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(output, ec);
+    const std::filesystem::path probe = results.string() + ".tmp";
+    if (ec || !std::ofstream(probe))
+      throw std::filesystem::filesystem_error("cannot write to output folder", output,
+                                              ec ? ec : std::make_error_code(std::errc::permission_denied));
+    std::filesystem::remove(probe);
+  }
+  // A rerun into the same folder must not leave the old marker beside new results.
+  std::filesystem::remove(output / summary_file_name);
+
+  Provenance prov;
+  prov.parameters = prm.print_parameters();
+  prov.command_line = job.command_line;
+  prov.host = hostname();
+  prov.start_time = now_iso();
+  prov.threads = settings.threads;
+  prov.seed = settings.seed;
+  const double stress_unit = settings.material.density * settings.diameter * settings.diameter *
+                             settings.shear_rate * settings.shear_rate;
+  if (job.show_progress)
+    std::cerr << "bagnold shear-cell: " << settings.number << " spheres, solid fraction " << settings.solid_fraction
+              << ", shear rate " << settings.shear_rate << " 1/s, " << settings.threads << " thread(s)\n";
+  std::function<void(const ShearCellProgress&)> progress;
+  if (job.show_progress) progress = [&](const ShearCellProgress& p) { report_progress(p, stress_unit); };
+  const ShearCellResult r = run_shear_cell(settings, progress);
+  prov.end_time = now_iso();
+  if (job.show_progress && isatty(STDERR_FILENO)) std::cerr << "\n";
+  write_shear_cell_results(results.string(), r, prov);
+  write_summary(output / summary_file_name, settings, r);
+  if (job.show_progress) print_report(r, results.string());
+  return r;
+}
+
+}  // namespace bagnold::app

@@ -1,0 +1,28 @@
+#pragma once
+// One shear-cell run as the command line knows it: a parameter file plus overrides in, DIR/results.h5
+// (everything) and DIR/summary.json (the scalar results, one flat object, for scripts and sweeps)
+// out. `bagnold shear-cell` and every point of `bagnold sweep` go through here.
+#include <string>
+#include <vector>
+
+#include "shear_cell.h"
+
+namespace bagnold::app {
+
+struct ShearCellJob {
+  std::string parameter_file;
+  std::vector<std::string> overrides;  // "Section/Key=value", applied after the file
+  std::string output;                  // folder; empty: the parameter file's name without .prm
+  std::string command_line;            // for provenance
+  bool show_progress = true;           // progress lines on stderr and the report on stdout
+};
+
+/// Everything is validated before anything is written: a bad parameter throws cli::ParameterError,
+/// an unwritable folder std::filesystem::filesystem_error, an unstable run NumericalInstability
+/// (and leaves no result files).
+ShearCellResult run_shear_cell_job(const ShearCellJob& job);
+
+/// Name of the file that marks a finished run and holds its scalar results.
+inline constexpr const char* summary_file_name = "summary.json";
+
+}  // namespace bagnold::app
