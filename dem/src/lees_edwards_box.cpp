@@ -27,26 +27,5 @@ void LeesEdwardsBox::scale_height(double scale) {
   update_derived();
 }
 
-bool LeesEdwardsBox::wrap(Vec3& x, Vec3& v) const {
-  bool crossed = false;
-  if (x.y >= length_.y) {         // left through the top: re-enter at the bottom, from the image below
-    x.y -= length_.y;
-    x.x -= offset_;
-    v.x -= shear_rate_ * length_.y;
-    crossed = true;
-  } else if (x.y < 0.0) {
-    x.y += length_.y;
-    x.x += offset_;
-    v.x += shear_rate_ * length_.y;
-    crossed = true;
-  }
-  x.x -= length_.x * std::floor(x.x * inverse_.x);
-  x.z -= length_.z * std::floor(x.z * inverse_.z);
-  // floor() of a value a rounding error below L maps to L itself: fold it back.
-  if (x.x >= length_.x) x.x -= length_.x;
-  if (x.z >= length_.z) x.z -= length_.z;
-  if (x.y >= length_.y) x.y -= length_.y;
-  return crossed;
-}
 
 }  // namespace bagnold::dem

@@ -7,10 +7,13 @@
 namespace bagnold::dem::contact {
 
 double restitution_for_damping(double alpha, ElasticExponent kind) {
-  const double p = kind == ElasticExponent::linear ? 1.0 : 1.5;
+  // Dimensionless force x^p + alpha sqrt(dF/dx) v with p = 1 (linear) or 3/2 (Hertz); written with
+  // sqrt instead of pow, which dominated the set-up time of short runs.
+  const bool hertz = kind == ElasticExponent::hertz;
   const auto acceleration = [&](double x, double v) {
     if (x <= 0.0) return 0.0;
-    const double f = std::pow(x, p) + alpha * std::sqrt(p * std::pow(x, p - 1.0)) * v;
+    const double root = std::sqrt(x);
+    const double f = hertz ? x * root + alpha * std::sqrt(1.5 * root) * v : x + alpha * v;
     return f > 0.0 ? -f : 0.0;
   };
   // The elastic contact lasts 3.2 (linear: pi) time units; 2e4 RK4 steps per unit resolve the
