@@ -1,0 +1,81 @@
+#pragma once
+// Rotation of a rigid non-spherical body: Euler's equations with the gyroscopic term,
+//   I dω/dt + ω × (I ω) = T        (body frame, I = diag(I1, I2, I3) principal moments),
+// integrated by the NO_SQUISH splitting of Miller, Eleftheriou, Pattnaik, Ndirango, Newns & Martyna,
+// J. Chem. Phys. 116:8649 (2002), the scheme of LAMMPS's rigid/nve and fix nve/asphere.
+//
+// State: the orientation quaternion q (body -> world) and the angular momentum L in the WORLD frame.
+// A step with torque T(q) is the velocity-Verlet-like composition
+//     L += (dt/2) T;   rotate_freely(q, L, I, dt);   L += (dt/2) T(q new).
+// The free rotation splits the rotor Hamiltonian H = sum_k L_k^2 / (2 I_k) (L_k body components)
+// into its three terms and applies the exact flow of each, symmetrically:
+//     R3(dt/2) R2(dt/2) R1(dt) R2(dt/2) R3(dt/2),
+// where Rk(t) is the rotation about body axis k by the angle ω_k t, ω_k = L_k / I_k. Each Rk is the
+// exact solution of H_k, so the composition is symplectic and time-reversible (Strang splitting):
+// the energy error stays bounded, O(dt^2), with no secular drift over long runs. Each H_k is
+// invariant under world rotations, so every sub-flow conserves the world-frame L exactly; we
+// therefore keep L as the state (it is not touched by the free rotation, so |L| is conserved to
+// round-off by construction), and q moves by exact rotations, so |q| = 1 up to round-off, which the
+// final renormalization removes.
+//
+// Why NO_SQUISH rather than Omelyan's (Comput. Phys. 12:97, 1998) leapfrog: both are second order,
+// symplectic and reversible; NO_SQUISH needs no implicit solve and no small-angle approximation
+// of the sub-rotations (Omelyan's evaluates them by a Cayley-type rational formula), its
+// sub-rotations are exact for rotation about a principal axis (that case stays put to round-off),
+// and it is what LAMMPS uses, so results can be compared.
+//
+// Spheres do not use this file: their inertia is isotropic, the gyroscopic term vanishes, and
+// velocity_verlet.h integrates ω directly.
+#include "bagnold/dem/quaternion.h"
+#include "bagnold/dem/vec3.h"
+
+namespace bagnold::dem {
+
+// Principal moments of inertia (kg m^2), the diagonal of the inertia tensor in the body frame.
+struct PrincipalInertia {
+  Vec3 moments;
+};
+
+// Angular velocity in the body frame, ω_b = I^-1 (q* L q).
+inline Vec3 body_angular_velocity(const Quaternion& q, const Vec3& angular_momentum, const PrincipalInertia& inertia) {
+  const Vec3 l = rotate_inverse(q, angular_momentum);
+  return {l.x / inertia.moments.x, l.y / inertia.moments.y, l.z / inertia.moments.z};
+}
+
+inline Vec3 world_angular_velocity(const Quaternion& q, const Vec3& angular_momentum, const PrincipalInertia& inertia) {
+  return rotate(q, body_angular_velocity(q, angular_momentum, inertia));
+}
+
+// Rotational kinetic energy sum_k L_k^2 / (2 I_k).
+inline double rotational_kinetic_energy(const Quaternion& q, const Vec3& angular_momentum,
+                                        const PrincipalInertia& inertia) {
+  const Vec3 l = rotate_inverse(q, angular_momentum);
+  return 0.5 * (l.x * l.x / inertia.moments.x + l.y * l.y / inertia.moments.y + l.z * l.z / inertia.moments.z);
+}
+
+namespace detail {
+// q <- q (cos(ω_k t / 2), sin(ω_k t / 2) e_k): the exact flow of H_k for time t. ω_k is read from
+// the current q, since the earlier sub-rotations have turned the body under the fixed world L.
+inline void rotate_about_body_axis(Quaternion& q, const Vec3& angular_momentum, const PrincipalInertia& inertia,
+                                   int axis, double t) {
+  const Vec3 l = rotate_inverse(q, angular_momentum);
+  const double omega = axis == 0 ? l.x / inertia.moments.x : (axis == 1 ? l.y / inertia.moments.y : l.z / inertia.moments.z);
+  const double half_angle = 0.5 * omega * t;
+  const double c = std::cos(half_angle), s = std::sin(half_angle);
+  const Quaternion turn{c, axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0};
+  q = q * turn;
+}
+}  // namespace detail
+
+// Torque-free rotation of q over dt under the constant world angular momentum L (NO_SQUISH).
+inline void rotate_freely(Quaternion& q, const Vec3& angular_momentum, const PrincipalInertia& inertia, double dt) {
+  const double half = 0.5 * dt;
+  detail::rotate_about_body_axis(q, angular_momentum, inertia, 2, half);
+  detail::rotate_about_body_axis(q, angular_momentum, inertia, 1, half);
+  detail::rotate_about_body_axis(q, angular_momentum, inertia, 0, dt);
+  detail::rotate_about_body_axis(q, angular_momentum, inertia, 1, half);
+  detail::rotate_about_body_axis(q, angular_momentum, inertia, 2, half);
+  q = normalized(q);
+}
+
+}  // namespace bagnold::dem
