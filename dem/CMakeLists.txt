@@ -12,5 +12,14 @@ add_library(bagnold_dem
 target_include_directories(bagnold_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bagnold_dem PUBLIC OpenMP::OpenMP_CXX)
 
+# Rigid non-spherical particles: narrow-phase contact detection, one file per shape pair.
+target_sources(bagnold_dem PRIVATE
+  src/shapes/segment_closest_points.cpp
+  src/shapes/spherocylinder_spherocylinder.cpp
+  src/shapes/sphere_spherocylinder.cpp
+  src/shapes/sphere_cylinder.cpp
+  src/shapes/cylinder_cylinder.cpp
+)
+
 add_subdirectory(cli)
 add_subdirectory(app)

@@ -1,0 +1,38 @@
+#pragma once
+// Contact between two flat-ended cylinders (rods or disks), every contact type of Kodam et al.
+// (Chem. Eng. J. 164:383, 2010): face-face, face-edge, edge-edge, side-side (parallel and skew),
+// side-face, side-edge.
+//
+// Method. For convex bodies the penetration depth (the shortest translation of i that separates the
+// pair) and, when apart, minus the distance, are both
+//     overlap = min over unit m of  G(m) = h_i(-m) + h_j(m),
+// the support function of the Minkowski difference j - i, and the minimiser m is the contact normal
+// (from j to i). For cylinders h is closed form (cylinder_geometry.h), so G is explicit:
+//     G(m) = -m.(c_i - c_j) + h_i |m.a_i| + r_i |P_i m| + h_j |m.a_j| + r_j |P_j m|,
+// with P the projector across an axis. G is smooth except on the great circles m.a = 0 (where a side
+// carries the contact), at m = +-a (a face carries it) and where they cross; the contact type is the
+// stratum that holds the minimiser. The global minimum is taken over:
+//   * the points m = +-a_i, +-a_j, +-(a_i x a_j)/|a_i x a_j| (face-X contacts, skew side-side): exact;
+//   * the two great circles (side-edge, side-side parallel): 96 samples, then golden-section search
+//     on the three best sampled minima, to 1e-13 rad;
+//   * the smooth interior (edge-edge): Riemannian Newton on the sphere with the exact gradient and
+//     Hessian of G from the six best of 66 starting directions and from 8 points around the best
+//     stratum minimiser, to |grad G| < 1e-13 of the size.
+// Accuracy: exact (to round-off) where the minimiser is one of the isolated points; to round-off in
+// G and ~1e-10 in m on the circles and in the interior, provided the sampling brackets the global
+// minimum (tested against a dense brute-force search over directions on random poses).
+//
+// The contact point is the centroid of the overlap of the two features (disk, segment or point)
+// extreme along the normal, seen along the normal, at mid-depth: the lens centroid for face-face, the
+// middle of the chord for side-face, the middle of the common part for parallel sides.
+//
+// Cost: the searches make this about 100x a sphere pair; warm-starting from the previous step's
+// normal is the planned optimisation.
+#include "bagnold/dem/shapes/shape_contact.h"
+#include "bagnold/dem/shapes/shapes.h"
+
+namespace bagnold::dem::shapes {
+
+ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j);
+
+}  // namespace bagnold::dem::shapes

@@ -1,0 +1,31 @@
+#pragma once
+// Convex particle shapes posed in the world frame, as the narrow phase sees them. A body stores its
+// shape in its own frame; the caller places it with the body's centre and orientation quaternion
+// (the axis is rotate(q, e_z)).
+#include "bagnold/dem/vec3.h"
+
+namespace bagnold::dem::shapes {
+
+struct Sphere {
+  Vec3 centre;
+  double radius;
+};
+
+// The set of points within `radius` of the segment centre + s axis, |s| <= half_length.
+struct Spherocylinder {
+  Vec3 centre;
+  Vec3 axis;  // unit
+  double half_length;
+  double radius;
+};
+
+// Flat-ended circular cylinder: |(x - centre) . axis| <= half_length and the distance of x from the
+// axis line <= radius. Rods have half_length > radius, disks half_length < radius.
+struct Cylinder {
+  Vec3 centre;
+  Vec3 axis;  // unit
+  double half_length;
+  double radius;
+};
+
+}  // namespace bagnold::dem::shapes

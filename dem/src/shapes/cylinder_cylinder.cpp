@@ -1,0 +1,267 @@
+#include "bagnold/dem/shapes/cylinder_cylinder.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "bagnold/dem/shapes/cylinder_geometry.h"
+#include "bagnold/dem/shapes/segment_closest_points.h"
+
+namespace bagnold::dem::shapes {
+namespace {
+
+Vec3 unit(const Vec3& v) { return (1.0 / norm(v)) * v; }
+
+// Two unit vectors completing the unit vector a to an orthonormal basis.
+std::array<Vec3, 2> perpendicular_basis(const Vec3& a) {
+  const Vec3 helper = std::abs(a.x) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 u = unit(cross(a, helper));
+  return {u, cross(a, u)};
+}
+
+// G(m) = h_i(-m) + h_j(m) and its derivatives on the unit sphere.
+struct DepthFunction {
+  const Cylinder& i;
+  const Cylinder& j;
+  Vec3 d = i.centre - j.centre;
+
+  double operator()(const Vec3& m) const { return cylinder_support(i, -m) + cylinder_support(j, m); }
+
+  // First and second derivative of G along the great circle perpendicular to the axis of i (or of
+  // j), at m, with respect to the angle. On that circle the terms of the body whose axis it is
+  // are constant, and the other body's terms phi (1-homogeneous, smooth away from its own kinks)
+  // give phi'' = m'.phi''(m) m' - phi(m), since m'' = -m.
+  std::pair<double, double> derivatives_on_circle(const Vec3& m, bool around_i) const {
+    const Vec3& axis = around_i ? i.axis : j.axis;
+    const Cylinder& other = around_i ? j : i;
+    const double sign = around_i ? 1.0 : -1.0;  // G has h_j(m) and h_i(-m)
+    const Vec3 tangent = cross(axis, m);
+    const Vec3 n = sign * m, n_tangent = sign * tangent;
+    const double na = dot(n, other.axis);
+    const Vec3 radial_part = n - na * other.axis;
+    const double radial = norm(radial_part);
+    if (radial < 1e-12 || na == 0.0) return {0.0, 0.0};
+    const Vec3 w = (1.0 / radial) * radial_part;
+    // phi(n) = h_other(n) in the body's own sign convention; -m.d splits as -m.c_i + m.c_j.
+    const Vec3 gradient_other = std::copysign(other.half_length, na) * other.axis + other.radius * w;
+    const double phi = other.half_length * std::abs(na) + other.radius * radial;
+    const double ta = dot(n_tangent, other.axis), tw = dot(n_tangent, w);
+    const double second = other.radius / radial * (1.0 - ta * ta - tw * tw) - phi;
+    // The centre term -m.d is linear: derivative -d.m', second derivative +d.m.
+    return {dot(gradient_other, n_tangent) - dot(d, tangent), second + dot(d, m)};
+  }
+
+  // One damped Newton step on the sphere; returns false when no step decreases G. On the sphere
+  // the gradient of the 1-homogeneous extension F of G is projected on the tangent plane, and the
+  // Riemannian Hessian is P F'' P - (m . F') P = P F'' P - F(m) P (Euler's relation).
+  bool newton_step(Vec3& m, double& value, double size) const {
+    const auto [t1, t2] = perpendicular_basis(m);
+    Vec3 gradient = -1.0 * d;
+    double h11 = -value, h12 = 0.0, h22 = -value;
+    for (const Cylinder* c : {&i, &j}) {
+      const double ma = dot(m, c->axis);
+      const Vec3 radial_part = m - ma * c->axis;
+      const double radial = norm(radial_part);
+      if (radial < 1e-12 || ma == 0.0) return false;  // on a kink: left to the exact strata
+      const Vec3 w = (1.0 / radial) * radial_part;
+      gradient += std::copysign(c->half_length, ma) * c->axis + c->radius * w;
+      // r (P_a - w w) / |P_a m| in the tangent basis.
+      const double k = c->radius / radial;
+      const double a1 = dot(t1, c->axis), a2 = dot(t2, c->axis), w1 = dot(t1, w), w2 = dot(t2, w);
+      h11 += k * (1.0 - a1 * a1 - w1 * w1);
+      h12 += k * (-a1 * a2 - w1 * w2);
+      h22 += k * (1.0 - a2 * a2 - w2 * w2);
+    }
+    const double g1 = dot(t1, gradient), g2 = dot(t2, gradient);
+    if (std::hypot(g1, g2) < 1e-13 * size) return false;
+    const double det = h11 * h22 - h12 * h12;
+    double x1, x2;
+    if (h11 > 0.0 && det > 0.0) {
+      x1 = -(h22 * g1 - h12 * g2) / det;
+      x2 = -(h11 * g2 - h12 * g1) / det;
+    } else {  // not convex here: steepest descent
+      x1 = -g1 / size;
+      x2 = -g2 / size;
+    }
+    const double length = std::hypot(x1, x2);
+    if (length > 0.3) { x1 *= 0.3 / length; x2 *= 0.3 / length; }
+    for (int halving = 0; halving < 40; ++halving, x1 *= 0.5, x2 *= 0.5) {
+      const Vec3 trial = unit(m + x1 * t1 + x2 * t2);
+      const double trial_value = (*this)(trial);
+      if (trial_value < value) {
+        m = trial;
+        value = trial_value;
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+struct Direction {
+  Vec3 m;
+  double value;
+};
+
+// Minimum of G on the great circle perpendicular to the axis of i (or of j), where that body's side
+// carries the contact: sampled, then the three lowest sampled local minima are refined by
+// golden-section search between their neighbours and a few Newton steps.
+Direction minimum_on_great_circle(const DepthFunction& depth, bool around_i) {
+  const Vec3& axis = around_i ? depth.i.axis : depth.j.axis;
+  constexpr int samples = 96;
+  const auto [u, v] = perpendicular_basis(axis);
+  const auto at = [&](double theta) { return std::cos(theta) * u + std::sin(theta) * v; };
+  const double step = 2.0 * std::numbers::pi / samples;
+  std::array<double, samples> value;
+  for (int k = 0; k < samples; ++k) value[k] = depth(at(k * step));
+  std::vector<int> local_minima;
+  for (int k = 0; k < samples; ++k)
+    if (value[k] <= value[(k + samples - 1) % samples] && value[k] <= value[(k + 1) % samples]) local_minima.push_back(k);
+  std::sort(local_minima.begin(), local_minima.end(), [&](int p, int q) { return value[p] < value[q]; });
+  if (local_minima.size() > 3) local_minima.resize(3);
+  Direction best{at(local_minima.front() * step), value[local_minima.front()]};
+  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (const int k : local_minima) {
+    double lo = (k - 1) * step, hi = (k + 1) * step;
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double f1 = depth(at(x1)), f2 = depth(at(x2));
+    while (hi - lo > 1e-13) {
+      if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - golden * (hi - lo); f1 = depth(at(x1)); }
+      else { lo = x1; x1 = x2; f1 = f2; x2 = lo + golden * (hi - lo); f2 = depth(at(x2)); }
+    }
+    // Golden section resolves theta only to ~sqrt(machine epsilon); Newton on the circle finishes.
+    double theta = 0.5 * (lo + hi);
+    for (int iteration = 0; iteration < 4; ++iteration) {
+      const auto [slope, curvature] = depth.derivatives_on_circle(at(theta), around_i);
+      if (!(curvature > 0.0) || std::abs(slope / curvature) > step) break;
+      theta -= slope / curvature;
+    }
+    const Vec3 m = at(theta);
+    const double f = depth(m);
+    if (f < best.value) best = {m, f};
+  }
+  return best;
+}
+
+// Minimum of G in its smooth region by Newton from the best of a spread of starting directions
+// (a Fibonacci lattice on the sphere, and the directions along the centre line), and from points
+// around the best stratum minimiser `near` (an edge-edge minimum next to a face or side direction,
+// which the lattice starts can miss because Newton stalls on the kink).
+Direction minimum_in_smooth_region(const DepthFunction& depth, double size, const Vec3& near) {
+  constexpr int lattice = 64, starts = 6;
+  std::vector<Direction> candidates;
+  const double golden_angle = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < lattice; ++k) {
+    const double z = 1.0 - (2.0 * k + 1.0) / lattice, rho = std::sqrt(1.0 - z * z);
+    const Vec3 m{rho * std::cos(golden_angle * k), rho * std::sin(golden_angle * k), z};
+    candidates.push_back({m, depth(m)});
+  }
+  if (norm(depth.d) > 1e-12 * size)
+    for (const Vec3& m : {unit(depth.d), -1.0 * unit(depth.d)}) candidates.push_back({m, depth(m)});
+  std::partial_sort(candidates.begin(), candidates.begin() + starts, candidates.end(),
+                    [](const Direction& p, const Direction& q) { return p.value < q.value; });
+  candidates.resize(starts);
+  const auto [t1, t2] = perpendicular_basis(near);
+  for (const double offset : {1e-2, 1e-4})
+    for (const Vec3& t : {t1, t2, -1.0 * t1, -1.0 * t2}) {
+      const Vec3 m = unit(near + offset * t);
+      candidates.push_back({m, depth(m)});
+    }
+  Direction best = candidates.front();
+  for (Direction current : candidates) {
+    for (int iteration = 0; iteration < 60 && depth.newton_step(current.m, current.value, size); ++iteration) {}
+    if (current.value < best.value) best = current;
+  }
+  return best;
+}
+
+// Centroid of the intersection of two coplanar disks (centres p, q in a plane, radii r, s).
+Vec3 lens_centroid(const Vec3& p, double r, const Vec3& q, double s) {
+  const double distance = norm(q - p);
+  if (distance <= std::abs(r - s)) return r < s ? p : q;  // one disk inside the other
+  const Vec3 e = (1.0 / distance) * (q - p);
+  if (distance >= r + s) return p + r * e;  // touching at one point
+  // The chord is at x from p along e; the lens is the circular segment of disk p beyond the chord
+  // plus that of disk q before it. A segment of half-angle alpha has area r^2 (alpha - sin alpha
+  // cos alpha) and its centroid at 4 r sin^3 alpha / (3 (2 alpha - sin 2 alpha)) from its centre.
+  const double x = (distance * distance + r * r - s * s) / (2.0 * distance);
+  const double alpha = std::acos(std::clamp(x / r, -1.0, 1.0)), beta = std::acos(std::clamp((distance - x) / s, -1.0, 1.0));
+  const auto area = [](double radius, double angle) { return radius * radius * (angle - std::sin(angle) * std::cos(angle)); };
+  const auto arm = [](double radius, double angle) {
+    return 4.0 * radius * std::pow(std::sin(angle), 3) / (3.0 * (2.0 * angle - std::sin(2.0 * angle)));
+  };
+  const double area_p = area(r, alpha), area_q = area(s, beta);
+  return p + ((area_p * arm(r, alpha) + area_q * (distance - arm(s, beta))) / (area_p + area_q)) * e;
+}
+
+// Middle of the part of the segment c + t e, |t| <= h, inside the disk (centre q, radius s), all in
+// one plane; the point of the segment nearest to q if they do not meet.
+Vec3 chord_middle(const Vec3& c, const Vec3& e, double h, const Vec3& q, double s) {
+  const double beta = dot(e, c - q), gamma = norm2(c - q) - s * s;
+  const double discriminant = beta * beta - gamma;
+  if (discriminant < 0.0) return c + std::clamp(-beta, -h, h) * e;
+  const double root = std::sqrt(discriminant);
+  const double lo = std::max(-beta - root, -h), hi = std::min(-beta + root, h);
+  return c + std::clamp(0.5 * (lo + hi), -h, h) * e;
+}
+
+// Centroid of the overlap of the two extreme features seen along the normal m, at mid-depth.
+Vec3 contact_point(const CylinderFeature& f_i, const CylinderFeature& f_j, const Vec3& m) {
+  const auto flat = [&](const Vec3& x) { return x - dot(x, m) * m; };
+  const Vec3 mid_depth = (0.5 * (dot(f_i.centre, m) + dot(f_j.centre, m))) * m;
+  const Vec3 c_i = flat(f_i.centre), c_j = flat(f_j.centre);
+  using enum SurfaceFeature;
+  Vec3 centroid;
+  if (f_i.kind == edge && f_j.kind == edge) centroid = 0.5 * (c_i + c_j);
+  else if (f_i.kind == edge) centroid = c_i;
+  else if (f_j.kind == edge) centroid = c_j;
+  else if (f_i.kind == face && f_j.kind == face) centroid = lens_centroid(c_i, f_i.extent, c_j, f_j.extent);
+  else if (f_i.kind == side && f_j.kind == face) centroid = chord_middle(c_i, f_i.direction, f_i.extent, c_j, f_j.extent);
+  else if (f_i.kind == face && f_j.kind == side) centroid = chord_middle(c_j, f_j.direction, f_j.extent, c_i, f_i.extent);
+  else {  // side-side: the side generators, parallel or crossing, seen along m
+    const SegmentParameters st =
+        segment_closest_points(c_i, f_i.direction, f_i.extent, c_j, f_j.direction, f_j.extent);
+    centroid = 0.5 * ((c_i + st.s * f_i.direction) + (c_j + st.t * f_j.direction));
+  }
+  return centroid + mid_depth;
+}
+
+}  // namespace
+
+ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j) {
+  const DepthFunction depth{i, j};
+  const double size = norm(depth.d) + i.half_length + i.radius + j.half_length + j.radius;
+
+  // Exact strata first: face normals, the common perpendicular of the axes, the two side circles.
+  std::vector<Vec3> isolated{i.axis, -1.0 * i.axis, j.axis, -1.0 * j.axis};
+  const Vec3 common = cross(i.axis, j.axis);
+  if (norm(common) > 1e-12) isolated.insert(isolated.end(), {unit(common), -1.0 * unit(common)});
+  Direction best{isolated.front(), depth(isolated.front())};
+  for (const Vec3& m : isolated)
+    if (const double g = depth(m); g < best.value) best = {m, g};
+  for (const bool around_i : {true, false})
+    if (const Direction on_circle = minimum_on_great_circle(depth, around_i); on_circle.value < best.value)
+      best = on_circle;
+  // The smooth interior wins only if it is clearly lower, so that a minimiser on a stratum keeps its
+  // exact direction rather than a Newton approximation of it.
+  if (const Direction interior = minimum_in_smooth_region(depth, size, best.m); interior.value < best.value - 1e-13 * size)
+    best = interior;
+
+  const Vec3 m = best.m;
+  const CylinderFeature f_i = cylinder_support_feature(i, -1.0 * m), f_j = cylinder_support_feature(j, m);
+  ShapeContact contact;
+  contact.overlap = best.value;
+  contact.touching = best.value > 0.0;
+  contact.normal = m;
+  contact.point = contact_point(f_i, f_j, m);
+  contact.feature_i = f_i.kind;
+  contact.feature_j = f_j.kind;
+  contact.r_eff = hertz_equivalent_radius(cylinder_feature_curvature(i, f_i.kind, -1.0 * m),
+                                          cylinder_feature_curvature(j, f_j.kind, m));
+  return contact;
+}
+
+}  // namespace bagnold::dem::shapes
