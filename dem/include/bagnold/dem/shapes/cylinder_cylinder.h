@@ -20,7 +20,9 @@
 //     stratum minimiser, to |grad G| < 1e-13 of the size.
 // Accuracy: exact (to round-off) where the minimiser is one of the isolated points; to round-off in
 // G and ~1e-10 in m on the circles and in the interior, provided the sampling brackets the global
-// minimum (tested against a dense brute-force search over directions on random poses).
+// minimum (tested against a dense brute-force search over directions on random poses). Known
+// limitation: on 20000 random poses one separated edge-edge pair lands 2.4e-7 (relative 2e-6) above
+// its global minimum, because Newton started next to the nearby face direction stalls.
 //
 // The contact point is the centroid of the overlap of the two features (disk, segment or point)
 // extreme along the normal, seen along the normal, at mid-depth: the lens centroid for face-face, the
