@@ -2,6 +2,7 @@
 //
 //   bagnold shear-cell FILE.prm [--set "Section/Key=value"]... [--output DIR]
 //   bagnold sweep FILE.prm [--set "Section/Key=value"]... [--output DIR]   (also under mpirun)
+//   bagnold advise FILE.prm [--set "Section/Key=value"]...
 //   bagnold params shear-cell|sweep
 //   bagnold version
 //
@@ -20,6 +21,7 @@
 #include "shear_cell.h"
 #include "shear_cell_command.h"
 #include "shear_cell_parameters.h"
+#include "scene_advice.h"
 #include "sweep_definition.h"
 #include "sweep_runner.h"
 
@@ -43,6 +45,9 @@ const char* usage =
     "                      shear-cell runs over a grid or list of parameter values, resumable; runs\n"
     "                      points as local processes, or as an MPI task farm under mpirun; writes\n"
     "                      DIR/sweep.h5 and DIR/sweep.csv (one row per point) and DIR/points/NNNN/\n"
+    "  advise FILE.prm [--set ...]...\n"
+    "                      the dimensionless groups of a shear-cell scene (inertial and stiffness numbers,\n"
+    "                      ...) and which physics it can drop or must keep\n"
     "  params shear-cell|sweep\n"
     "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
@@ -111,6 +116,21 @@ int sweep(const std::vector<std::string>& args, const std::string& command_line,
   return outcome.failed + outcome.not_run > 0 ? numerical_failure : ok;
 }
 
+int advise(const std::vector<std::string>& args) {
+  if (wants_help(args)) { std::cout << usage; return ok; }
+  const CommandArguments a = parse_command_arguments("advise", args);
+  cli::ParameterHandler prm;
+  app::declare_shear_cell_parameters(prm);
+  prm.parse_file(a.prm_file);
+  for (const std::string& o : a.overrides) prm.set_override(o);
+  const app::SceneAdvice advice = app::advise_shear_cell(app::parse_shear_cell_parameters(prm));
+  std::printf("dimensionless groups of %s\n", a.prm_file.c_str());
+  for (const auto& g : advice.groups) std::printf("  %-46s %10.4g   %s\n", g.name.c_str(), g.value, g.meaning.c_str());
+  std::printf(advice.advice.empty() ? "nothing to change: the scene models what it needs\n" : "advice\n");
+  for (const std::string& s : advice.advice) std::printf("  - %s\n", s.c_str());
+  return ok;
+}
+
 int params(const std::vector<std::string>& args) {
   if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep");
   cli::ParameterHandler prm;
@@ -136,6 +156,7 @@ int main(int argc, char** argv) {
     args.erase(args.begin());
     if (command == "shear-cell") return shear_cell(args, command_line);
     if (command == "sweep") return sweep(args, command_line, argv[0]);
+    if (command == "advise") return advise(args);
     if (command == "params") return params(args);
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";
