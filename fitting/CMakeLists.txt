@@ -1,8 +1,17 @@
 # Closure laws as scalar-templated headers, shared by the fits (Ceres autodiff) and the continuum
-# solver, and the closure.json file that carries a fitted law from one to the other.
+# solver; the closure.json file that carries a fitted law from one to the other; the Ceres fits of
+# those laws to sweep tables (fit.h) and the `bagnold fit` command layer (app/).
 # nlohmann-json (Debian nlohmann-json3-dev): a well-kept header-only JSON library; writing and
 # validating JSON by hand would be more code than the fits themselves.
+# muParser (Debian libmuparser-dev, a dependency of libdeal.ii-dev, which is built with it): the
+# expression law's parser, so users fit forms we did not write without a parser of our own.
 find_package(nlohmann_json 3.10 REQUIRED)
-add_library(bagnold_fitting src/closure_file.cpp)
+find_path(BAGNOLD_MUPARSER_INCLUDE_DIR muParser.h REQUIRED)
+find_library(BAGNOLD_MUPARSER_LIBRARY NAMES muparser REQUIRED)
+add_library(bagnold_fitting src/closure_file.cpp src/data_table.cpp src/fit.cpp src/laws.cpp)
 target_include_directories(bagnold_fitting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bagnold_fitting PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(bagnold_fitting SYSTEM PRIVATE ${BAGNOLD_MUPARSER_INCLUDE_DIR})
+target_link_libraries(bagnold_fitting PUBLIC Ceres::ceres Eigen3::Eigen
+                      PRIVATE nlohmann_json::nlohmann_json ${BAGNOLD_MUPARSER_LIBRARY})
+
+add_subdirectory(app)
