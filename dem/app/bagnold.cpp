@@ -19,6 +19,7 @@
 
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
+#include "fit_command.h"
 #include "shear_cell.h"
 #include "shear_cell_output.h"
 #include "shear_cell_parameters.h"
@@ -40,6 +41,8 @@ const char* usage =
     "                      simple shear in a Lees-Edwards cell; writes DIR/results.h5 (DIR defaults to\n"
     "                      the parameter file's name without .prm)\n"
     "  params shear-cell   every parameter with default, unit, allowed range and documentation\n"
+    "  fit FILE.prm [--set \"Fit/Key=value\"]... [--output DIR]\n"
+    "                      fits a closure law to a sweep table; writes DIR/closure.json and a report (params fit)\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
 
@@ -139,6 +142,7 @@ int shear_cell(const std::vector<std::string>& args, const std::string& command_
 }
 
 int params(const std::vector<std::string>& args) {
+  if (args.size() == 1 && args[0] == "fit") { cli::ParameterHandler prm; app::declare_fit_parameters(prm); std::cout << prm.print_declarations(); return ok; }
   if (args.size() != 1 || args[0] != "shear-cell") throw UsageError("params takes one command name: shear-cell");
   cli::ParameterHandler prm;
   app::declare_shear_cell_parameters(prm);
@@ -160,6 +164,7 @@ int main(int argc, char** argv) {
     const std::string command = args[0];
     args.erase(args.begin());
     if (command == "shear-cell") return shear_cell(args, command_line);
+    if (command == "fit") return app::run_fit_command(args, command_line);
     if (command == "params") return params(args);
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";

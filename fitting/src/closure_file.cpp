@@ -74,6 +74,8 @@ Closure read_closure(const std::filesystem::path& path) {
     fp.value = r.number(r.member(p, "value", field + ".value"), field + ".value");
     if (p.contains("stderr")) fp.standard_error = r.number(p.at("stderr"), field + ".stderr");
     if (fp.standard_error < 0.0) r.fail(field + ".stderr", "must be >= 0");
+    if (p.contains("bootstrap_stderr"))
+      fp.bootstrap_standard_error = r.number(p.at("bootstrap_stderr"), field + ".bootstrap_stderr");
     c.parameters[name] = fp;
   }
 
@@ -114,6 +116,14 @@ Closure read_closure(const std::filesystem::path& path) {
     for (const auto& [name, v] : doc.at("constants").items())
       c.constants[name] = r.number(v, "constants." + name);
 
+  if (doc.contains("options")) {
+    if (!doc.at("options").is_object()) r.fail("options", "must be an object of strings");
+    for (const auto& [key, v] : doc.at("options").items()) {
+      if (!v.is_string()) r.fail("options." + key, "must be a string");
+      c.options[key] = v.get<std::string>();
+    }
+  }
+
   c.chi2_reduced = r.optional_number(doc, "chi2_reduced");
   c.aic = r.optional_number(doc, "aic");
   c.bic = r.optional_number(doc, "bic");
@@ -128,9 +138,20 @@ void write_closure(const Closure& c, const std::filesystem::path& path) {
   json doc;
   doc["law"] = c.law;
   doc["parameter_order"] = c.parameter_order;
-  for (const auto& [name, p] : c.parameters)
+  for (const auto& [name, p] : c.parameters) {
     doc["parameters"][name] = {{"value", p.value}, {"stderr", p.standard_error}};
+    if (p.bootstrap_standard_error > 0.0) doc["parameters"][name]["bootstrap_stderr"] = p.bootstrap_standard_error;
+  }
   doc["covariance"] = c.covariance;
+  // The correlation matrix, for readers: derived from the covariance, not read back.
+  std::vector<std::vector<double>> correlation = c.covariance;
+  for (std::size_t a = 0; a < correlation.size(); ++a)
+    for (std::size_t b = 0; b < correlation[a].size(); ++b) {
+      const double d = std::sqrt(c.covariance[a][a] * c.covariance[b][b]);
+      correlation[a][b] = d > 0.0 ? c.covariance[a][b] / d : (a == b ? 1.0 : 0.0);
+    }
+  if (!correlation.empty()) doc["correlation"] = correlation;
+  if (!c.options.empty()) doc["options"] = c.options;
   for (const auto& [name, v] : c.validity) doc["validity"][name] = {v.min, v.max};
   doc["constants"] = c.constants;
   doc["chi2_reduced"] = c.chi2_reduced;

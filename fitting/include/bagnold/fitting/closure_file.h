@@ -5,11 +5,13 @@
  * Format (one JSON object):
  * {
  *   "law": "mu-of-I",                       // which closure form (granular_rheology.h, ...)
- *   "parameters": {"mu_s": {"value": 0.38, "stderr": 0.01}, ...},
+ *   "parameters": {"mu_s": {"value": 0.38, "stderr": 0.01, "bootstrap_stderr": 0.011}, ...},
  *   "parameter_order": ["mu_s", "mu_2", "I_0"],   // row/column order of the covariance
  *   "covariance": [[...], ...],
  *   "validity": {"inertial_number": [1e-3, 0.5], ...},   // range of the data behind the fit
  *   "constants": {"diameter": 0.001, "density": 2500},    // fixed inputs (not fitted), SI units
+ *   "correlation": [[...], ...],                        // written from the covariance; not read
+ *   "options": {"response": "friction_coefficient", ...},  // law settings (form, expression, filter)
  *   "chi2_reduced": 1.1, "aic": ..., "bic": ..., "points": 12,
  *   "provenance": {"code_version": ..., "git_hash": ..., "sweep_file": ..., "sweep_sha256": ...}
  * }
@@ -33,6 +35,7 @@ class ClosureFileError : public std::runtime_error {
 struct FittedParameter {
   double value = 0.0;
   double standard_error = 0.0;  // one standard error from the fit's covariance
+  double bootstrap_standard_error = 0.0;  // from the bootstrap over points; 0 when not computed
 };
 
 /// Closed interval of a state variable that the fitted data covered.
@@ -54,6 +57,8 @@ struct Closure {
   double bic = 0.0;
   int points = 0;
   std::map<std::string, std::string> provenance;
+  /// How the law was set up: response column, form, kinetic theory, expression, filter.
+  std::map<std::string, std::string> options;
 
   /// Value of a parameter; throws ClosureFileError naming the law and the missing name.
   double value(const std::string& name) const;

@@ -1,0 +1,435 @@
+#include "fit_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "bagnold/fitting/closure_file.h"
+#include "bagnold/fitting/fit.h"
+#include "bagnold/version.h"
+#include "fit_plot_script.h"
+#include "sha256.h"
+#include "sweep_table_reader.h"
+
+namespace bagnold::app {
+
+namespace fs = std::filesystem;
+using cli::Pattern;
+namespace bf = bagnold::fitting;
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+enum ExitCode { ok = 0, bad_input = 2, numerical_failure = 3, io_failure = 4 };
+
+const char* fit_usage =
+    "usage: bagnold fit FILE.prm [--set \"Fit/Key=value\"]... [--output DIR]\n"
+    "  fits a closure law to a sweep table; writes DIR/closure.json, DIR/fit-report.txt and the plot\n"
+    "  DIR/fit-report.{png,pdf} (DIR defaults to the parameter file's name without .prm).\n"
+    "  bagnold params fit lists every parameter.\n";
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    const auto b = item.find_first_not_of(" \t");
+    if (b == std::string::npos) continue;
+    out.push_back(item.substr(b, item.find_last_not_of(" \t") - b + 1));
+  }
+  return out;
+}
+
+std::string now_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string fmt(double x, int precision = 6) {
+  std::ostringstream s;
+  s << std::setprecision(precision) << x;
+  return s.str();
+}
+
+// The first Python with matplotlib: the system one (Debian python3-matplotlib) before whatever
+// python3 comes first on PATH (a virtual environment or pyenv may lack it). Empty if none.
+std::string python_with_matplotlib() {
+  for (const std::string python : {"/usr/bin/python3", "python3"})
+    if (std::system((python + " -c 'import matplotlib' > /dev/null 2>&1").c_str()) == 0) return python;
+  return "";
+}
+
+// Columns whose range the fitted data covered (closure.json "validity").
+const std::vector<std::string> validity_columns = {"solid_fraction", "inertial_number", "aspect_ratio", "a_eff",
+                                                   "friction",       "restitution",     "friction_coefficient"};
+
+struct Curve {
+  int group;
+  std::vector<double> x, value, stderr_;
+};
+
+}  // namespace
+
+void declare_fit_parameters(cli::ParameterHandler& prm) {
+  prm.enter_subsection("Fit");
+  prm.declare_entry("Sweep file", "sweep/sweep.h5", Pattern::anything(),
+                    "The sweep table to fit: DIR/sweep.h5 (HDF5, group /points) or DIR/sweep.csv, as written by "
+                    "bagnold sweep. A relative path is taken from the current folder, else from the parameter "
+                    "file's folder.");
+  prm.declare_entry("Law", "mu-of-I",
+                    Pattern::selection({"aeff-dilute", "stress-solid-fraction", "mu-of-I", "phi-of-I", "expression"}),
+                    "Closure form. aeff-dilute: sigma* = sigma*_sphere(nu, e) c A_eff^(-n) (fits c, n); "
+                    "stress-solid-fraction: see Form; mu-of-I: friction_coefficient = mu_s + (mu_2 - mu_s)/(1 + "
+                    "I_0/I); phi-of-I: solid_fraction = phi_c - a I; expression: the Expression below.");
+  prm.declare_entry("Form", "kinetic-theory", Pattern::selection({"kinetic-theory", "jamming", "chialvo-sun-sundaresan"}),
+                    "For stress-solid-fraction: kinetic-theory: sigma*_KT(nu, e) c (1 + b nu) (fits c, b); "
+                    "jamming: k (nu_c - nu)^(-alpha) (fits k, nu_c, alpha); chialvo-sun-sundaresan: pressure "
+                    "1/((phi_c - nu)^2/b^2 + 1/a_int) (fits b, phi_c, a_int).");
+  prm.declare_entry("Kinetic theory", "lun", Pattern::selection({"lun", "garzo-dufty"}),
+                    "Sphere baseline of aeff-dilute and of the kinetic-theory form: Lun et al. (1984) or Garzo & "
+                    "Dufty (1999), Carnahan-Starling g0, at each point's restitution.");
+  prm.declare_entry("Response", "", Pattern::anything(),
+                    "Fitted column (its standard error is the column + _stderr). Empty: normalized_shear_stress "
+                    "for aeff-dilute and stress-solid-fraction (normalized_pressure for chialvo-sun-sundaresan), "
+                    "friction_coefficient for mu-of-I, solid_fraction for phi-of-I. Required for expression.");
+  prm.declare_entry("Expression", "", Pattern::anything(),
+                    "For law expression: the right-hand side in the table's column names and the Parameters, in "
+                    "muParser syntax (+ - * / ^, sqrt, exp, log, sin, ..., e.g. \"mu_s + (mu_2 - mu_s) / (1 + "
+                    "I_0 / inertial_number)\"). Derivatives by central differences.");
+  prm.declare_entry("Parameters", "", Pattern::anything(),
+                    "Comma-separated parameter names: required for expression; for the built-in laws empty or "
+                    "their names in order (mu-of-I: mu_s, mu_2, I_0).");
+  prm.declare_entry("Initial values", "", Pattern::list_of_reals(-inf, inf),
+                    "Starting values, one per parameter in order; empty: estimated from the data (1 for "
+                    "expression parameters).");
+  prm.declare_entry("Filter", "", Pattern::anything(),
+                    "Rows to fit, e.g. \"friction = 0.5; aspect_ratio = 2\" (operators = != < <= > >=, conditions "
+                    "separated by ';'); empty: every row. Failed rows (status 1) are always skipped.");
+  prm.declare_entry("Weights", "stderr", Pattern::selection({"stderr", "none"}),
+                    "stderr: weighted least squares with the DEM standard errors; none: unit weights, the "
+                    "covariance is then scaled by the reduced chi-square.");
+  prm.declare_entry("Use unconverged points", "false", Pattern::boolean(),
+                    "Fit rows with converged = 0 (the run stopped before its error target) too.");
+  prm.declare_entry("Robust loss", "none", Pattern::selection({"none", "huber", "cauchy", "soft-l1"}),
+                    "Robust loss on the normalized residuals (y - f)/stderr, to reduce the pull of outliers.");
+  prm.declare_entry("Robust loss scale", "2", Pattern::real(0, inf, true),
+                    "Residual (in standard errors) beyond which the robust loss grows slower than quadratically.");
+  prm.declare_entry("Scale covariance", "false", Pattern::boolean(),
+                    "Multiply the covariance by the reduced chi-square (when the standard errors are only "
+                    "relative weights).");
+  prm.declare_entry("Bootstrap samples", "200", Pattern::integer(0, 100000),
+                    "Refits on resampled points to check the covariance's standard errors; 0 switches it off.");
+  prm.declare_entry("Seed", "1", Pattern::integer(0, std::numeric_limits<long long>::max()),
+                    "Seed of the bootstrap resampling.");
+  prm.declare_entry("Plot", "true", Pattern::boolean(),
+                    "Run DIR/plot_fit.py with python3 (matplotlib) to draw DIR/fit-report.png and .pdf.");
+  prm.leave_subsection();
+}
+
+int run_fit_command(const std::vector<std::string>& args, const std::string& command_line) {
+  std::string prm_file, output;
+  std::vector<std::string> overrides;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--set" && k + 1 < args.size()) overrides.push_back(args[++k]);
+    else if (args[k] == "--output" && k + 1 < args.size()) output = args[++k];
+    else if (args[k] == "--help" || args[k] == "-h") { std::cout << fit_usage; return ok; }
+    else if (args[k].rfind("--", 0) == 0) {
+      std::cerr << "bagnold fit: unknown or incomplete option \"" << args[k] << "\"\n" << fit_usage;
+      return bad_input;
+    } else if (prm_file.empty()) prm_file = args[k];
+    else {
+      std::cerr << "bagnold fit: more than one parameter file given (\"" << prm_file << "\", \"" << args[k] << "\")\n";
+      return bad_input;
+    }
+  }
+  if (prm_file.empty()) {
+    std::cerr << "bagnold fit: needs a parameter file\n" << fit_usage;
+    return bad_input;
+  }
+
+  cli::ParameterHandler prm;
+  declare_fit_parameters(prm);
+  prm.parse_file(prm_file);  // cli::ParameterError: exit 2 in main
+  for (const std::string& o : overrides) prm.set_override(o);
+  if (output.empty()) output = fs::path(prm_file).stem().string();
+
+  try {
+    fs::path sweep = prm.get("Fit/Sweep file");
+    if (sweep.is_relative() && !fs::exists(sweep) && fs::exists(fs::path(prm_file).parent_path() / sweep))
+      sweep = fs::path(prm_file).parent_path() / sweep;
+    if (!fs::exists(sweep))
+      throw bf::FitInputError("Fit/Sweep file \"" + sweep.string() + "\" does not exist");
+    const bf::DataTable table = read_sweep_table(sweep);
+
+    bf::LawSpec spec;
+    spec.law = prm.get("Fit/Law");
+    spec.form = prm.get("Fit/Form");
+    spec.kinetic_theory = prm.get("Fit/Kinetic theory");
+    spec.response = prm.get("Fit/Response");
+    spec.expression = prm.get("Fit/Expression");
+    spec.parameters = split_names(prm.get("Fit/Parameters"));
+    spec.columns = table.names;
+    const std::unique_ptr<bf::Law> law = bf::make_law(spec);
+    const auto names = law->parameter_names();
+    if (spec.law != "expression" && !spec.parameters.empty() && spec.parameters != names) {
+      std::string expected;
+      for (const auto& n : names) expected += (expected.empty() ? "" : ", ") + n;
+      throw bf::FitInputError("Fit/Parameters \"" + prm.get("Fit/Parameters") + "\": law " + spec.law + " has " +
+                              expected + " (leave Parameters empty or list exactly these)");
+    }
+
+    bf::SelectionOptions selection;
+    selection.filter = bf::parse_filter(prm.get("Fit/Filter"));
+    selection.use_unconverged = prm.get_bool("Fit/Use unconverged points");
+    selection.weighted = prm.get("Fit/Weights") == "stderr";
+    const bf::Selection sel = bf::select_points(table, *law, selection);
+
+    bf::FitOptions options;
+    options.initial_values = prm.get_list_of_doubles("Fit/Initial values");
+    if (!options.initial_values.empty() && options.initial_values.size() != names.size())
+      throw bf::FitInputError("Fit/Initial values has " + std::to_string(options.initial_values.size()) +
+                              " value(s), law " + spec.law + " has " + std::to_string(names.size()) + " parameters");
+    options.robust_loss = prm.get("Fit/Robust loss");
+    options.robust_scale = prm.get_double("Fit/Robust loss scale");
+    options.scale_covariance = prm.get_bool("Fit/Scale covariance") || !selection.weighted;
+    options.bootstrap_samples = static_cast<int>(prm.get_integer("Fit/Bootstrap samples"));
+    options.seed = static_cast<std::uint64_t>(prm.get_integer("Fit/Seed"));
+
+    std::cerr << "bagnold fit: " << spec.law << " on " << sel.data.size() << " of " << table.rows() << " rows of "
+              << sweep.string() << "\n";
+    const bf::FitResult r = bf::fit(*law, sel.data, options);
+    const bf::FitData& data = sel.data;
+
+    // ---- closure.json ----
+    bf::Closure c;
+    c.law = law->name();
+    c.parameter_order = names;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      bf::FittedParameter p{r.values[k], r.standard_errors[k]};
+      if (!r.bootstrap_standard_errors.empty()) p.bootstrap_standard_error = r.bootstrap_standard_errors[k];
+      c.parameters[names[k]] = p;
+    }
+    c.covariance = r.covariance;
+    c.chi2_reduced = r.chi2_reduced;
+    c.aic = r.aic;
+    c.bic = r.bic;
+    c.points = static_cast<int>(r.points);
+    c.options = law->options();
+    if (!prm.get("Fit/Filter").empty()) c.options["filter"] = prm.get("Fit/Filter");
+    std::vector<std::string> warnings;
+    for (const std::string& col : validity_columns) {
+      if (!table.has(col)) continue;
+      const auto& v = table.column(col);
+      bf::ValidityRange range{inf, -inf};
+      for (std::size_t row : data.rows) {
+        range.min = std::min(range.min, v[row]);
+        range.max = std::max(range.max, v[row]);
+      }
+      if (std::isfinite(range.min) && std::isfinite(range.max)) c.validity[col] = range;
+    }
+    for (const std::string col : {"diameter", "density"}) {
+      if (!table.has(col)) continue;
+      const auto& v = table.column(col);
+      const double first = v[data.rows.front()];
+      bool uniform = true;
+      for (std::size_t row : data.rows) uniform = uniform && std::abs(v[row] - first) <= 1e-9 * std::abs(first);
+      c.constants[col] = first;
+      if (!uniform)
+        warnings.push_back("the fitted rows have more than one " + std::string(col) +
+                           "; closure.json records the first (" + fmt(first) + ")");
+    }
+    c.provenance["sweep_file"] = fs::absolute(sweep).lexically_normal().string();
+    c.provenance["sweep_sha256"] = sha256_file(sweep);
+    c.provenance["code_version"] = bagnold::version;
+    c.provenance["git_hash"] = bagnold::git_hash;
+    if (table.attributes.count("code_version")) c.provenance["sweep_code_version"] = table.attributes.at("code_version");
+    if (table.attributes.count("git_hash")) c.provenance["sweep_git_hash"] = table.attributes.at("git_hash");
+    c.provenance["command_line"] = command_line;
+    c.provenance["created"] = now_iso();
+    c.provenance["fit_parameters"] = prm.print_parameters();
+
+    // ---- write (the folder is created only now: a rejected or failed fit leaves nothing) ----
+    std::error_code ec;
+    fs::create_directories(output, ec);
+    if (ec || !fs::is_directory(output)) {
+      std::cerr << "bagnold fit: cannot create output folder \"" << output << "\"" << (ec ? ": " + ec.message() : "")
+                << "\n";
+      return io_failure;
+    }
+    const fs::path dir(output);
+    bf::write_closure(c, dir / "closure.json");
+
+    // Points and curves for the plot: one curve per distinct combination of the other inputs.
+    std::map<std::vector<double>, int> group_of;
+    std::vector<int> point_group;
+    for (const auto& x : data.inputs) {
+      const std::vector<double> others(x.begin() + (x.empty() ? 0 : 1), x.end());
+      const auto [it, inserted] = group_of.emplace(others, static_cast<int>(group_of.size()));
+      point_group.push_back(it->second);
+    }
+    const std::string abscissa = data.input_names.empty() ? "point" : data.input_names[0];
+    double x_min = inf, x_max = -inf;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      const double x = data.inputs[i].empty() ? double(i) : data.inputs[i][0];
+      x_min = std::min(x_min, x);
+      x_max = std::max(x_max, x);
+    }
+    const bool log_x = x_min > 0 && x_max / x_min > 20;
+    {
+      std::ofstream out(dir / "fit-data.csv");
+      out << "# response: " << law->response() << "\n# abscissa: " << abscissa << "\n# log_x: " << (log_x ? 1 : 0)
+          << "\n";
+      for (const auto& [others, g] : group_of) {
+        std::string label;
+        for (std::size_t k = 1; k < data.input_names.size(); ++k)
+          label += (label.empty() ? "" : ", ") + data.input_names[k] + " = " + fmt(others[k - 1], 4);
+        out << "# group " << g << ": " << label << "\n";
+      }
+      out << "x,y,stderr,prediction,group,row\n" << std::setprecision(12);
+      for (std::size_t i = 0; i < data.size(); ++i)
+        out << (data.inputs[i].empty() ? double(i) : data.inputs[i][0]) << ',' << data.y[i] << ',' << data.sigma[i]
+            << ',' << law->predict(r.values.data(), data.inputs[i]) << ',' << point_group[i] << ',' << data.rows[i]
+            << '\n';
+    }
+    {
+      std::ofstream out(dir / "fit-curves.csv");
+      out << "group,x,value,stderr\n" << std::setprecision(12);
+      for (const auto& [others, g] : group_of) {
+        double lo = inf, hi = -inf;
+        for (std::size_t i = 0; i < data.size(); ++i)
+          if (point_group[i] == g && !data.inputs[i].empty()) {
+            lo = std::min(lo, data.inputs[i][0]);
+            hi = std::max(hi, data.inputs[i][0]);
+          }
+        if (!(lo <= hi)) continue;
+        for (int j = 0; j <= 100; ++j) {
+          const double t = j / 100.0;
+          const double x = log_x ? lo * std::pow(hi / lo, t) : lo + (hi - lo) * t;
+          std::vector<double> in{x};
+          in.insert(in.end(), others.begin(), others.end());
+          const bf::Prediction p = bf::predict(*law, r, in);
+          if (std::isfinite(p.value)) out << g << ',' << x << ',' << p.value << ',' << p.standard_error << '\n';
+        }
+      }
+    }
+
+    // ---- report ----
+    std::ostringstream rep;
+    rep << "bagnold fit report (" << bagnold::version << ", " << bagnold::git_hash << ", " << now_iso() << ")\n\n";
+    rep << "law          " << law->name() << ": " << law->formula() << "\n";
+    rep << "sweep        " << c.provenance["sweep_file"] << "\n             sha256 " << c.provenance["sweep_sha256"]
+        << "\n";
+    rep << "points       " << data.size() << " fitted of " << table.rows() << " rows (" << sel.failed << " failed, "
+        << sel.unconverged << " unconverged, " << sel.filtered << " filtered out, " << sel.non_finite
+        << " non-finite skipped)\n";
+    rep << "weights      " << (selection.weighted ? "1/stderr^2 of " + law->response() + "_stderr" : "none")
+        << ", robust loss " << options.robust_loss
+        << (options.robust_loss != "none" ? " (scale " + fmt(options.robust_scale) + " stderr)" : "") << "\n";
+    rep << "covariance   " << (options.scale_covariance ? "scaled by chi2_reduced" : "absolute (stderr taken as exact)")
+        << "\n\n";
+    rep << std::left << std::setw(12) << "parameter" << std::right << std::setw(14) << "value" << std::setw(12)
+        << "stderr" << std::setw(28) << "95% interval" << std::setw(14) << "bootstrap se" << "\n";
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const double v = r.values[k], s = r.standard_errors[k];
+      std::ostringstream ci;
+      ci << "[" << fmt(v - 1.959964 * s, 5) << ", " << fmt(v + 1.959964 * s, 5) << "]";
+      rep << std::left << std::setw(12) << names[k] << std::right << std::setw(14) << fmt(v) << std::setw(12)
+          << fmt(s, 3) << std::setw(28) << ci.str() << std::setw(14)
+          << (r.bootstrap_standard_errors.empty() ? std::string("-") : fmt(r.bootstrap_standard_errors[k], 3))
+          << (r.at_bound[k] ? "   AT BOUND: its stderr is not reliable" : "") << "\n";
+      if (r.at_bound[k]) warnings.push_back("parameter " + names[k] + " ended on its bound");
+      if (!r.bootstrap_standard_errors.empty() && s > 0) {
+        const double ratio = r.bootstrap_standard_errors[k] / s;
+        if (ratio > 2 || ratio < 0.5)
+          warnings.push_back("bootstrap and covariance standard errors of " + names[k] + " differ by a factor " +
+                             fmt(ratio, 3) + " (the law is far from linear in it, or the stderr are off)");
+      }
+    }
+    rep << "\ncorrelation\n";
+    for (std::size_t a = 0; a < names.size(); ++a) {
+      rep << "  " << std::left << std::setw(10) << names[a] << std::right;
+      for (std::size_t b = 0; b < names.size(); ++b) rep << std::setw(9) << std::fixed << std::setprecision(3) << r.correlation[a][b];
+      rep << std::defaultfloat << "\n";
+    }
+    rep << "\nchi2 " << fmt(r.chi2) << " on " << r.dof << " degrees of freedom: chi2_reduced " << fmt(r.chi2_reduced, 4)
+        << "\nAIC  " << fmt(r.aic) << "   BIC " << fmt(r.bic) << "   (chi2 + 2k, chi2 + k ln n: compare laws on the same points)\n";
+    if (r.bootstrap_samples > 0)
+      rep << "bootstrap    " << r.bootstrap_successes << " of " << r.bootstrap_samples << " resampled refits converged\n";
+    rep << "solver       " << r.solver_report << "\n";
+    if (r.dof > 0 && selection.weighted && (r.chi2_reduced > 1 + 3 * std::sqrt(2.0 / r.dof) || r.chi2_reduced > 3))
+      warnings.push_back("chi2_reduced = " + fmt(r.chi2_reduced, 3) +
+                         ": the law does not describe the data within their standard errors");
+    if (spec.law == "aeff-dilute") {
+      const std::size_t k = 1;  // n
+      const double z = (r.values[k] - 2.0) / r.standard_errors[k];
+      rep << "\ntest n = 2   n = " << fmt(r.values[k], 5) << " +- " << fmt(r.standard_errors[k], 3) << ": z = "
+          << fmt(z, 3) << ", two-sided p = " << fmt(std::erfc(std::abs(z) / std::sqrt(2.0)), 3)
+          << (std::abs(z) < 1.959964 ? "  (consistent with the A_eff^-2 scaling at 95%)"
+                                     : "  (the A_eff^-2 scaling is rejected at 95%)")
+          << "\n";
+      if (c.validity.count("solid_fraction") && c.validity["solid_fraction"].max > 0.1)
+        warnings.push_back("the fitted points reach solid fraction " + fmt(c.validity["solid_fraction"].max, 3) +
+                           ", beyond the dilute range nu <= 0.1 of the A_eff scaling argument");
+    }
+    rep << "\nvalidity (range of the fitted points)\n";
+    for (const auto& [name, v] : c.validity) rep << "  " << std::left << std::setw(22) << name << "[" << fmt(v.min) << ", " << fmt(v.max) << "]\n";
+    for (const auto& [name, v] : c.constants) rep << "  constant " << std::left << std::setw(13) << name << fmt(v) << "\n";
+    if (!warnings.empty()) {
+      rep << "\nwarnings\n";
+      for (const auto& w : warnings) rep << "  - " << w << "\n";
+    }
+    {
+      std::ofstream out(dir / "fit-report.txt");
+      out << rep.str();
+      std::ofstream script(dir / "plot_fit.py");
+      script << fit_plot_script;
+      if (!out.flush() || !script.flush()) {
+        std::cerr << "bagnold fit: cannot write the report into \"" << output << "\"\n";
+        return io_failure;
+      }
+    }
+    std::cout << rep.str();
+    for (const auto& w : warnings) std::cerr << "bagnold fit: warning: " << w << "\n";
+
+    std::cout << "\nclosure      " << (dir / "closure.json").string() << "\nreport       "
+              << (dir / "fit-report.txt").string() << "\n";
+    if (prm.get_bool("Fit/Plot")) {
+      if (const std::string python = python_with_matplotlib(); !python.empty()) {
+        const std::string cmd = python + " \"" + (dir / "plot_fit.py").string() + "\" \"" + dir.string() + "\"";
+        if (std::system(cmd.c_str()) == 0)
+          std::cout << "plot         " << (dir / "fit-report.png").string() << ", .pdf\n";
+        else
+          std::cerr << "bagnold fit: the plot script failed; rerun: " << cmd << "\n";
+      } else {
+        std::cout << "plot         not drawn: python3 with matplotlib not found; run python3 "
+                  << (dir / "plot_fit.py").string() << " " << dir.string() << " where it is\n";
+      }
+    }
+    return ok;
+  } catch (const bf::FitInputError& e) {
+    std::cerr << "bagnold fit: " << e.what() << "\n";
+    return bad_input;
+  } catch (const bf::FitError& e) {
+    std::cerr << "bagnold fit: numerical failure: " << e.what() << "\n";
+    return numerical_failure;
+  } catch (const bf::ClosureFileError& e) {
+    std::cerr << "bagnold fit: " << e.what() << "\n";
+    return io_failure;
+  }
+}
+
+}  // namespace bagnold::app
