@@ -265,13 +265,21 @@ FitResult fit(const Law& law, const FitData& data, const FitOptions& options) {
     }
     r.bootstrap_samples = options.bootstrap_samples;
     r.bootstrap_successes = static_cast<int>(samples.size());
-    if (samples.size() >= 2) {
+    // Spread as half the 15.87-84.13 percentile range (one sigma for a Gaussian): a resample that
+    // misses the points which pin a parameter gives a far-off refit, and a plain standard
+    // deviation would be dominated by those few.
+    if (samples.size() >= 10) {
       for (std::size_t j = 0; j < k; ++j) {
-        double mean = 0, var = 0;
-        for (const auto& q : samples) mean += q[j];
-        mean /= static_cast<double>(samples.size());
-        for (const auto& q : samples) var += (q[j] - mean) * (q[j] - mean);
-        r.bootstrap_standard_errors.push_back(std::sqrt(var / static_cast<double>(samples.size() - 1)));
+        std::vector<double> v;
+        for (const auto& q : samples) v.push_back(q[j]);
+        std::sort(v.begin(), v.end());
+        auto quantile = [&](double f) {
+          const double pos = f * static_cast<double>(v.size() - 1);
+          const std::size_t lo = static_cast<std::size_t>(pos);
+          const std::size_t hi = std::min(lo + 1, v.size() - 1);
+          return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+        };
+        r.bootstrap_standard_errors.push_back(0.5 * (quantile(0.841345) - quantile(0.158655)));
       }
     }
   }

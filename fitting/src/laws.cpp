@@ -136,7 +136,7 @@ struct JammingForm : FormBase {
     return {d.y[0] * std::pow(nu_c - d.inputs[0][0], alpha), nu_c, alpha};
   }
   std::vector<ParameterBound> bounds(const FitData& d) const {
-    return {{0.0, inf}, {jamming_floor(d), 1.0}, {0.0, 20.0}};
+    return {{1e-300, inf}, {jamming_floor(d), 1.0}, {0.0, 20.0}};
   }
 };
 
@@ -155,7 +155,7 @@ struct ChialvoSunSundaresanForm : FormBase {
     return {b, phi_c, 10.0 * *std::max_element(d.y.begin(), d.y.end())};
   }
   std::vector<ParameterBound> bounds(const FitData& d) const {
-    return {{0.0, inf}, {jamming_floor(d), 1.0}, {0.0, inf}};
+    return {{1e-12, inf}, {jamming_floor(d), 1.0}, {1e-12, inf}};
   }
 };
 

@@ -3,3 +3,4 @@ bagnold_add_test(invariants_two_body_impact LABEL invariants SOURCES test_two_bo
 bagnold_add_test(invariants_conservation LABEL invariants SOURCES test_conservation.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_lees_edwards LABEL invariants SOURCES test_lees_edwards.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_shear_cell LABEL invariants SOURCES test_shear_cell.cpp LIBS bagnold_shear_cell)
+bagnold_add_test(invariants_fit_coverage LABEL invariants SOURCES test_fit_coverage.cpp LIBS bagnold_fitting)

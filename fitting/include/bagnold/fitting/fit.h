@@ -136,7 +136,8 @@ struct FitResult {
   std::size_t points = 0;
   int iterations = 0;
   std::string solver_report;
-  // Bootstrap over points (empty when not requested).
+  // Bootstrap over points (empty when not requested or fewer than 10 refits converged): half the
+  // 15.9-84.1 percentile range of the refitted values, one standard error for a Gaussian.
   std::vector<double> bootstrap_standard_errors;
   int bootstrap_successes = 0;
   int bootstrap_samples = 0;
