@@ -216,7 +216,12 @@ class ExpressionEvaluator {
     for (std::size_t k = 0; k < columns.size(); ++k) define(columns[k], &all_columns_[k]);
     try {
       parser_.SetExpr(expression);
-      const auto& used = parser_.GetUsedVar();
+      const auto& used = parser_.GetUsedVar();  // scans with undefined names allowed: check them
+      for (const auto& [name, slot] : used)
+        if (std::find(columns.begin(), columns.end(), name) == columns.end() &&
+            std::find(parameters.begin(), parameters.end(), name) == parameters.end())
+          throw FitInputError("cannot parse expression \"" + expression + "\": '" + name +
+                              "' is neither a column of the sweep table nor a parameter (Fit/Parameters)");
       for (std::size_t k = 0; k < columns.size(); ++k)
         if (used.count(columns[k])) used_columns_.push_back(columns[k]);
       for (const auto& p : parameters)

@@ -4,3 +4,4 @@ bagnold_add_test(unit_time_series_statistics LABEL unit SOURCES test_time_series
 bagnold_add_test(unit_kinetic_theory LABEL unit SOURCES test_kinetic_theory.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_closure_file LABEL unit SOURCES test_closure_file.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_fit_laws LABEL unit SOURCES test_fit_laws.cpp LIBS bagnold_fitting)
+bagnold_add_test(unit_fit_errors LABEL unit SOURCES test_fit_errors.cpp LIBS bagnold_fitting)
