@@ -19,3 +19,8 @@ add_subdirectory(validation)
 # Command-line behaviour on bad input and unstable runs (a script driving the executable).
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS unit)
+
+# `bagnold fit` end to end on synthetic sweep tables written by the test (HDF5 and CSV).
+bagnold_add_test(cli_fit_command LABEL unit SOURCES cli/test_fit_command.cpp LIBS bagnold_fit_app bagnold_app_io)
+target_compile_definitions(cli_fit_command PRIVATE BAGNOLD_EXE="$<TARGET_FILE:bagnold>")
+add_dependencies(cli_fit_command bagnold)

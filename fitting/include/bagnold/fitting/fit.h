@@ -21,6 +21,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bagnold/fitting/data_table.h"
@@ -83,6 +84,9 @@ class Law {
 };
 
 struct LawSpec {
+  LawSpec() = default;
+  LawSpec(std::string law_name, std::string response_column = "", std::string form_name = "kinetic-theory")
+      : law(std::move(law_name)), response(std::move(response_column)), form(std::move(form_name)) {}
   std::string law;                  // aeff-dilute | stress-solid-fraction | mu-of-I | phi-of-I | expression
   std::string response;             // empty: the law's default column
   std::string form = "kinetic-theory";  // stress-solid-fraction: kinetic-theory | jamming | chialvo-sun-sundaresan
