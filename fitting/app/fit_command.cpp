@@ -82,6 +82,315 @@ struct Curve {
   std::vector<double> x, value, stderr_;
 };
 
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct FitSetup {
+  const cli::ParameterHandler& prm;
+  const bf::DataTable& table;
+  fs::path sweep;
+  const bf::Law& law;
+  bf::LawSpec spec;
+  bf::FitOptions options;
+  std::string command_line;
+};
+
+// Fits the rows the selection picks and writes closure.json, the report, the plot inputs and the
+// plot script into dir (created only now, so a rejected fit leaves nothing). Throws FitInputError,
+// FitError or OutputError.
+bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selection, const std::string& filter_text,
+                            const fs::path& dir) {
+  const bf::Law& law = s.law;
+  const auto names = law.parameter_names();
+  const bf::Selection sel = bf::select_points(s.table, law, selection);
+  std::cerr << "bagnold fit: " << s.spec.law << " on " << sel.data.size() << " of " << s.table.rows() << " rows of "
+            << s.sweep.string() << "\n";
+  const bf::FitResult r = bf::fit(law, sel.data, s.options);
+  const bf::FitData& data = sel.data;
+
+  // ---- closure.json ----
+  bf::Closure c;
+  c.law = law.name();
+  c.parameter_order = names;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    bf::FittedParameter p{r.values[k], r.standard_errors[k]};
+    if (!r.bootstrap_standard_errors.empty()) p.bootstrap_standard_error = r.bootstrap_standard_errors[k];
+    c.parameters[names[k]] = p;
+  }
+  c.covariance = r.covariance;
+  c.chi2_reduced = r.chi2_reduced;
+  c.aic = r.aic;
+  c.bic = r.bic;
+  c.points = static_cast<int>(r.points);
+  c.options = law.options();
+  if (!filter_text.empty()) c.options["filter"] = filter_text;
+  std::vector<std::string> warnings;
+  for (const std::string& col : validity_columns) {
+    if (!s.table.has(col)) continue;
+    const auto& v = s.table.column(col);
+    bf::ValidityRange range{inf, -inf};
+    for (std::size_t row : data.rows) {
+      range.min = std::min(range.min, v[row]);
+      range.max = std::max(range.max, v[row]);
+    }
+    if (std::isfinite(range.min) && std::isfinite(range.max)) c.validity[col] = range;
+  }
+  for (const std::string col : {"diameter", "density"}) {
+    if (!s.table.has(col)) continue;
+    const auto& v = s.table.column(col);
+    const double first = v[data.rows.front()];
+    bool uniform = true;
+    for (std::size_t row : data.rows) uniform = uniform && std::abs(v[row] - first) <= 1e-9 * std::abs(first);
+    c.constants[col] = first;
+    if (!uniform)
+      warnings.push_back("the fitted rows have more than one " + std::string(col) +
+                         "; closure.json records the first (" + fmt(first) + ")");
+  }
+  c.provenance["sweep_file"] = fs::absolute(s.sweep).lexically_normal().string();
+  c.provenance["sweep_sha256"] = sha256_file(s.sweep);
+  c.provenance["code_version"] = bagnold::version;
+  c.provenance["git_hash"] = bagnold::git_hash;
+  if (s.table.attributes.count("code_version")) c.provenance["sweep_code_version"] = s.table.attributes.at("code_version");
+  if (s.table.attributes.count("git_hash")) c.provenance["sweep_git_hash"] = s.table.attributes.at("git_hash");
+  c.provenance["command_line"] = s.command_line;
+  c.provenance["created"] = now_iso();
+  c.provenance["fit_parameters"] = s.prm.print_parameters();
+
+  // ---- write (the folder is created only now: a rejected or failed fit leaves nothing) ----
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw OutputError("cannot create output folder \"" + dir.string() + "\"" + (ec ? ": " + ec.message() : ""));
+  bf::write_closure(c, dir / "closure.json");
+
+  // Points and curves for the plot: one curve per distinct combination of the other inputs.
+  std::map<std::vector<double>, int> group_of;
+  std::vector<int> point_group;
+  for (const auto& x : data.inputs) {
+    const std::vector<double> others(x.begin() + (x.empty() ? 0 : 1), x.end());
+    const auto [it, inserted] = group_of.emplace(others, static_cast<int>(group_of.size()));
+    point_group.push_back(it->second);
+  }
+  const std::string abscissa = data.input_names.empty() ? "point" : data.input_names[0];
+  double x_min = inf, x_max = -inf;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const double x = data.inputs[i].empty() ? double(i) : data.inputs[i][0];
+    x_min = std::min(x_min, x);
+    x_max = std::max(x_max, x);
+  }
+  const bool log_x = x_min > 0 && x_max / x_min > 20;
+  {
+    std::ofstream out(dir / "fit-data.csv");
+    out << "# response: " << law.response() << "\n# abscissa: " << abscissa << "\n# log_x: " << (log_x ? 1 : 0)
+        << "\n";
+    for (const auto& [others, g] : group_of) {
+      std::string label;
+      for (std::size_t k = 1; k < data.input_names.size(); ++k)
+        label += (label.empty() ? "" : ", ") + data.input_names[k] + " = " + fmt(others[k - 1], 4);
+      out << "# group " << g << ": " << label << "\n";
+    }
+    out << "x,y,stderr,prediction,group,row\n" << std::setprecision(12);
+    for (std::size_t i = 0; i < data.size(); ++i)
+      out << (data.inputs[i].empty() ? double(i) : data.inputs[i][0]) << ',' << data.y[i] << ',' << data.sigma[i]
+          << ',' << law.predict(r.values.data(), data.inputs[i]) << ',' << point_group[i] << ',' << data.rows[i]
+          << '\n';
+  }
+  {
+    std::ofstream out(dir / "fit-curves.csv");
+    out << "group,x,value,stderr\n" << std::setprecision(12);
+    for (const auto& [others, g] : group_of) {
+      double lo = inf, hi = -inf;
+      for (std::size_t i = 0; i < data.size(); ++i)
+        if (point_group[i] == g && !data.inputs[i].empty()) {
+          lo = std::min(lo, data.inputs[i][0]);
+          hi = std::max(hi, data.inputs[i][0]);
+        }
+      if (!(lo <= hi)) continue;
+      for (int j = 0; j <= 100; ++j) {
+        const double t = j / 100.0;
+        const double x = log_x ? lo * std::pow(hi / lo, t) : lo + (hi - lo) * t;
+        std::vector<double> in{x};
+        in.insert(in.end(), others.begin(), others.end());
+        const bf::Prediction p = bf::predict(law, r, in);
+        if (std::isfinite(p.value)) out << g << ',' << x << ',' << p.value << ',' << p.standard_error << '\n';
+      }
+    }
+  }
+
+  // ---- report ----
+  std::ostringstream rep;
+  rep << "bagnold fit report (" << bagnold::version << ", " << bagnold::git_hash << ", " << now_iso() << ")\n\n";
+  rep << "law          " << law.name() << ": " << law.formula() << "\n";
+  rep << "sweep        " << c.provenance["sweep_file"] << "\n             sha256 " << c.provenance["sweep_sha256"]
+      << "\n";
+  rep << "points       " << data.size() << " fitted of " << s.table.rows() << " rows (" << sel.failed << " failed, "
+      << sel.unconverged << " unconverged, " << sel.filtered << " filtered out, " << sel.non_finite
+      << " non-finite skipped)\n";
+  rep << "weights      " << (selection.weighted ? "1/stderr^2 of " + law.response() + "_stderr" : "none")
+      << ", robust loss " << s.options.robust_loss
+      << (s.options.robust_loss != "none" ? " (scale " + fmt(s.options.robust_scale) + " stderr)" : "") << "\n";
+  rep << "covariance   " << (s.options.scale_covariance ? "scaled by chi2_reduced" : "absolute (stderr taken as exact)")
+      << "\n\n";
+  rep << std::left << std::setw(12) << "parameter" << std::right << std::setw(14) << "value" << std::setw(12)
+      << "stderr" << std::setw(28) << "95% interval" << std::setw(14) << "bootstrap se" << "\n";
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const double v = r.values[k], s = r.standard_errors[k];
+    std::ostringstream ci;
+    ci << "[" << fmt(v - 1.959964 * s, 5) << ", " << fmt(v + 1.959964 * s, 5) << "]";
+    rep << std::left << std::setw(12) << names[k] << std::right << std::setw(14) << fmt(v) << std::setw(12)
+        << fmt(s, 3) << std::setw(28) << ci.str() << std::setw(14)
+        << (r.bootstrap_standard_errors.empty() ? std::string("-") : fmt(r.bootstrap_standard_errors[k], 3))
+        << (r.at_bound[k] ? "   AT BOUND: its stderr is not reliable" : "") << "\n";
+    if (r.at_bound[k]) warnings.push_back("parameter " + names[k] + " ended on its bound");
+    if (!r.bootstrap_standard_errors.empty() && s > 0) {
+      const double ratio = r.bootstrap_standard_errors[k] / s;
+      if (ratio > 2 || ratio < 0.5)
+        warnings.push_back("bootstrap and covariance standard errors of " + names[k] + " differ by a factor " +
+                           fmt(ratio, 3) + " (the law is far from linear in it, or the stderr are off)");
+    }
+  }
+  rep << "\ncorrelation\n";
+  for (std::size_t a = 0; a < names.size(); ++a) {
+    rep << "  " << std::left << std::setw(10) << names[a] << std::right;
+    for (std::size_t b = 0; b < names.size(); ++b) rep << std::setw(9) << std::fixed << std::setprecision(3) << r.correlation[a][b];
+    rep << std::defaultfloat << "\n";
+  }
+  rep << "\nchi2 " << fmt(r.chi2) << " on " << r.dof << " degrees of freedom: chi2_reduced " << fmt(r.chi2_reduced, 4)
+      << "\nAIC  " << fmt(r.aic) << "   BIC " << fmt(r.bic) << "   (" << (s.options.scale_covariance ? "n ln(chi2/n)" : "chi2") << " + 2k, + k ln n: compare laws on the same points)\n";
+  if (r.bootstrap_samples > 0)
+    rep << "bootstrap    " << r.bootstrap_successes << " of " << r.bootstrap_samples << " resampled refits converged\n";
+  rep << "solver       " << r.solver_report << "\n";
+  if (r.dof > 0 && selection.weighted && (r.chi2_reduced > 1 + 3 * std::sqrt(2.0 / r.dof) || r.chi2_reduced > 3))
+    warnings.push_back("chi2_reduced = " + fmt(r.chi2_reduced, 3) +
+                       ": the law does not describe the data within their standard errors");
+  if (s.spec.law == "aeff-dilute") {
+    const std::size_t k = 1;  // n
+    const double z = (r.values[k] - 2.0) / r.standard_errors[k];
+    rep << "\ntest n = 2   n = " << fmt(r.values[k], 5) << " +- " << fmt(r.standard_errors[k], 3) << ": z = "
+        << fmt(z, 3) << ", two-sided p = " << fmt(std::erfc(std::abs(z) / std::sqrt(2.0)), 3)
+        << (std::abs(z) < 1.959964 ? "  (consistent with the A_eff^-2 scaling at 95%)"
+                                   : "  (the A_eff^-2 scaling is rejected at 95%)")
+        << "\n";
+    if (c.validity.count("solid_fraction") && c.validity["solid_fraction"].max > 0.1)
+      warnings.push_back("the fitted points reach solid fraction " + fmt(c.validity["solid_fraction"].max, 3) +
+                         ", beyond the dilute range nu <= 0.1 of the A_eff scaling argument");
+  }
+  rep << "\nvalidity (range of the fitted points)\n";
+  for (const auto& [name, v] : c.validity) rep << "  " << std::left << std::setw(22) << name << "[" << fmt(v.min) << ", " << fmt(v.max) << "]\n";
+  for (const auto& [name, v] : c.constants) rep << "  constant " << std::left << std::setw(13) << name << fmt(v) << "\n";
+  if (!warnings.empty()) {
+    rep << "\nwarnings\n";
+    for (const auto& w : warnings) rep << "  - " << w << "\n";
+  }
+  {
+    std::ofstream out(dir / "fit-report.txt");
+    out << rep.str();
+    std::ofstream script(dir / "plot_fit.py");
+    script << fit_plot_script;
+    if (!out.flush() || !script.flush()) throw OutputError("cannot write the report into \"" + dir.string() + "\"");
+  }
+  std::cout << rep.str();
+  for (const auto& w : warnings) std::cerr << "bagnold fit: warning: " << w << "\n";
+
+  std::cout << "\nclosure      " << (dir / "closure.json").string() << "\nreport       "
+            << (dir / "fit-report.txt").string() << "\n";
+  if (s.prm.get_bool("Fit/Plot")) {
+    if (const std::string python = python_with_matplotlib(); !python.empty()) {
+      const std::string cmd = python + " \"" + (dir / "plot_fit.py").string() + "\" \"" + dir.string() + "\"";
+      if (std::system(cmd.c_str()) == 0)
+        std::cout << "plot         " << (dir / "fit-report.png").string() << ", .pdf\n";
+      else
+        std::cerr << "bagnold fit: the plot script failed; rerun: " << cmd << "\n";
+    } else {
+      std::cout << "plot         not drawn: python3 with matplotlib not found; run python3 "
+                << (dir / "plot_fit.py").string() << " " << dir.string() << " where it is\n";
+    }
+  }
+  return r;
+}
+
+// One fit per distinct combination of the group columns among the selected rows (per aspect ratio
+// and friction, say), each into DIR/<column>=<value>[,...]/, plus DIR/groups.csv: one row per group
+// in the sweep-table format (status, the group columns, every parameter with its _stderr,
+// chi2_reduced, points), so that a second `bagnold fit` can fit a parameter as a function of the
+// group columns, e.g. nu_c(aspect_ratio) with an expression law. A group whose fit fails is
+// reported and recorded with status 1; the exit code is then that of the worst failure.
+int fit_groups(const FitSetup& s, const bf::SelectionOptions& selection, const std::vector<std::string>& columns,
+               const fs::path& dir) {
+  std::vector<const std::vector<double>*> values;
+  for (const auto& c : columns) values.push_back(&s.table.column(c));
+  std::set<std::vector<double>> groups;
+  for (std::size_t row : bf::select_points(s.table, s.law, selection).data.rows) {
+    std::vector<double> key;
+    for (const auto* v : values) key.push_back((*v)[row]);
+    groups.insert(key);
+  }
+  if (groups.empty()) throw bf::FitInputError("no rows to group: the filter and the skipped rows leave none");
+  const std::string base_filter = s.prm.get("Fit/Filter");
+  const auto names = s.law.parameter_names();
+  bf::DataTable summary;
+  std::map<std::string, std::vector<double>> out;
+  int worst = ok;
+  std::ostringstream table_text;
+  table_text << std::left << std::setw(36) << "group" << std::right;
+  for (const auto& n : names) table_text << std::setw(24) << n;
+  table_text << std::setw(12) << "chi2_red" << std::setw(8) << "points" << "\n";
+  for (const auto& key : groups) {
+    bf::SelectionOptions group_selection = selection;
+    std::string label, filter = base_filter;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      group_selection.filter.push_back({columns[k], "=", key[k]});
+      label += (k ? "," : "") + columns[k] + "=" + fmt(key[k]);
+      filter += (filter.empty() ? "" : "; ") + columns[k] + " = " + fmt(key[k], 15);
+    }
+    std::cout << "\n==== group " << label << " ====\n";
+    out["status"].push_back(0);
+    for (std::size_t k = 0; k < columns.size(); ++k) out[columns[k]].push_back(key[k]);
+    table_text << std::left << std::setw(36) << label << std::right;
+    try {
+      const bf::FitResult r = fit_and_write(s, group_selection, filter, dir / label);
+      for (std::size_t j = 0; j < names.size(); ++j) {
+        out[names[j]].push_back(r.values[j]);
+        out[names[j] + "_stderr"].push_back(r.standard_errors[j]);
+        table_text << std::setw(24) << (fmt(r.values[j], 5) + " +- " + fmt(r.standard_errors[j], 2));
+      }
+      out["chi2_reduced"].push_back(r.chi2_reduced);
+      out["points"].push_back(static_cast<double>(r.points));
+      table_text << std::setw(12) << fmt(r.chi2_reduced, 4) << std::setw(8) << r.points << "\n";
+    } catch (const std::exception& e) {
+      const bool numerical = dynamic_cast<const bf::FitError*>(&e) != nullptr;
+      if (!numerical && !dynamic_cast<const bf::FitInputError*>(&e)) throw;
+      std::cerr << "bagnold fit: group " << label << ": " << (numerical ? "numerical failure: " : "") << e.what() << "\n";
+      worst = std::max(worst, static_cast<int>(numerical ? numerical_failure : bad_input));
+      out["status"].back() = 1;
+      for (const auto& n : names) {
+        out[n].push_back(std::numeric_limits<double>::quiet_NaN());
+        out[n + "_stderr"].push_back(std::numeric_limits<double>::quiet_NaN());
+      }
+      out["chi2_reduced"].push_back(std::numeric_limits<double>::quiet_NaN());
+      out["points"].push_back(0);
+      table_text << "  failed: " << e.what() << "\n";
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw OutputError("cannot create output folder \"" + dir.string() + "\"");
+  summary.add("status", out["status"]);
+  for (const auto& c : columns) summary.add(c, out[c]);
+  for (const auto& n : names) {
+    summary.add(n, out[n]);
+    summary.add(n + "_stderr", out[n + "_stderr"]);
+  }
+  summary.add("chi2_reduced", out["chi2_reduced"]);
+  summary.add("points", out["points"]);
+  bf::write_csv_table(summary, dir / "groups.csv");
+  std::ofstream(dir / "fit-groups.txt") << s.law.name() << " per group of " << s.prm.get("Fit/Group by") << "\n\n"
+                                        << table_text.str();
+  std::cout << "\n==== " << groups.size() << " groups ====\n" << table_text.str() << "\ngroups       "
+            << (dir / "groups.csv").string() << " (a sweep table: fit a parameter against the group columns)\n";
+  return worst;
+}
 }  // namespace
 
 void declare_fit_parameters(cli::ParameterHandler& prm) {
@@ -119,6 +428,11 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Filter", "", Pattern::anything(),
                     "Rows to fit, e.g. \"friction = 0.5; aspect_ratio = 2\" (operators = != < <= > >=, conditions "
                     "separated by ';'); empty: every row. Failed rows (status 1) are always skipped.");
+  prm.declare_entry("Group by", "", Pattern::anything(),
+                    "Comma-separated columns (e.g. \"aspect_ratio, friction\"): one fit per distinct combination of "
+                    "their values, into DIR/<column>=<value>,.../, and DIR/groups.csv with every group's parameters "
+                    "and standard errors as a sweep table, to fit a parameter against the group columns in turn. "
+                    "Empty: one fit of all selected rows.");
   prm.declare_entry("Weights", "stderr", Pattern::selection({"stderr", "none"}),
                     "stderr: weighted least squares with the DEM standard errors; none: unit weights, the "
                     "covariance is then scaled by the reduced chi-square.");
@@ -196,8 +510,6 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     selection.filter = bf::parse_filter(prm.get("Fit/Filter"));
     selection.use_unconverged = prm.get_bool("Fit/Use unconverged points");
     selection.weighted = prm.get("Fit/Weights") == "stderr";
-    const bf::Selection sel = bf::select_points(table, *law, selection);
-
     bf::FitOptions options;
     options.initial_values = prm.get_list_of_doubles("Fit/Initial values");
     if (!options.initial_values.empty() && options.initial_values.size() != names.size())
@@ -209,217 +521,13 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     options.bootstrap_samples = static_cast<int>(prm.get_integer("Fit/Bootstrap samples"));
     options.seed = static_cast<std::uint64_t>(prm.get_integer("Fit/Seed"));
 
-    std::cerr << "bagnold fit: " << spec.law << " on " << sel.data.size() << " of " << table.rows() << " rows of "
-              << sweep.string() << "\n";
-    const bf::FitResult r = bf::fit(*law, sel.data, options);
-    const bf::FitData& data = sel.data;
-
-    // ---- closure.json ----
-    bf::Closure c;
-    c.law = law->name();
-    c.parameter_order = names;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      bf::FittedParameter p{r.values[k], r.standard_errors[k]};
-      if (!r.bootstrap_standard_errors.empty()) p.bootstrap_standard_error = r.bootstrap_standard_errors[k];
-      c.parameters[names[k]] = p;
+    FitSetup setup{prm, table, sweep, *law, spec, options, command_line};
+    const std::string groups_text = prm.get("Fit/Group by");
+    if (groups_text.empty()) {
+      fit_and_write(setup, selection, prm.get("Fit/Filter"), fs::path(output));
+      return ok;
     }
-    c.covariance = r.covariance;
-    c.chi2_reduced = r.chi2_reduced;
-    c.aic = r.aic;
-    c.bic = r.bic;
-    c.points = static_cast<int>(r.points);
-    c.options = law->options();
-    if (!prm.get("Fit/Filter").empty()) c.options["filter"] = prm.get("Fit/Filter");
-    std::vector<std::string> warnings;
-    for (const std::string& col : validity_columns) {
-      if (!table.has(col)) continue;
-      const auto& v = table.column(col);
-      bf::ValidityRange range{inf, -inf};
-      for (std::size_t row : data.rows) {
-        range.min = std::min(range.min, v[row]);
-        range.max = std::max(range.max, v[row]);
-      }
-      if (std::isfinite(range.min) && std::isfinite(range.max)) c.validity[col] = range;
-    }
-    for (const std::string col : {"diameter", "density"}) {
-      if (!table.has(col)) continue;
-      const auto& v = table.column(col);
-      const double first = v[data.rows.front()];
-      bool uniform = true;
-      for (std::size_t row : data.rows) uniform = uniform && std::abs(v[row] - first) <= 1e-9 * std::abs(first);
-      c.constants[col] = first;
-      if (!uniform)
-        warnings.push_back("the fitted rows have more than one " + std::string(col) +
-                           "; closure.json records the first (" + fmt(first) + ")");
-    }
-    c.provenance["sweep_file"] = fs::absolute(sweep).lexically_normal().string();
-    c.provenance["sweep_sha256"] = sha256_file(sweep);
-    c.provenance["code_version"] = bagnold::version;
-    c.provenance["git_hash"] = bagnold::git_hash;
-    if (table.attributes.count("code_version")) c.provenance["sweep_code_version"] = table.attributes.at("code_version");
-    if (table.attributes.count("git_hash")) c.provenance["sweep_git_hash"] = table.attributes.at("git_hash");
-    c.provenance["command_line"] = command_line;
-    c.provenance["created"] = now_iso();
-    c.provenance["fit_parameters"] = prm.print_parameters();
-
-    // ---- write (the folder is created only now: a rejected or failed fit leaves nothing) ----
-    std::error_code ec;
-    fs::create_directories(output, ec);
-    if (ec || !fs::is_directory(output)) {
-      std::cerr << "bagnold fit: cannot create output folder \"" << output << "\"" << (ec ? ": " + ec.message() : "")
-                << "\n";
-      return io_failure;
-    }
-    const fs::path dir(output);
-    bf::write_closure(c, dir / "closure.json");
-
-    // Points and curves for the plot: one curve per distinct combination of the other inputs.
-    std::map<std::vector<double>, int> group_of;
-    std::vector<int> point_group;
-    for (const auto& x : data.inputs) {
-      const std::vector<double> others(x.begin() + (x.empty() ? 0 : 1), x.end());
-      const auto [it, inserted] = group_of.emplace(others, static_cast<int>(group_of.size()));
-      point_group.push_back(it->second);
-    }
-    const std::string abscissa = data.input_names.empty() ? "point" : data.input_names[0];
-    double x_min = inf, x_max = -inf;
-    for (std::size_t i = 0; i < data.size(); ++i) {
-      const double x = data.inputs[i].empty() ? double(i) : data.inputs[i][0];
-      x_min = std::min(x_min, x);
-      x_max = std::max(x_max, x);
-    }
-    const bool log_x = x_min > 0 && x_max / x_min > 20;
-    {
-      std::ofstream out(dir / "fit-data.csv");
-      out << "# response: " << law->response() << "\n# abscissa: " << abscissa << "\n# log_x: " << (log_x ? 1 : 0)
-          << "\n";
-      for (const auto& [others, g] : group_of) {
-        std::string label;
-        for (std::size_t k = 1; k < data.input_names.size(); ++k)
-          label += (label.empty() ? "" : ", ") + data.input_names[k] + " = " + fmt(others[k - 1], 4);
-        out << "# group " << g << ": " << label << "\n";
-      }
-      out << "x,y,stderr,prediction,group,row\n" << std::setprecision(12);
-      for (std::size_t i = 0; i < data.size(); ++i)
-        out << (data.inputs[i].empty() ? double(i) : data.inputs[i][0]) << ',' << data.y[i] << ',' << data.sigma[i]
-            << ',' << law->predict(r.values.data(), data.inputs[i]) << ',' << point_group[i] << ',' << data.rows[i]
-            << '\n';
-    }
-    {
-      std::ofstream out(dir / "fit-curves.csv");
-      out << "group,x,value,stderr\n" << std::setprecision(12);
-      for (const auto& [others, g] : group_of) {
-        double lo = inf, hi = -inf;
-        for (std::size_t i = 0; i < data.size(); ++i)
-          if (point_group[i] == g && !data.inputs[i].empty()) {
-            lo = std::min(lo, data.inputs[i][0]);
-            hi = std::max(hi, data.inputs[i][0]);
-          }
-        if (!(lo <= hi)) continue;
-        for (int j = 0; j <= 100; ++j) {
-          const double t = j / 100.0;
-          const double x = log_x ? lo * std::pow(hi / lo, t) : lo + (hi - lo) * t;
-          std::vector<double> in{x};
-          in.insert(in.end(), others.begin(), others.end());
-          const bf::Prediction p = bf::predict(*law, r, in);
-          if (std::isfinite(p.value)) out << g << ',' << x << ',' << p.value << ',' << p.standard_error << '\n';
-        }
-      }
-    }
-
-    // ---- report ----
-    std::ostringstream rep;
-    rep << "bagnold fit report (" << bagnold::version << ", " << bagnold::git_hash << ", " << now_iso() << ")\n\n";
-    rep << "law          " << law->name() << ": " << law->formula() << "\n";
-    rep << "sweep        " << c.provenance["sweep_file"] << "\n             sha256 " << c.provenance["sweep_sha256"]
-        << "\n";
-    rep << "points       " << data.size() << " fitted of " << table.rows() << " rows (" << sel.failed << " failed, "
-        << sel.unconverged << " unconverged, " << sel.filtered << " filtered out, " << sel.non_finite
-        << " non-finite skipped)\n";
-    rep << "weights      " << (selection.weighted ? "1/stderr^2 of " + law->response() + "_stderr" : "none")
-        << ", robust loss " << options.robust_loss
-        << (options.robust_loss != "none" ? " (scale " + fmt(options.robust_scale) + " stderr)" : "") << "\n";
-    rep << "covariance   " << (options.scale_covariance ? "scaled by chi2_reduced" : "absolute (stderr taken as exact)")
-        << "\n\n";
-    rep << std::left << std::setw(12) << "parameter" << std::right << std::setw(14) << "value" << std::setw(12)
-        << "stderr" << std::setw(28) << "95% interval" << std::setw(14) << "bootstrap se" << "\n";
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      const double v = r.values[k], s = r.standard_errors[k];
-      std::ostringstream ci;
-      ci << "[" << fmt(v - 1.959964 * s, 5) << ", " << fmt(v + 1.959964 * s, 5) << "]";
-      rep << std::left << std::setw(12) << names[k] << std::right << std::setw(14) << fmt(v) << std::setw(12)
-          << fmt(s, 3) << std::setw(28) << ci.str() << std::setw(14)
-          << (r.bootstrap_standard_errors.empty() ? std::string("-") : fmt(r.bootstrap_standard_errors[k], 3))
-          << (r.at_bound[k] ? "   AT BOUND: its stderr is not reliable" : "") << "\n";
-      if (r.at_bound[k]) warnings.push_back("parameter " + names[k] + " ended on its bound");
-      if (!r.bootstrap_standard_errors.empty() && s > 0) {
-        const double ratio = r.bootstrap_standard_errors[k] / s;
-        if (ratio > 2 || ratio < 0.5)
-          warnings.push_back("bootstrap and covariance standard errors of " + names[k] + " differ by a factor " +
-                             fmt(ratio, 3) + " (the law is far from linear in it, or the stderr are off)");
-      }
-    }
-    rep << "\ncorrelation\n";
-    for (std::size_t a = 0; a < names.size(); ++a) {
-      rep << "  " << std::left << std::setw(10) << names[a] << std::right;
-      for (std::size_t b = 0; b < names.size(); ++b) rep << std::setw(9) << std::fixed << std::setprecision(3) << r.correlation[a][b];
-      rep << std::defaultfloat << "\n";
-    }
-    rep << "\nchi2 " << fmt(r.chi2) << " on " << r.dof << " degrees of freedom: chi2_reduced " << fmt(r.chi2_reduced, 4)
-        << "\nAIC  " << fmt(r.aic) << "   BIC " << fmt(r.bic) << "   (chi2 + 2k, chi2 + k ln n: compare laws on the same points)\n";
-    if (r.bootstrap_samples > 0)
-      rep << "bootstrap    " << r.bootstrap_successes << " of " << r.bootstrap_samples << " resampled refits converged\n";
-    rep << "solver       " << r.solver_report << "\n";
-    if (r.dof > 0 && selection.weighted && (r.chi2_reduced > 1 + 3 * std::sqrt(2.0 / r.dof) || r.chi2_reduced > 3))
-      warnings.push_back("chi2_reduced = " + fmt(r.chi2_reduced, 3) +
-                         ": the law does not describe the data within their standard errors");
-    if (spec.law == "aeff-dilute") {
-      const std::size_t k = 1;  // n
-      const double z = (r.values[k] - 2.0) / r.standard_errors[k];
-      rep << "\ntest n = 2   n = " << fmt(r.values[k], 5) << " +- " << fmt(r.standard_errors[k], 3) << ": z = "
-          << fmt(z, 3) << ", two-sided p = " << fmt(std::erfc(std::abs(z) / std::sqrt(2.0)), 3)
-          << (std::abs(z) < 1.959964 ? "  (consistent with the A_eff^-2 scaling at 95%)"
-                                     : "  (the A_eff^-2 scaling is rejected at 95%)")
-          << "\n";
-      if (c.validity.count("solid_fraction") && c.validity["solid_fraction"].max > 0.1)
-        warnings.push_back("the fitted points reach solid fraction " + fmt(c.validity["solid_fraction"].max, 3) +
-                           ", beyond the dilute range nu <= 0.1 of the A_eff scaling argument");
-    }
-    rep << "\nvalidity (range of the fitted points)\n";
-    for (const auto& [name, v] : c.validity) rep << "  " << std::left << std::setw(22) << name << "[" << fmt(v.min) << ", " << fmt(v.max) << "]\n";
-    for (const auto& [name, v] : c.constants) rep << "  constant " << std::left << std::setw(13) << name << fmt(v) << "\n";
-    if (!warnings.empty()) {
-      rep << "\nwarnings\n";
-      for (const auto& w : warnings) rep << "  - " << w << "\n";
-    }
-    {
-      std::ofstream out(dir / "fit-report.txt");
-      out << rep.str();
-      std::ofstream script(dir / "plot_fit.py");
-      script << fit_plot_script;
-      if (!out.flush() || !script.flush()) {
-        std::cerr << "bagnold fit: cannot write the report into \"" << output << "\"\n";
-        return io_failure;
-      }
-    }
-    std::cout << rep.str();
-    for (const auto& w : warnings) std::cerr << "bagnold fit: warning: " << w << "\n";
-
-    std::cout << "\nclosure      " << (dir / "closure.json").string() << "\nreport       "
-              << (dir / "fit-report.txt").string() << "\n";
-    if (prm.get_bool("Fit/Plot")) {
-      if (const std::string python = python_with_matplotlib(); !python.empty()) {
-        const std::string cmd = python + " \"" + (dir / "plot_fit.py").string() + "\" \"" + dir.string() + "\"";
-        if (std::system(cmd.c_str()) == 0)
-          std::cout << "plot         " << (dir / "fit-report.png").string() << ", .pdf\n";
-        else
-          std::cerr << "bagnold fit: the plot script failed; rerun: " << cmd << "\n";
-      } else {
-        std::cout << "plot         not drawn: python3 with matplotlib not found; run python3 "
-                  << (dir / "plot_fit.py").string() << " " << dir.string() << " where it is\n";
-      }
-    }
-    return ok;
+    return fit_groups(setup, selection, split_names(groups_text), fs::path(output));
   } catch (const bf::FitInputError& e) {
     std::cerr << "bagnold fit: " << e.what() << "\n";
     return bad_input;
@@ -427,6 +535,9 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     std::cerr << "bagnold fit: numerical failure: " << e.what() << "\n";
     return numerical_failure;
   } catch (const bf::ClosureFileError& e) {
+    std::cerr << "bagnold fit: " << e.what() << "\n";
+    return io_failure;
+  } catch (const OutputError& e) {
     std::cerr << "bagnold fit: " << e.what() << "\n";
     return io_failure;
   }

@@ -213,8 +213,12 @@ FitResult fit(const Law& law, const FitData& data, const FitOptions& options) {
   }
   if (!std::isfinite(r.chi2)) throw FitError("chi-square at the solution is not finite");
   r.chi2_reduced = r.chi2 / r.dof;
-  r.aic = r.chi2 + 2.0 * static_cast<double>(k);
-  r.bic = r.chi2 + static_cast<double>(k) * std::log(static_cast<double>(data.size()));
+  // -2 ln L up to a constant: chi2 with known standard errors; n ln(chi2/n) when they are only
+  // relative weights (the error scale is then estimated too).
+  const double n = static_cast<double>(data.size());
+  const double deviance = options.scale_covariance ? n * std::log(std::max(r.chi2, 1e-300) / n) : r.chi2;
+  r.aic = deviance + 2.0 * static_cast<double>(k);
+  r.bic = deviance + static_cast<double>(k) * std::log(n);
 
   check_rank(*problem, names);
   ceres::Covariance::Options cov_options;

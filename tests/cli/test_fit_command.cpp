@@ -215,3 +215,50 @@ TEST_F(FitCommand, BadInputExitsWithTwoAndWritesNothing) {
   r = run_bagnold("fit f.prm --output f.prm/out");
   EXPECT_EQ(r.code, 4) << r.out;
 }
+
+// Group by: one fit per particle friction, then a second fit of the exponent against friction
+// from DIR/groups.csv (the per-group table is itself a sweep table).
+TEST_F(FitCommand, GroupByFrictionThenFitTheExponentAgainstFriction) {
+  std::vector<bagnold::test::SyntheticPoint> points;
+  for (double friction : {0.1, 0.3, 0.5})
+    for (double nu : {0.02, 0.05, 0.1})
+      for (double a : {1.0, 1.3, 1.8, 2.5})
+        points.push_back({{{"friction", friction}, {"solid_fraction", nu}, {"a_eff", a}}});
+  const auto law = bf::make_law({"aeff-dilute"});
+  // n = 1 + 2 friction: the points of each friction are made with their own exponent.
+  bf::DataTable t;
+  std::mt19937_64 rng(8);
+  for (double friction : {0.1, 0.3, 0.5}) {
+    std::vector<bagnold::test::SyntheticPoint> mine;
+    for (const auto& p : points)
+      if (p.inputs.at("friction") == friction) mine.push_back(p);
+    const bf::DataTable part =
+        bagnold::test::synthetic_table(*law, {1.0, 1.0 + 2 * friction}, mine, [](double f) { return 0.02 * f; }, rng);
+    if (t.names.empty()) t = part;
+    else
+      for (std::size_t k = 0; k < t.names.size(); ++k)
+        t.columns[k].insert(t.columns[k].end(), part.column(t.names[k]).begin(), part.column(t.names[k]).end());
+  }
+  bf::write_csv_table(t, work_dir() / "sweep.csv");
+  std::ofstream(work_dir() / "g.prm") << "subsection Fit\n  set Sweep file = sweep.csv\n  set Law = aeff-dilute\n"
+                                         "  set Group by = friction\n  set Plot = false\n  set Bootstrap samples = 0\nend\n";
+  CommandResult r = run_bagnold("fit g.prm");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const bf::Closure c = bf::read_closure(work_dir() / "g" / "friction=0.3" / "closure.json");
+  EXPECT_LT(std::abs(c.parameters.at("n").value - 1.6), 3 * c.parameters.at("n").standard_error);
+  EXPECT_EQ(c.validity.at("friction").min, 0.3);
+  EXPECT_NE(c.options.at("filter").find("friction = 0.3"), std::string::npos);
+  const bf::DataTable groups = bf::read_csv_table(work_dir() / "g" / "groups.csv");
+  ASSERT_EQ(groups.rows(), 3u);
+  EXPECT_EQ(groups.column("friction"), (std::vector<double>{0.1, 0.3, 0.5}));
+  EXPECT_EQ(groups.column("status"), (std::vector<double>{0, 0, 0}));
+
+  std::ofstream(work_dir() / "n.prm") << "subsection Fit\n  set Sweep file = g/groups.csv\n  set Law = expression\n"
+                                         "  set Response = n\n  set Expression = n0 + n1 * friction\n"
+                                         "  set Parameters = n0, n1\n  set Plot = false\n  set Bootstrap samples = 0\nend\n";
+  r = run_bagnold("fit n.prm");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const bf::Closure line = bf::read_closure(work_dir() / "n" / "closure.json");
+  EXPECT_LT(std::abs(line.parameters.at("n0").value - 1.0), 3 * line.parameters.at("n0").standard_error);
+  EXPECT_LT(std::abs(line.parameters.at("n1").value - 2.0), 3 * line.parameters.at("n1").standard_error);
+}

@@ -135,8 +135,10 @@ struct FitResult {
   double chi2 = 0.0;           // sum of squared weighted residuals (without the robust loss)
   int dof = 0;                 // points - parameters
   double chi2_reduced = 0.0;
-  double aic = 0.0;  // chi2 + 2k   (-2 ln L up to a constant common to all laws on the same data)
-  double bic = 0.0;  // chi2 + k ln n
+  // -2 ln L + 2k and -2 ln L + k ln n, with -2 ln L = chi2 (known standard errors) or n ln(chi2/n)
+  // (scale_covariance: relative weights), up to a constant common to all laws on the same points.
+  double aic = 0.0;
+  double bic = 0.0;
   std::size_t points = 0;
   int iterations = 0;
   std::string solver_report;
