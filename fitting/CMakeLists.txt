@@ -8,7 +8,7 @@
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(BAGNOLD_MUPARSER_INCLUDE_DIR muParser.h REQUIRED)
 find_library(BAGNOLD_MUPARSER_LIBRARY NAMES muparser REQUIRED)
-add_library(bagnold_fitting src/closure_file.cpp src/data_table.cpp src/fit.cpp src/laws.cpp)
+add_library(bagnold_fitting src/closure_file.cpp src/closure_validity.cpp src/data_table.cpp src/fit.cpp src/laws.cpp)
 target_include_directories(bagnold_fitting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(bagnold_fitting SYSTEM PRIVATE ${BAGNOLD_MUPARSER_INCLUDE_DIR})
 target_link_libraries(bagnold_fitting PUBLIC Ceres::ceres Eigen3::Eigen

@@ -16,6 +16,8 @@
 #include <set>
 #include <sstream>
 
+#include <gsl/gsl_cdf.h>
+
 #include "bagnold/fitting/closure_file.h"
 #include "bagnold/fitting/fit.h"
 #include "bagnold/version.h"
@@ -258,6 +260,14 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
   }
   rep << "\nchi2 " << fmt(r.chi2) << " on " << r.dof << " degrees of freedom: chi2_reduced " << fmt(r.chi2_reduced, 4)
       << "\nAIC  " << fmt(r.aic) << "   BIC " << fmt(r.bic) << "   (" << (s.options.scale_covariance ? "n ln(chi2/n)" : "chi2") << " + 2k, + k ln n: compare laws on the same points)\n";
+  if (selection.weighted && !s.options.scale_covariance && r.dof > 0)
+    rep << "goodness     P(chi2 >= " << fmt(r.chi2, 4) << " | " << r.dof << " dof) = "
+        << fmt(gsl_cdf_chisq_Q(r.chi2, r.dof), 3) << " (small: the law or the standard errors are off)\n";
+  for (std::size_t a = 0; a < names.size(); ++a)
+    for (std::size_t b = a + 1; b < names.size(); ++b)
+      if (std::abs(r.correlation[a][b]) > 0.99)
+        warnings.push_back("parameters " + names[a] + " and " + names[b] + " are correlated at " +
+                           fmt(r.correlation[a][b], 4) + ": the data constrain mainly a combination of them");
   if (r.bootstrap_samples > 0)
     rep << "bootstrap    " << r.bootstrap_successes << " of " << r.bootstrap_samples << " resampled refits converged\n";
   rep << "solver       " << r.solver_report << "\n";
@@ -397,7 +407,7 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.enter_subsection("Fit");
   prm.declare_entry("Sweep file", "sweep/sweep.h5", Pattern::anything(),
                     "The sweep table to fit: DIR/sweep.h5 (HDF5, group /points) or DIR/sweep.csv, as written by "
-                    "bagnold sweep. A relative path is taken from the current folder, else from the parameter "
+                    "bagnold sweep, or the folder DIR (its sweep.h5, else sweep.csv). A relative path is taken from the current folder, else from the parameter "
                     "file's folder.");
   prm.declare_entry("Law", "mu-of-I",
                     Pattern::selection({"aeff-dilute", "stress-solid-fraction", "mu-of-I", "phi-of-I", "expression"}),
@@ -485,6 +495,9 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     fs::path sweep = prm.get("Fit/Sweep file");
     if (sweep.is_relative() && !fs::exists(sweep) && fs::exists(fs::path(prm_file).parent_path() / sweep))
       sweep = fs::path(prm_file).parent_path() / sweep;
+    // A sweep folder stands for its table: DIR/sweep.h5, else DIR/sweep.csv.
+    if (fs::is_directory(sweep))
+      sweep = fs::exists(sweep / "sweep.h5") ? sweep / "sweep.h5" : sweep / "sweep.csv";
     if (!fs::exists(sweep))
       throw bf::FitInputError("Fit/Sweep file \"" + sweep.string() + "\" does not exist");
     const bf::DataTable table = read_sweep_table(sweep);

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "bagnold/fitting/closure_file.h"
+#include "bagnold/fitting/closure_validity.h"
 #include "bagnold/fitting/fit.h"
 #include "../support/synthetic_sweep.h"
 
@@ -237,4 +238,22 @@ TEST(FitTable, ClosureOfAFitRoundTrips) {
   EXPECT_EQ(back.covariance, c.covariance);
   EXPECT_EQ(back.options.at("response"), "friction_coefficient");
   EXPECT_EQ(back.points, 12);
+}
+
+TEST(FitTable, ValidityWarnsOnceAndCounts) {
+  bf::Closure c;
+  c.law = "mu-of-I";
+  c.validity["inertial_number"] = {1e-3, 0.5};
+  std::vector<std::string> warnings;
+  bf::ClosureValidity v(c, [&](const std::string& m) { warnings.push_back(m); });
+  EXPECT_TRUE(v.check("inertial_number", 0.1));
+  EXPECT_FALSE(v.check("inertial_number", 0.9));
+  EXPECT_FALSE(v.check("inertial_number", 1e-5));
+  EXPECT_TRUE(v.check("solid_fraction", 0.7));  // no range recorded: inside
+  EXPECT_EQ(v.outside("inertial_number"), 2u);
+  EXPECT_EQ(v.outside(), 2u);
+  EXPECT_EQ(v.checked(), 4u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("inertial_number = 0.9, outside the fitted range [0.001, 0.5]"), std::string::npos)
+      << warnings[0];
 }
