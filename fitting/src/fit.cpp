@@ -144,6 +144,9 @@ Selection select_points(const DataTable& table, const Law& law, const SelectionO
   sel.data.input_names = law.input_names();
   const std::vector<double>& y = table.column(law.response());
   const std::string stderr_name = law.response() + "_stderr";
+  if (options.weighted && !table.has(stderr_name))
+    throw FitInputError("the sweep table has no column '" + stderr_name + "' to weight " + law.response() +
+                        " with (set Fit/Weights = none for an unweighted fit)");
   const std::vector<double>* s = options.weighted ? &table.column(stderr_name) : nullptr;
   std::vector<const std::vector<double>*> inputs;
   for (const auto& n : sel.data.input_names) inputs.push_back(&table.column(n));
@@ -177,7 +180,7 @@ FitResult fit(const Law& law, const FitData& data, const FitOptions& options) {
   const std::vector<std::string> names = law.parameter_names();
   const std::size_t k = names.size();
   check_data(law, data);
-  make_loss(options.robust_loss, 1.0);  // rejects an unknown name before any work (nullptr or leaked-free below)
+  std::unique_ptr<ceres::LossFunction>(make_loss(options.robust_loss, 1.0));  // rejects an unknown name now
 
   std::vector<double> p = options.initial_values.empty() ? law.initial_values(data) : options.initial_values;
   if (p.size() != k)
