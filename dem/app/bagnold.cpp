@@ -18,6 +18,7 @@
 
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
+#include "fit_command.h"
 #include "shear_cell.h"
 #include "shear_cell_command.h"
 #include "shear_cell_parameters.h"
@@ -48,7 +49,9 @@ const char* usage =
     "  advise FILE.prm [--set ...]...\n"
     "                      the dimensionless groups of a shear-cell scene (inertial and stiffness numbers,\n"
     "                      ...) and which physics it can drop or must keep\n"
-    "  params shear-cell|sweep\n"
+    "  fit FILE.prm [--set \"Fit/Key=value\"]... [--output DIR]\n"
+    "                      fits a closure law to a sweep table; writes DIR/closure.json and a report\n"
+    "  params shear-cell|sweep|fit\n"
     "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
@@ -132,11 +135,12 @@ int advise(const std::vector<std::string>& args) {
 }
 
 int params(const std::vector<std::string>& args) {
-  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep");
+  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit");
   cli::ParameterHandler prm;
   if (args[0] == "shear-cell") app::declare_shear_cell_parameters(prm);
   else if (args[0] == "sweep") app::declare_sweep_parameters(prm);
-  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep)");
+  else if (args[0] == "fit") app::declare_fit_parameters(prm);
+  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit)");
   std::cout << prm.print_declarations();
   return ok;
 }
@@ -157,6 +161,7 @@ int main(int argc, char** argv) {
     if (command == "shear-cell") return shear_cell(args, command_line);
     if (command == "sweep") return sweep(args, command_line, argv[0]);
     if (command == "advise") return advise(args);
+    if (command == "fit") return app::run_fit_command(args, command_line);
     if (command == "params") return params(args);
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";
