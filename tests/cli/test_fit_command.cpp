@@ -22,9 +22,10 @@ using bagnold::test::logspace;
 
 namespace {
 
+// One folder per test case: ctest runs the cases of this file in parallel processes.
 fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / "bagnold_test_fit_command";
-  return d;
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::temp_directory_path() / (std::string("bagnold_test_fit_command_") + test->name());
 }
 
 struct CommandResult {
