@@ -1,3 +1,16 @@
-# The deal.II continuum solver (mu(I) chute and hopper flows) is built here by the continuum issue;
-# deal.II is already located by the top-level CMakeLists.txt so that configuration fails early
-# when it is missing.
+# The deal.II continuum solver: the mu(I) rheology behind one interface (rheology.cc, no deal.II), the
+# nonlinear Q2-Q1 Stokes solver (nonlinear_stokes.cc) and the scenes built on it (chute_flow.cc). The DEM
+# core does not depend on any of this; deal.II is located by the top-level CMakeLists.txt.
+#
+# deal.II is linked as its imported release target with its include directories; DEAL_II_SETUP_TARGET is
+# not used because it would add deal.II's own -std=c++17 to our C++20 flags.
+if(NOT TARGET deal.ii)
+  include(${DEAL_II_TARGET_CONFIG})
+endif()
+add_library(bagnold_deal_ii INTERFACE)
+target_include_directories(bagnold_deal_ii SYSTEM INTERFACE ${DEAL_II_INCLUDE_DIRS})
+target_link_libraries(bagnold_deal_ii INTERFACE deal.ii)
+
+add_library(bagnold_continuum src/rheology.cc src/nonlinear_stokes.cc)
+target_include_directories(bagnold_continuum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bagnold_continuum PUBLIC bagnold_fitting bagnold_deal_ii)

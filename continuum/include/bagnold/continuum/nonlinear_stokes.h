@@ -1,0 +1,143 @@
+/**
+ * @file
+ * @brief Steady incompressible Stokes flow of a fluid whose viscosity depends on strain rate and pressure,
+ *        eta(gamma_dot, p) from a Rheology: Taylor-Hood Q2-Q1, Picard iterations then Newton's method.
+ *
+ * The scenes (chute, later hopper) build a mesh, say which boundaries are walls, periodic or loaded, and
+ * give the body force; this class does the rest. It follows the structure of deal.II's step-22 (Stokes with
+ * Q2-Q1) and step-57 (Newton with line search and two constraint sets), with the Newton linearisation of
+ * a strain-rate and pressure dependent viscosity as in ASPECT's Newton Stokes assembler.
+ */
+#pragma once
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/tensor_function.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/block_sparse_matrix.h>
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/block_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bagnold/continuum/rheology.h"
+
+namespace bagnold::continuum {
+
+/// How the nonlinear iteration proceeds and when it stops.
+struct NonlinearSolverSettings {
+  unsigned int max_iterations = 100;        ///< Picard + Newton iterations together
+  unsigned int max_picard_iterations = 50;  ///< switch to Newton after this many Picard iterations at the latest
+  double tolerance = 1e-9;                  ///< stop at this residual relative to the residual of the zero state
+  double newton_switch_tolerance = 1e-2;    ///< switch to Newton once the relative residual is below this
+  double spd_safety_factor = 0.9;           ///< ASPECT's factor keeping the Newton velocity block positive definite
+  unsigned int max_line_search_steps = 10;  ///< step halvings before a Newton step is given up for a Picard step
+};
+
+/// What the iteration did: the relative residual before each iteration (entry 0 is the Newtonian start).
+struct NonlinearSolverStatistics {
+  bool converged = false;
+  unsigned int picard_iterations = 0;
+  unsigned int newton_iterations = 0;
+  unsigned int line_search_halvings = 0;
+  double reference_residual = 0.0;  ///< residual norm of the zero state, which relative residuals divide by
+  std::vector<double> residual_history;
+  double relative_residual() const { return residual_history.empty() ? 0.0 : residual_history.back(); }
+  /// "0: 1, 1: 0.25, ..." for messages.
+  std::string history_text() const;
+};
+
+/// The nonlinear iteration did not reach its tolerance (or produced a non-finite state). The message names
+/// the iteration counts and gives the residual history; statistics() has the numbers.
+class NonlinearSolverFailure : public std::runtime_error {
+ public:
+  NonlinearSolverFailure(const std::string& what, NonlinearSolverStatistics statistics)
+      : std::runtime_error(what), statistics_(std::move(statistics)) {}
+  const NonlinearSolverStatistics& statistics() const { return statistics_; }
+
+ private:
+  NonlinearSolverStatistics statistics_;
+};
+
+/// Boundary conditions. Boundaries named nowhere are traction free (the natural condition sigma n = 0).
+template <int dim>
+struct StokesBoundaryConditions {
+  /// Prescribed velocity on these boundaries; the function has dim + 1 components (the last one unused).
+  std::map<dealii::types::boundary_id, const dealii::Function<dim>*> velocity;
+  /// Prescribed traction sigma n (Pa) on these boundaries.
+  std::map<dealii::types::boundary_id, const dealii::TensorFunction<1, dim>*> traction;
+  /// Pairs of boundaries identified by periodicity, and the coordinate direction that maps one onto the other.
+  struct PeriodicPair {
+    dealii::types::boundary_id first;
+    dealii::types::boundary_id second;
+    unsigned int direction;
+  };
+  std::vector<PeriodicPair> periodic;
+};
+
+/// Rheology fields cell by cell (averages over the quadrature points), for output, and counts of the
+/// quadrature points outside the closure's validity range or in the ill-posed regime.
+struct RheologyFields {
+  dealii::Vector<double> strain_rate, inertial_number, friction, viscosity;
+  dealii::Vector<double> outside_validity;  ///< 1 where any quadrature point of the cell is outside the range
+  dealii::Vector<double> ill_posed;         ///< 1 where any quadrature point of the cell is ill-posed
+  std::size_t points = 0, points_outside_validity = 0, points_ill_posed = 0;
+  double min_inertial_number = 0.0, max_inertial_number = 0.0;
+};
+
+template <int dim>
+class NonlinearStokesSolver {
+ public:
+  /// The triangulation, rheology and boundary functions must outlive the solver. `body_force` is the force
+  /// per volume (rho g for gravity; N/m^3). `initial_viscosity` (Pa s) is the constant viscosity of the
+  /// Newtonian Stokes flow that starts the iteration: any value of the right order of magnitude will do.
+  NonlinearStokesSolver(const dealii::Triangulation<dim>& triangulation, const Rheology& rheology,
+                        const dealii::TensorFunction<1, dim>& body_force,
+                        const StokesBoundaryConditions<dim>& boundary_conditions, double initial_viscosity);
+
+  /// Solves; throws NonlinearSolverFailure if the iteration does not converge.
+  NonlinearSolverStatistics solve(const NonlinearSolverSettings& settings);
+
+  const dealii::DoFHandler<dim>& dof_handler() const { return dof_handler_; }
+  const dealii::FESystem<dim>& finite_element() const { return fe_; }
+  /// Velocity (block 0) and pressure (block 1).
+  const dealii::BlockVector<double>& solution() const { return solution_; }
+  RheologyFields rheology_fields() const;
+
+ private:
+  /// Which viscosity the assembly uses: the constant initial one (the Newtonian start), the rheology's
+  /// frozen at the current state (Picard), or the rheology with its derivatives (Newton).
+  enum class Linearization { newtonian_start, picard, newton };
+
+  void setup_dofs();
+  /// Fills the residual R(state) of the weak form (constrained entries zero) and, unless only the residual is
+  /// wanted, the matrix of the given linearisation.
+  void assemble(const dealii::BlockVector<double>& state, Linearization linearization, bool with_matrix);
+  double residual_norm(const dealii::BlockVector<double>& state);
+  /// Solves matrix * update = -residual.
+  void solve_linear_system(dealii::BlockVector<double>& update);
+
+  const dealii::Triangulation<dim>& triangulation_;
+  const Rheology& rheology_;
+  const dealii::TensorFunction<1, dim>& body_force_;
+  const StokesBoundaryConditions<dim>& boundary_conditions_;
+  const double initial_viscosity_;
+  double spd_safety_factor_ = 0.9;
+
+  const dealii::FESystem<dim> fe_;
+  dealii::DoFHandler<dim> dof_handler_;
+  dealii::AffineConstraints<double> nonzero_constraints_;  // boundary values and periodicity (the state)
+  dealii::AffineConstraints<double> zero_constraints_;     // the same with homogeneous values (updates)
+  dealii::BlockSparsityPattern sparsity_pattern_;
+  dealii::BlockSparseMatrix<double> system_matrix_;
+  dealii::BlockVector<double> solution_;
+  dealii::BlockVector<double> residual_;
+};
+
+}  // namespace bagnold::continuum

@@ -1,0 +1,348 @@
+// Steady Stokes flow with a viscosity eta(gamma_dot, p): assembly of the residual and of its Picard and Newton
+// linearisations, the direct linear solve, and the nonlinear iteration. See nonlinear_stokes.h.
+#include "bagnold/continuum/nonlinear_stokes.h"
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/numerics/vector_tools_boundary.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace bagnold::continuum {
+
+using namespace dealii;
+
+std::string NonlinearSolverStatistics::history_text() const {
+  std::ostringstream s;
+  s.precision(3);
+  for (std::size_t k = 0; k < residual_history.size(); ++k) s << (k ? ", " : "") << k << ": " << residual_history[k];
+  return s.str();
+}
+
+template <int dim>
+NonlinearStokesSolver<dim>::NonlinearStokesSolver(const Triangulation<dim>& triangulation, const Rheology& rheology,
+                                                  const TensorFunction<1, dim>& body_force,
+                                                  const StokesBoundaryConditions<dim>& boundary_conditions,
+                                                  double initial_viscosity)
+    : triangulation_(triangulation),
+      rheology_(rheology),
+      body_force_(body_force),
+      boundary_conditions_(boundary_conditions),
+      initial_viscosity_(initial_viscosity),
+      fe_(FE_Q<dim>(2), dim, FE_Q<dim>(1), 1),
+      dof_handler_(triangulation) {}
+
+// @sect3{Degrees of freedom and constraints}
+//
+// As in step-22, the degrees of freedom are renumbered so that the velocities come first and the pressure
+// second, giving a 2x2 block system. Two constraint sets follow step-57: the state satisfies the prescribed
+// boundary velocities (`nonzero_constraints_`), Newton and Picard updates the homogeneous version
+// (`zero_constraints_`). Periodic boundaries identify velocity and pressure alike, because in the scenes we
+// solve (a chute uniform along the slope) nothing drives a pressure jump across the period.
+template <int dim>
+void NonlinearStokesSolver<dim>::setup_dofs() {
+  dof_handler_.distribute_dofs(fe_);
+  DoFRenumbering::Cuthill_McKee(dof_handler_);
+  std::vector<unsigned int> block_component(dim + 1, 0);
+  block_component[dim] = 1;
+  DoFRenumbering::component_wise(dof_handler_, block_component);
+  const std::vector<types::global_dof_index> dofs_per_block =
+      DoFTools::count_dofs_per_fe_block(dof_handler_, block_component);
+
+  const FEValuesExtractors::Vector velocities(0);
+  const ComponentMask velocity_mask = fe_.component_mask(velocities);
+  const Functions::ZeroFunction<dim> zero(dim + 1);
+  for (AffineConstraints<double>* constraints : {&nonzero_constraints_, &zero_constraints_}) {
+    constraints->clear();
+    DoFTools::make_hanging_node_constraints(dof_handler_, *constraints);
+    for (const auto& [boundary, velocity] : boundary_conditions_.velocity)
+      VectorTools::interpolate_boundary_values(dof_handler_, boundary,
+                                               constraints == &nonzero_constraints_ ? *velocity : zero, *constraints,
+                                               velocity_mask);
+    for (const auto& pair : boundary_conditions_.periodic)
+      DoFTools::make_periodicity_constraints(dof_handler_, pair.first, pair.second, pair.direction, *constraints);
+    constraints->close();
+  }
+
+  // Everything couples except pressure with pressure (the zero block of the saddle-point system).
+  Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+  for (unsigned int c = 0; c < dim + 1; ++c)
+    for (unsigned int d = 0; d < dim + 1; ++d)
+      coupling[c][d] = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
+  BlockDynamicSparsityPattern dsp(dofs_per_block, dofs_per_block);
+  DoFTools::make_sparsity_pattern(dof_handler_, coupling, dsp, nonzero_constraints_, false);
+  sparsity_pattern_.copy_from(dsp);
+  system_matrix_.reinit(sparsity_pattern_);
+  solution_.reinit(dofs_per_block);
+  residual_.reinit(dofs_per_block);
+}
+
+// @sect3{Assembly}
+//
+// The weak form: find (u, p) with, for all test functions (v, q),
+//   R_v = (2 eta D(u), D(v)) - (p, div v) - (f, v) - <t, v>_{Gamma_N} = 0,   R_q = -(q, div u) = 0,
+// with eta = eta(gamma_dot(u), p) and gamma_dot = sqrt(2 D:D). The right-hand side assembled here is -R, so
+// that the linear systems read  matrix * update = -R.
+//
+// Picard freezes eta at the current state: the matrix is the Stokes operator with that viscosity. Newton adds
+// the derivative of eta. With d gamma_dot / d D = 2 D / gamma_dot, the change of the viscous term in the
+// direction D(phi_j) is
+//   4 c (D : D(phi_j)) (D : D(phi_i)) + 2 (d eta / d p) phi_p,j (D : D(phi_i)),    c = (d eta / d gamma) / gamma,
+// (c is finite as gamma_dot -> 0 for a regularised law). The first term is symmetric; it makes the tangent
+// viscosity along D equal to eta + c gamma^2, which is eta nu for mu(I) and may be tiny or, for a law that
+// softens faster, negative. ASPECT's SPD safety factor (Fraters et al. 2019) scales it by
+//   alpha = 1 if eta + c gamma^2 > (1 - s) eta, else s eta / |c gamma^2|,
+// so that the velocity block stays positive definite. The pressure term makes the matrix non-symmetric,
+// which the direct solver does not mind.
+template <int dim>
+void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Linearization linearization,
+                                          bool with_matrix) {
+  if (with_matrix) system_matrix_ = 0;
+  residual_ = 0;
+
+  const QGauss<dim> quadrature(fe_.degree + 1);
+  const QGauss<dim - 1> face_quadrature(fe_.degree + 1);
+  FEValues<dim> fe_values(fe_, quadrature,
+                          update_values | update_gradients | update_quadrature_points | update_JxW_values);
+  FEFaceValues<dim> fe_face_values(fe_, face_quadrature, update_values | update_quadrature_points | update_JxW_values);
+  const FEValuesExtractors::Vector velocities(0);
+  const FEValuesExtractors::Scalar pressure(dim);
+
+  const unsigned int dofs_per_cell = fe_.n_dofs_per_cell();
+  const unsigned int n_q_points = quadrature.size();
+  FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
+  Vector<double> cell_rhs(dofs_per_cell);
+  std::vector<types::global_dof_index> local_dof_indices(dofs_per_cell);
+
+  std::vector<SymmetricTensor<2, dim>> strain_rates(n_q_points);
+  std::vector<double> divergences(n_q_points), pressures(n_q_points);
+  RheologyInputs in;
+  in.strain_rate.resize(n_q_points);
+  in.pressure.resize(n_q_points);
+  RheologyOutputs out;
+
+  std::vector<SymmetricTensor<2, dim>> sym_grad_phi_u(dofs_per_cell);
+  std::vector<Tensor<1, dim>> phi_u(dofs_per_cell);
+  std::vector<double> div_phi_u(dofs_per_cell), phi_p(dofs_per_cell), strain_rate_times_phi(dofs_per_cell);
+
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    fe_values.reinit(cell);
+    cell_matrix = 0;
+    cell_rhs = 0;
+    fe_values[velocities].get_function_symmetric_gradients(state, strain_rates);
+    fe_values[velocities].get_function_divergences(state, divergences);
+    fe_values[pressure].get_function_values(state, pressures);
+    for (unsigned int q = 0; q < n_q_points; ++q) {
+      in.strain_rate[q] = std::sqrt(2.0 * (strain_rates[q] * strain_rates[q]));
+      in.pressure[q] = pressures[q];
+    }
+    rheology_.evaluate(in, out);
+
+    for (unsigned int q = 0; q < n_q_points; ++q) {
+      const double eta = linearization == Linearization::newtonian_start ? initial_viscosity_ : out.viscosity[q];
+      const SymmetricTensor<2, dim>& D = strain_rates[q];
+      const Tensor<1, dim> force = body_force_.value(fe_values.quadrature_point(q));
+      const double JxW = fe_values.JxW(q);
+      for (unsigned int k = 0; k < dofs_per_cell; ++k) {
+        sym_grad_phi_u[k] = fe_values[velocities].symmetric_gradient(k, q);
+        phi_u[k] = fe_values[velocities].value(k, q);
+        div_phi_u[k] = fe_values[velocities].divergence(k, q);
+        phi_p[k] = fe_values[pressure].value(k, q);
+        strain_rate_times_phi[k] = D * sym_grad_phi_u[k];
+      }
+
+      double newton_strain_factor = 0.0, newton_pressure_factor = 0.0;
+      if (linearization == Linearization::newton) {
+        const double gamma = in.strain_rate[q];
+        const double c = gamma > 0.0 ? out.viscosity_derivative_strain_rate[q] / gamma : 0.0;
+        const double a_b = c * gamma * gamma;
+        const double alpha = a_b > -spd_safety_factor_ * eta ? 1.0 : spd_safety_factor_ * std::abs(eta / a_b);
+        newton_strain_factor = 4.0 * alpha * c;
+        newton_pressure_factor = 2.0 * out.viscosity_derivative_pressure[q];
+      }
+
+      for (unsigned int i = 0; i < dofs_per_cell; ++i) {
+        cell_rhs(i) -= (2.0 * eta * strain_rate_times_phi[i] - pressures[q] * div_phi_u[i] -
+                        phi_p[i] * divergences[q] - force * phi_u[i]) *
+                       JxW;
+        if (!with_matrix) continue;
+        for (unsigned int j = 0; j < dofs_per_cell; ++j)
+          cell_matrix(i, j) += (2.0 * eta * (sym_grad_phi_u[i] * sym_grad_phi_u[j]) - div_phi_u[i] * phi_p[j] -
+                                phi_p[i] * div_phi_u[j] +
+                                newton_strain_factor * strain_rate_times_phi[i] * strain_rate_times_phi[j] +
+                                newton_pressure_factor * phi_p[j] * strain_rate_times_phi[i]) *
+                               JxW;
+      }
+    }
+
+    for (const auto& face : cell->face_iterators()) {
+      if (!face->at_boundary()) continue;
+      const auto traction = boundary_conditions_.traction.find(face->boundary_id());
+      if (traction == boundary_conditions_.traction.end()) continue;
+      fe_face_values.reinit(cell, face);
+      for (unsigned int q = 0; q < face_quadrature.size(); ++q) {
+        const Tensor<1, dim> t = traction->second->value(fe_face_values.quadrature_point(q));
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          cell_rhs(i) += t * fe_face_values[velocities].value(i, q) * fe_face_values.JxW(q);
+      }
+    }
+
+    cell->get_dof_indices(local_dof_indices);
+    if (with_matrix)
+      zero_constraints_.distribute_local_to_global(cell_matrix, cell_rhs, local_dof_indices, system_matrix_,
+                                                   residual_);
+    else
+      zero_constraints_.distribute_local_to_global(cell_rhs, local_dof_indices, residual_);
+  }
+}
+
+template <int dim>
+double NonlinearStokesSolver<dim>::residual_norm(const BlockVector<double>& state) {
+  assemble(state, Linearization::picard, false);
+  return residual_.l2_norm();
+}
+
+// A sparse direct solve of the whole block system (UMFPACK), robust for the non-symmetric Newton matrix and
+// the large viscosity contrasts of granular flows; fine for the 2D problems and small 3D ones solved so far.
+template <int dim>
+void NonlinearStokesSolver<dim>::solve_linear_system(BlockVector<double>& update) {
+  SparseDirectUMFPACK direct;
+  direct.initialize(system_matrix_);
+  direct.vmult(update, residual_);
+  zero_constraints_.distribute(update);
+}
+
+// @sect3{The nonlinear iteration}
+//
+// 1. Newtonian start: the Stokes flow with the constant viscosity `initial_viscosity_`, so that the first
+//    rheology evaluation sees a strain rate and a (lithostatic-like) pressure of the right size.
+// 2. Picard iterations (eta frozen) until the relative residual drops below the switch tolerance, or at most
+//    `max_picard_iterations` of them: the fixed point converges from far away, if only linearly.
+// 3. Newton iterations with a backtracking line search on the residual norm (step-57). If no step length
+//    down to 2^-max_line_search_steps reduces the residual, the step is rejected and one Picard step is taken
+//    instead.
+// The residual is measured relative to that of the zero state (the load). On failure nothing of the state is
+// returned; the exception carries the residual history.
+template <int dim>
+NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolverSettings& settings) {
+  spd_safety_factor_ = settings.spd_safety_factor;
+  setup_dofs();
+  NonlinearSolverStatistics statistics;
+
+  solution_ = 0;
+  nonzero_constraints_.distribute(solution_);
+  statistics.reference_residual = residual_norm(solution_);
+  if (statistics.reference_residual == 0.0) {  // no load and at rest: the zero state is the solution
+    statistics.converged = true;
+    statistics.residual_history = {0.0};
+    return statistics;
+  }
+
+  BlockVector<double> update(solution_), trial(solution_);
+  assemble(solution_, Linearization::newtonian_start, true);
+  solve_linear_system(update);
+  solution_ += update;
+
+  const auto failure = [&](const std::string& why) {
+    std::ostringstream s;
+    s << "nonlinear solver " << why << " after " << statistics.picard_iterations << " Picard and "
+      << statistics.newton_iterations << " Newton iterations (relative residual " << statistics.relative_residual()
+      << ", tolerance " << settings.tolerance << "); relative residual history: " << statistics.history_text();
+    return NonlinearSolverFailure(s.str(), statistics);
+  };
+
+  bool newton_rejected = false;
+  for (unsigned int iteration = 0;; ++iteration) {
+    const double relative = residual_norm(solution_) / statistics.reference_residual;
+    statistics.residual_history.push_back(relative);
+    if (!std::isfinite(relative)) throw failure("produced a non-finite residual");
+    if (relative <= settings.tolerance) break;
+    if (iteration == settings.max_iterations) throw failure("did not converge");
+
+    const bool newton = !newton_rejected && (relative < settings.newton_switch_tolerance ||
+                                             statistics.picard_iterations >= settings.max_picard_iterations);
+    assemble(solution_, newton ? Linearization::newton : Linearization::picard, true);
+    solve_linear_system(update);
+    newton_rejected = false;
+    if (!newton) {
+      solution_ += update;
+      ++statistics.picard_iterations;
+      continue;
+    }
+
+    ++statistics.newton_iterations;
+    double step = 1.0;
+    for (unsigned int halving = 0; halving <= settings.max_line_search_steps; ++halving, step *= 0.5) {
+      trial = solution_;
+      trial.add(step, update);
+      if (residual_norm(trial) / statistics.reference_residual < (1.0 - 1e-4 * step) * relative) {
+        solution_ = trial;
+        break;
+      }
+      ++statistics.line_search_halvings;
+      if (halving == settings.max_line_search_steps) newton_rejected = true;
+    }
+  }
+  statistics.converged = true;
+  return statistics;
+}
+
+// @sect3{Rheology fields for output}
+template <int dim>
+RheologyFields NonlinearStokesSolver<dim>::rheology_fields() const {
+  const QGauss<dim> quadrature(fe_.degree + 1);
+  FEValues<dim> fe_values(fe_, quadrature, update_values | update_gradients);
+  const FEValuesExtractors::Vector velocities(0);
+  const FEValuesExtractors::Scalar pressure(dim);
+  const unsigned int n_q_points = quadrature.size();
+  std::vector<SymmetricTensor<2, dim>> strain_rates(n_q_points);
+  RheologyInputs in;
+  in.strain_rate.resize(n_q_points);
+  in.pressure.resize(n_q_points);
+  RheologyOutputs out;
+
+  RheologyFields fields;
+  const unsigned int n_cells = triangulation_.n_active_cells();
+  for (Vector<double>* v : {&fields.strain_rate, &fields.inertial_number, &fields.friction, &fields.viscosity,
+                            &fields.outside_validity, &fields.ill_posed})
+    v->reinit(n_cells);
+  fields.min_inertial_number = std::numeric_limits<double>::infinity();
+  fields.max_inertial_number = 0.0;
+
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    fe_values.reinit(cell);
+    fe_values[velocities].get_function_symmetric_gradients(solution_, strain_rates);
+    fe_values[pressure].get_function_values(solution_, in.pressure);
+    for (unsigned int q = 0; q < n_q_points; ++q) in.strain_rate[q] = std::sqrt(2.0 * (strain_rates[q] * strain_rates[q]));
+    rheology_.evaluate(in, out);
+    const unsigned int c = cell->active_cell_index();
+    for (unsigned int q = 0; q < n_q_points; ++q) {
+      fields.strain_rate[c] += in.strain_rate[q] / n_q_points;
+      fields.inertial_number[c] += out.inertial_number[q] / n_q_points;
+      fields.friction[c] += out.friction[q] / n_q_points;
+      fields.viscosity[c] += out.viscosity[q] / n_q_points;
+      if (out.outside_validity[q]) fields.outside_validity[c] = 1.0;
+      if (out.ill_posed[q]) fields.ill_posed[c] = 1.0;
+      fields.points_outside_validity += out.outside_validity[q];
+      fields.points_ill_posed += out.ill_posed[q];
+      fields.min_inertial_number = std::min(fields.min_inertial_number, out.inertial_number[q]);
+      fields.max_inertial_number = std::max(fields.max_inertial_number, out.inertial_number[q]);
+    }
+    fields.points += n_q_points;
+  }
+  return fields;
+}
+
+template class NonlinearStokesSolver<2>;
+template class NonlinearStokesSolver<3>;
+
+}  // namespace bagnold::continuum
