@@ -15,6 +15,7 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(invariants)
 add_subdirectory(validation)
+add_subdirectory(continuum)
 
 # Command-line behaviour on bad input and unstable runs (a script driving the executable).
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input.sh $<TARGET_FILE:bagnold>)

@@ -88,6 +88,21 @@ std::pair<double, double> MuOfIRheology::friction_and_slope(double I) const {
   return {numerator / denominator, (numerator_slope * denominator - numerator) / (denominator * denominator)};
 }
 
+double MuOfIRheology::inertial_number_at_friction(double friction) const {
+  double low = 1e-12, high = 1e3;
+  if (!(friction_and_slope(low).first < friction && friction < friction_and_slope(high).first)) {
+    std::ostringstream s;
+    s << "no inertial number has friction " << friction << " (the curve spans " << friction_and_slope(low).first
+      << " to " << friction_and_slope(high).first << " for 1e-12 <= I <= 1e3)";
+    throw std::domain_error(s.str());
+  }
+  while (high - low > 1e-14 * high) {
+    const double mid = std::sqrt(low * high);
+    (friction_and_slope(mid).first < friction ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
 void MuOfIRheology::evaluate(const RheologyInputs& in, RheologyOutputs& out) const {
   const std::size_t n = in.strain_rate.size();
   out.resize(n);

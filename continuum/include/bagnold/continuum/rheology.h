@@ -101,6 +101,10 @@ class MuOfIRheology : public Rheology {
 
   /// mu(I) and d mu / d I of the friction curve in use.
   std::pair<double, double> friction_and_slope(double inertial_number) const;
+  /// The inverse of the friction curve: the I at which mu(I) = friction (bisection in log I; the curve
+  /// increases). Throws std::domain_error if no I in [1e-12, 1e3] has that friction.
+  double inertial_number_at_friction(double friction) const;
+  const fitting::MuOfIParameters<double>& friction_parameters() const { return friction_; }
   /// Lower edge I_N1 of the well-posed window of the standard curve (where the Barker-Gray branch starts).
   double lower_well_posed_inertial_number() const { return lower_well_posed_I_; }
   /// A of the Barker-Gray low-I branch mu = sqrt(alpha / ln(A / I)).

@@ -1,0 +1,61 @@
+/**
+ * @file
+ * @brief The chute scene: steady uniform flow of a mu(I) material down a rough inclined plane, periodic along
+ *        the slope (and across it in 3D), no slip at the base, a traction-free top, gravity. Solved with the
+ *        nonlinear Stokes solver and compared with the exact Bagnold profile (bagnold_profile.h).
+ *
+ * Plain structures in and out (no deal.II types), so that the command layer and the tests drive it directly.
+ */
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "bagnold/continuum/bagnold_profile.h"
+#include "bagnold/continuum/nonlinear_solver_control.h"
+#include "bagnold/continuum/rheology.h"
+
+namespace bagnold::continuum {
+
+struct ChuteSettings {
+  unsigned int dimension = 2;      ///< 2 (x along the slope, z normal to it) or 3 (x, y across, z)
+  double inclination = 25.0;       ///< theta; degrees
+  double depth = 0.01;             ///< h, the thickness of the flowing layer; m
+  double gravity = 9.81;           ///< m/s^2
+  double solid_fraction = 0.6;     ///< phi, so that the bulk density is phi rho_s
+  GrainProperties grains;          ///< d and rho_s, as used by the rheology
+  unsigned int refinement = 4;     ///< 2^refinement cells across the depth
+  unsigned int periodic_cells = 2; ///< cells along each periodic direction (square cells)
+  NonlinearSolverSettings solver;
+  /// Where the VTU/PVD files go (written only after the solve converged); empty: no files.
+  std::string output_directory;
+};
+
+struct ChuteResult {
+  BagnoldProfile exact;                 ///< the closed-form solution of the same problem
+  std::vector<double> z;                ///< heights above the base of the profile samples; m
+  std::vector<double> velocity;         ///< computed u_x(z) on a line normal to the bed; m/s
+  std::vector<double> exact_velocity;   ///< Bagnold u(z) at the same heights; m/s
+  double surface_velocity = 0.0;        ///< computed u_x at the free surface; m/s
+  double relative_velocity_l2_error = 0.0;  ///< ||u_h - u|| / ||u|| over the domain
+  double relative_pressure_l2_error = 0.0;  ///< ||p_h - p|| / ||p|| against the lithostatic pressure
+  double cell_size = 0.0;               ///< h / 2^refinement; m
+  unsigned int cells = 0;
+  std::size_t dofs = 0;
+  NonlinearSolverStatistics solver;
+  std::size_t quadrature_points = 0, points_outside_validity = 0, points_ill_posed = 0;
+  double min_inertial_number = 0.0, max_inertial_number = 0.0;
+  double solve_seconds = 0.0;
+  std::vector<std::string> output_files;  ///< VTU and PVD written
+};
+
+/// Solves the chute problem with this rheology (which must use the same grains as the settings). Throws
+/// NonlinearSolverFailure when the iteration does not converge (and writes nothing then), std::domain_error
+/// when tan(theta) is outside the range of the friction curve (no steady flow exists).
+ChuteResult run_chute(const ChuteSettings& settings, const MuOfIRheology& rheology);
+
+/// The Bagnold solution for these settings: I_b from mu(I_b) = tan(theta) on the rheology's curve.
+BagnoldProfile bagnold_profile(const ChuteSettings& settings, const MuOfIRheology& rheology);
+
+}  // namespace bagnold::continuum

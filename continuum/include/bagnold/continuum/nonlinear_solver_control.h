@@ -1,0 +1,49 @@
+/**
+ * @file
+ * @brief Settings, statistics and the failure of the nonlinear (Picard then Newton) iteration, without deal.II
+ *        types, so that the command layer can fill and report them.
+ */
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace bagnold::continuum {
+
+/// How the nonlinear iteration proceeds and when it stops.
+struct NonlinearSolverSettings {
+  unsigned int max_iterations = 100;        ///< Picard + Newton iterations together
+  unsigned int max_picard_iterations = 50;  ///< switch to Newton after this many Picard iterations at the latest
+  double tolerance = 1e-9;                  ///< stop at this residual relative to the residual of the zero state
+  double newton_switch_tolerance = 1e-2;    ///< switch to Newton once the relative residual is below this
+  double spd_safety_factor = 0.9;           ///< ASPECT's factor keeping the Newton velocity block positive definite
+  unsigned int max_line_search_steps = 10;  ///< step halvings before a Newton step is given up for a Picard step
+};
+
+/// What the iteration did: the relative residual before each iteration (entry 0 is the Newtonian start).
+struct NonlinearSolverStatistics {
+  bool converged = false;
+  unsigned int picard_iterations = 0;
+  unsigned int newton_iterations = 0;
+  unsigned int line_search_halvings = 0;
+  double reference_residual = 0.0;  ///< residual norm of the zero state, which relative residuals divide by
+  std::vector<double> residual_history;
+  double relative_residual() const { return residual_history.empty() ? 0.0 : residual_history.back(); }
+  /// "0: 1, 1: 0.25, ..." for messages.
+  std::string history_text() const;
+};
+
+/// The nonlinear iteration did not reach its tolerance (or produced a non-finite state). The message names
+/// the iteration counts and gives the residual history; statistics() has the numbers.
+class NonlinearSolverFailure : public std::runtime_error {
+ public:
+  NonlinearSolverFailure(const std::string& what, NonlinearSolverStatistics statistics)
+      : std::runtime_error(what), statistics_(std::move(statistics)) {}
+  const NonlinearSolverStatistics& statistics() const { return statistics_; }
+
+ private:
+  NonlinearSolverStatistics statistics_;
+};
+
+}  // namespace bagnold::continuum

@@ -1,0 +1,2 @@
+# The deal.II continuum solver: rheology (unit), manufactured solution and the Bagnold chute (invariants).
+bagnold_add_test(invariants_chute LABEL invariants SOURCES test_chute.cpp LIBS bagnold_continuum)
