@@ -1,8 +1,7 @@
-// The chute scene against the exact Bagnold profile (bagnold_profile.h): the error at the finest mesh, the
-// observed convergence order, 3D against 2D, and the failure path of the nonlinear solver.
+// The chute scene against the exact Bagnold profile (bagnold_profile.h): the error at the finest mesh and the
+// observed convergence order, 3D against 2D, validity flags, and the failure path of the nonlinear solver.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -26,28 +25,126 @@ bc::ChuteSettings glass_bead_chute(unsigned int refinement, unsigned int dimensi
   return s;
 }
 
-bc::MuOfIRheology glass_beads(const bc::ChuteSettings& s) {
-  const bc::Regularization regularization{1e-7 * std::sqrt(s.gravity / s.grains.diameter),
-                                          1e-9 * s.solid_fraction * s.grains.density * s.gravity * s.depth};
-  return bc::MuOfIRheology(bagnold::fitting::jop_forterre_pouliquen_2006(), s.grains, regularization);
+// The regularisation in the units of the command's parameters: gamma_r in sqrt(g/d), p_min in phi rho_s g h.
+bc::MuOfIRheology glass_beads(const bc::ChuteSettings& s, double strain_rate_factor = 1e-3,
+                              double pressure_factor = 1e-4,
+                              std::optional<bagnold::fitting::ValidityRange> validity = std::nullopt) {
+  const bc::Regularization regularization{strain_rate_factor * std::sqrt(s.gravity / s.grains.diameter),
+                                          pressure_factor * s.solid_fraction * s.grains.density * s.gravity * s.depth};
+  return bc::MuOfIRheology(bagnold::fitting::jop_forterre_pouliquen_2006(), s.grains, regularization, std::nullopt,
+                           validity);
+}
+
+double largest_relative_profile_error(const bc::ChuteResult& r) {
+  double e = 0.0;
+  for (std::size_t k = 1; k < r.z.size(); ++k)
+    e = std::max(e, std::abs(r.velocity[k] / r.exact_velocity[k] - 1.0));
+  return e;
 }
 
 }  // namespace
 
-TEST(Chute, BagnoldProfileConvergence) {
-  std::vector<double> sizes, errors;
+// With the regularisation made negligible (gamma_r = 1e-7 sqrt(g/d), p_min = 1e-9 phi rho_s g h) the error is
+// the discretisation error alone. u ~ (h - z)^{3/2} at the free surface lies just outside H^2, so Q2 cannot give
+// its smooth-solution order 3: the interpolation error of a (h-z)^{3/2} profile is O(h^{3/2}) in the top cell,
+// which gives order 2 in L2 over the depth and order 3/2 at the surface. Measured (r = 2..7):
+// L2 6.1e-4 ... 6.0e-7 (order 2.00), surface 1.8e-3 ... 9.9e-6 (order 1.50).
+TEST(Chute, BagnoldProfileConvergesAtTheOrderOfTheSurfaceSingularity) {
+  std::vector<double> sizes, l2_errors, surface_errors;
   for (unsigned int r = 2; r <= 7; ++r) {
     const bc::ChuteSettings s = glass_bead_chute(r);
-    const auto t0 = std::chrono::steady_clock::now();
-    const bc::ChuteResult result = bc::run_chute(s, glass_beads(s));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double surface_error = std::abs(result.surface_velocity / result.exact.surface_velocity() - 1.0);
-    std::printf("r=%u h=%.3g dofs=%zu picard=%u newton=%u halvings=%u  |u-u_b|/|u_b| = %.3e  surface %.3e  p %.3e  (%.2f s)\n",
-                r, result.cell_size, result.dofs, result.solver.picard_iterations, result.solver.newton_iterations,
-                result.solver.line_search_halvings, result.relative_velocity_l2_error, surface_error,
-                result.relative_pressure_l2_error, seconds);
-    std::printf("   history %s\n", result.solver.history_text().c_str());
+    const bc::ChuteResult result = bc::run_chute(s, glass_beads(s, 1e-7, 1e-9));
     sizes.push_back(result.cell_size);
-    errors.push_back(result.relative_velocity_l2_error);
+    l2_errors.push_back(result.relative_velocity_l2_error);
+    surface_errors.push_back(std::abs(result.surface_velocity / result.exact.surface_velocity() - 1.0));
+    EXPECT_LT(result.relative_pressure_l2_error, 1e-12) << "the pressure is lithostatic, linear in z, so exact in Q1";
+    std::printf("h = %9.3e m  dofs %5zu  Picard %2u  Newton %u  |u_h - u|/|u| = %.3e  surface error %.3e\n",
+                result.cell_size, result.dofs, result.solver.picard_iterations, result.solver.newton_iterations,
+                l2_errors.back(), surface_errors.back());
   }
+  for (std::size_t k = 1; k < sizes.size(); ++k) {
+    const double l2_order = std::log(l2_errors[k - 1] / l2_errors[k]) / std::log(sizes[k - 1] / sizes[k]);
+    const double surface_order =
+        std::log(surface_errors[k - 1] / surface_errors[k]) / std::log(sizes[k - 1] / sizes[k]);
+    std::printf("observed order h = %9.3e: L2 %.3f  surface %.3f\n", sizes[k], l2_order, surface_order);
+    EXPECT_NEAR(l2_order, 2.0, 0.1);
+    if (k >= 2) EXPECT_NEAR(surface_order, 1.5, 0.15);
+  }
+  EXPECT_LT(l2_errors.back(), 1e-5);
+  EXPECT_LT(surface_errors.back(), 1e-4);
+}
+
+// The regularisation the command uses by default costs less than 1e-4 of the profile: at 32 cells across the
+// depth the whole profile is within 1% (measured: L2 3.6e-5, surface 1.3e-4).
+TEST(Chute, DefaultRegularisationKeepsTheProfileWithinOnePercent) {
+  const bc::ChuteSettings s = glass_bead_chute(5);
+  const bc::ChuteResult result = bc::run_chute(s, glass_beads(s));
+  EXPECT_NEAR(result.exact.inertial_number, 0.279 * (std::tan(25.0 * M_PI / 180) - 0.38186) /
+                                                (0.64347 - std::tan(25.0 * M_PI / 180)), 1e-10);
+  EXPECT_LT(largest_relative_profile_error(result), 0.01);
+  EXPECT_LT(result.relative_velocity_l2_error, 1e-3);
+  EXPECT_LT(std::abs(result.surface_velocity / result.exact.surface_velocity() - 1.0), 1e-3);
+  EXPECT_EQ(result.points_ill_posed, 0u) << "I_b = 0.13 lies inside the well-posed window";
+  EXPECT_EQ(result.points_outside_validity, 0u) << "the built-in law has no validity range";
+}
+
+// The discrete 3D problem is the 2D one extruded across the slope, and the solution is uniform across it, so
+// the two must agree to solver tolerance on the same depth mesh.
+TEST(Chute, ThreeDimensionalChuteEqualsTheTwoDimensionalOne) {
+  const bc::ChuteSettings s2 = glass_bead_chute(3, 2), s3 = glass_bead_chute(3, 3);
+  const bc::ChuteResult r2 = bc::run_chute(s2, glass_beads(s2)), r3 = bc::run_chute(s3, glass_beads(s3));
+  EXPECT_NEAR(r3.surface_velocity / r2.surface_velocity, 1.0, 1e-8);
+  EXPECT_NEAR(r3.relative_velocity_l2_error, r2.relative_velocity_l2_error, 1e-7);
+  EXPECT_LT(largest_relative_profile_error(r3), 0.01);
+  EXPECT_GT(r3.dofs, r2.dofs);
+}
+
+// A closure fitted on 0.2 <= I <= 0.5 used at I_b = 0.13 is used outside its data everywhere: every quadrature
+// point is counted.
+TEST(Chute, StatesOutsideTheClosureRangeAreCounted) {
+  const bc::ChuteSettings s = glass_bead_chute(2);
+  const bc::ChuteResult result = bc::run_chute(s, glass_beads(s, 1e-3, 1e-4, bagnold::fitting::ValidityRange{0.2, 0.5}));
+  EXPECT_GT(result.quadrature_points, 0u);
+  EXPECT_EQ(result.points_outside_validity, result.quadrature_points);
+  EXPECT_LT(result.max_inertial_number, 0.2);
+}
+
+// Too few iterations: the solver says so, with the residual history, and writes nothing.
+TEST(Chute, NonConvergenceReportsTheResidualHistoryAndWritesNothing) {
+  bc::ChuteSettings s = glass_bead_chute(3);
+  s.solver.max_iterations = 3;
+  s.output_directory = (std::filesystem::temp_directory_path() / "bagnold_test_chute_failure").string();
+  std::filesystem::remove_all(s.output_directory);
+  std::filesystem::create_directories(s.output_directory);
+  try {
+    bc::run_chute(s, glass_beads(s));
+    FAIL() << "three iterations cannot converge";
+  } catch (const bc::NonlinearSolverFailure& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("did not converge"), std::string::npos) << what;
+    EXPECT_NE(what.find("residual history: 0: "), std::string::npos) << what;
+    EXPECT_EQ(e.statistics().residual_history.size(), 4u);
+    EXPECT_FALSE(e.statistics().converged);
+    EXPECT_GT(e.statistics().relative_residual(), s.solver.tolerance);
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(s.output_directory));
+  std::filesystem::remove_all(s.output_directory);
+}
+
+// Below the angle of repose (tan theta < mu_s) no steady flow exists.
+TEST(Chute, NoSteadyFlowBelowTheStaticFrictionAngle) {
+  bc::ChuteSettings s = glass_bead_chute(2);
+  s.inclination = 15.0;
+  EXPECT_THROW(bc::run_chute(s, glass_beads(s)), std::domain_error);
+}
+
+// VTU and PVD are written after a converged solve.
+TEST(Chute, WritesVtuAndPvd) {
+  bc::ChuteSettings s = glass_bead_chute(2);
+  s.output_directory = (std::filesystem::temp_directory_path() / "bagnold_test_chute_output").string();
+  std::filesystem::create_directories(s.output_directory);
+  const bc::ChuteResult result = bc::run_chute(s, glass_beads(s));
+  ASSERT_EQ(result.output_files.size(), 2u);
+  for (const std::string& f : result.output_files) EXPECT_GT(std::filesystem::file_size(f), 100u) << f;
+  std::filesystem::remove_all(s.output_directory);
 }
