@@ -19,6 +19,7 @@
 
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
+#include "chute_command.h"
 #include "shear_cell.h"
 #include "shear_cell_output.h"
 #include "shear_cell_parameters.h"
@@ -39,6 +40,8 @@ const char* usage =
     "  shear-cell FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
     "                      simple shear in a Lees-Edwards cell; writes DIR/results.h5 (DIR defaults to\n"
     "                      the parameter file's name without .prm)\n"
+    "  chute FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
+    "                      steady mu(I) chute flow (deal.II) against the Bagnold profile; writes DIR/summary.h5 and VTU\n"
     "  params shear-cell   every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
@@ -139,6 +142,7 @@ int shear_cell(const std::vector<std::string>& args, const std::string& command_
 }
 
 int params(const std::vector<std::string>& args) {
+  if (args.size() == 1 && args[0] == "chute") return app::print_chute_parameters();
   if (args.size() != 1 || args[0] != "shear-cell") throw UsageError("params takes one command name: shear-cell");
   cli::ParameterHandler prm;
   app::declare_shear_cell_parameters(prm);
@@ -160,6 +164,7 @@ int main(int argc, char** argv) {
     const std::string command = args[0];
     args.erase(args.begin());
     if (command == "shear-cell") return shear_cell(args, command_line);
+    if (command == "chute") return app::chute_command(args, command_line);
     if (command == "params") return params(args);
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";
