@@ -20,3 +20,6 @@ add_subdirectory(continuum)
 # Command-line behaviour on bad input and unstable runs (a script driving the executable).
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS unit)
+add_test(NAME cli.chute COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_chute_command.sh $<TARGET_FILE:bagnold>
+         ${CMAKE_SOURCE_DIR}/studies/continuum/chute.prm)
+set_tests_properties(cli.chute PROPERTIES LABELS invariants)

@@ -1,3 +1,4 @@
 # The deal.II continuum solver: rheology (unit), manufactured solution and the Bagnold chute (invariants).
 bagnold_add_test(invariants_chute LABEL invariants SOURCES test_chute.cpp LIBS bagnold_continuum)
 bagnold_add_test(invariants_manufactured_stokes LABEL invariants SOURCES test_manufactured_stokes.cpp LIBS bagnold_continuum)
+bagnold_add_test(invariants_chute_command LABEL invariants SOURCES test_chute_command.cpp LIBS bagnold_chute_command)

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# bagnold chute: bad input gets one message naming the parameter, its value and the allowed range (exit 2,
+# nothing written); a run that does not converge exits with 3, gives the residual history and leaves nothing;
+# a good run writes summary.h5, chute.vtu and chute.pvd.
+set -u
+bagnold=$1
+example=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fails=0
+expect() {  # expect NAME CODE PATTERN... -- ARGS...
+  local name=$1 code=$2; shift 2
+  local patterns=()
+  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
+  shift
+  "$bagnold" "$@" > out.txt 2> err.txt
+  local rc=$?
+  if [ $rc != "$code" ]; then echo "FAIL $name: exit $rc, expected $code"; cat err.txt; fails=$((fails+1)); return; fi
+  for p in "${patterns[@]}"; do
+    grep -qF -- "$p" err.txt out.txt || { echo "FAIL $name: output lacks \"$p\""; cat err.txt; fails=$((fails+1)); return; }
+  done
+  echo "ok   $name"
+}
+cp "$example" run.prm
+small='--set Mesh/Refinement=3'
+expect negative-depth 2 'Chute/Depth' '"-1"' '(0, inf)' 'm' -- chute run.prm --set "Chute/Depth=-1"
+expect dimension 2 'Dimension' '"4"' '[2, 3]' -- chute run.prm --set "Dimension=4"
+expect law 2 'Rheology/Law' '"kinetic"' 'jop2006 | closure' -- chute run.prm --set "Rheology/Law=kinetic"
+expect below-repose 2 'Chute/Inclination' '"15"' 'no steady flow' -- chute run.prm --set "Chute/Inclination=15"
+expect mu2-below-mus 2 'Rheology/mu_2' 'must exceed' -- chute run.prm --set "Rheology/mu_2=0.3"
+expect no-closure 2 'Rheology/Closure file' -- chute run.prm --set "Rheology/Law=closure" --set "Rheology/Closure file=missing.json"
+expect closure-and-mu 2 'Rheology/mu_s' 'closure file' -- chute run.prm --set "Rheology/Law=closure" --set "Rheology/mu_s=0.4"
+[ ! -e run ] || { echo "FAIL: a rejected run created its output folder"; fails=$((fails+1)); }
+expect no-convergence 3 'did not converge' 'residual history: 0: ' 'nothing written' -- chute run.prm $small --set "Nonlinear solver/Max iterations=2" --output failed
+[ ! -e failed ] || { echo "FAIL no-convergence: output left behind: $(ls failed)"; fails=$((fails+1)); }
+expect params 0 'Particle diameter' 'kg/m^3' 'Inclination' 'degrees' -- params chute
+expect run 0 'surface velocity' -- chute run.prm $small --output good
+for f in summary.h5 chute.vtu chute.pvd; do
+  [ -s "good/$f" ] || { echo "FAIL run: good/$f missing"; fails=$((fails+1)); }
+done
+[ $fails = 0 ] && echo "all chute command-line checks passed" || exit 1
