@@ -1,0 +1,106 @@
+// The mu(I) rheology behind the Rheology interface: the viscosity derivatives the Newton solver relies on
+// (against central differences), the Barker-Gray partial regularisation (continuity, its well-posed window),
+// the well-posedness flags, the inverse of the friction curve and the closure reader's law check.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bagnold/continuum/rheology.h"
+
+namespace bc = bagnold::continuum;
+namespace bf = bagnold::fitting;
+
+namespace {
+
+const bc::GrainProperties glass{0.53e-3, 2450.0};
+const bc::Regularization mild{0.1, 0.01};
+
+double viscosity(const bc::Rheology& r, double gamma, double p) {
+  bc::RheologyOutputs out;
+  r.evaluate({{gamma}, {p}}, out);
+  return out.viscosity[0];
+}
+
+void expect_consistent_derivatives(const bc::Rheology& r, double gamma, double p) {
+  bc::RheologyOutputs out;
+  r.evaluate({{gamma}, {p}}, out);
+  const double dg = 1e-6 * gamma, dp = 1e-6 * std::abs(p);
+  const double fd_gamma = (viscosity(r, gamma + dg, p) - viscosity(r, gamma - dg, p)) / (2 * dg);
+  const double fd_p = (viscosity(r, gamma, p + dp) - viscosity(r, gamma, p - dp)) / (2 * dp);
+  EXPECT_NEAR(out.viscosity_derivative_strain_rate[0] / fd_gamma, 1.0, 1e-6) << "gamma " << gamma << " p " << p;
+  EXPECT_NEAR(out.viscosity_derivative_pressure[0] / fd_p, 1.0, 1e-6) << "gamma " << gamma << " p " << p;
+}
+
+}  // namespace
+
+TEST(MuOfIRheology, ViscosityIsFrictionTimesPressureOverStrainRate) {
+  const bc::MuOfIRheology r(bf::jop_forterre_pouliquen_2006(), glass, {1e-9, 1e-9});
+  bc::RheologyOutputs out;
+  r.evaluate({{10.0, 100.0}, {50.0, 50.0}}, out);
+  ASSERT_EQ(out.viscosity.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    const double gamma = k == 0 ? 10.0 : 100.0;
+    const double I = bf::inertial_number(gamma, 50.0, glass.diameter, glass.density);
+    EXPECT_NEAR(out.inertial_number[k], I, 1e-12 * I);
+    EXPECT_NEAR(out.friction[k], bf::mu_of_I(I, bf::jop_forterre_pouliquen_2006()), 1e-12);
+    EXPECT_NEAR(out.viscosity[k], out.friction[k] * 50.0 / gamma, 1e-9 * out.viscosity[k]);
+  }
+}
+
+TEST(MuOfIRheology, DerivativesMatchFiniteDifferences) {
+  const bc::MuOfIRheology standard(bf::jop_forterre_pouliquen_2006(), glass, mild);
+  const bc::MuOfIRheology partial(bf::jop_forterre_pouliquen_2006(), glass, mild, bc::PartialRegularization{});
+  for (const bc::MuOfIRheology* r : {&standard, &partial})
+    for (double gamma : {0.05, 1.0, 30.0, 3000.0})
+      for (double p : {-0.5, 0.02, 10.0, 1000.0}) expect_consistent_derivatives(*r, gamma, p);
+}
+
+// The values the design note derives for the Jop parameters with alpha = 1.9, mu_inf = 0.05: I_N1 = 1.94e-2,
+// A = 2.97e3; the curve is continuous there and the equations are well-posed down to tiny I.
+TEST(MuOfIRheology, BarkerGrayBranchAttachesAtTheLowerWellPosedEdge) {
+  const bc::MuOfIRheology r(bf::jop_forterre_pouliquen_2006(), glass, mild, bc::PartialRegularization{});
+  EXPECT_NEAR(r.lower_well_posed_inertial_number(), 1.94e-2, 0.01e-2);
+  EXPECT_NEAR(r.barker_gray_A() / 2.97e3, 1.0, 0.01);
+  const double I = r.lower_well_posed_inertial_number();
+  EXPECT_NEAR(r.friction_and_slope(I * (1 - 1e-12)).first, r.friction_and_slope(I * (1 + 1e-12)).first, 1e-9);
+  for (double low_I : {1e-6, 1e-4, 1e-3, 1e-2}) {
+    const auto [mu, slope] = r.friction_and_slope(low_I);
+    EXPECT_LT(bc::well_posedness_discriminant(mu, low_I * slope / mu), 0.0) << low_I;
+  }
+}
+
+TEST(MuOfIRheology, FlagsIllPosedStatesOutsideTheWindow) {
+  // Jop 2006: well-posed for 1.94e-2 < I < 0.852 (design note section 1.3).
+  const bc::MuOfIRheology r(bf::jop_forterre_pouliquen_2006(), glass, {1e-12, 1e-12});
+  const double p = 100.0, gamma_per_I = std::sqrt(p / glass.density) / glass.diameter;
+  bc::RheologyOutputs out;
+  r.evaluate({{1e-3 * gamma_per_I, 0.1 * gamma_per_I, 3.0 * gamma_per_I}, {p, p, p}}, out);
+  EXPECT_TRUE(out.ill_posed[0]);
+  EXPECT_FALSE(out.ill_posed[1]);
+  EXPECT_TRUE(out.ill_posed[2]);
+}
+
+TEST(MuOfIRheology, FlagsStatesOutsideTheValidityRange) {
+  const bc::MuOfIRheology r(bf::jop_forterre_pouliquen_2006(), glass, mild, std::nullopt, bf::ValidityRange{0.01, 0.3});
+  const double p = 100.0, gamma_per_I = std::sqrt(p / glass.density) / glass.diameter;
+  bc::RheologyOutputs out;
+  r.evaluate({{1e-3 * gamma_per_I, 0.1 * gamma_per_I, 1.0 * gamma_per_I}, {p, p, p}}, out);
+  EXPECT_TRUE(out.outside_validity[0]);
+  EXPECT_FALSE(out.outside_validity[1]);
+  EXPECT_TRUE(out.outside_validity[2]);
+}
+
+TEST(MuOfIRheology, InverseOfTheFrictionCurve) {
+  const bc::MuOfIRheology r(bf::jop_forterre_pouliquen_2006(), glass, mild);
+  const double mu = 0.466;
+  const auto c = bf::jop_forterre_pouliquen_2006();
+  EXPECT_NEAR(r.inertial_number_at_friction(mu), c.I_0 * (mu - c.mu_s) / (c.mu_2 - mu), 1e-12);
+  EXPECT_THROW(r.inertial_number_at_friction(0.3), std::domain_error);
+  EXPECT_THROW(r.inertial_number_at_friction(0.7), std::domain_error);
+}
+
+TEST(MuOfIRheology, ClosureOfAnotherLawIsRejected) {
+  bf::Closure closure;
+  closure.law = "kinetic-theory";
+  EXPECT_THROW(bc::rheology_from_closure(closure, glass, mild, std::nullopt), bf::ClosureFileError);
+}
