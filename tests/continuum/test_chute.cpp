@@ -109,6 +109,21 @@ TEST(Chute, StatesOutsideTheClosureRangeAreCounted) {
   EXPECT_LT(result.max_inertial_number, 0.2);
 }
 
+// The Bagnold profile holds for any increasing mu(I) with I_b = mu^{-1}(tan theta); on the Barker-Gray curve
+// (mu_inf = 0.05 shifts I_b) the solver must reproduce it as well as on the standard one.
+TEST(Chute, BarkerGrayCurveReproducesItsOwnBagnoldProfile) {
+  const bc::ChuteSettings s = glass_bead_chute(5);
+  const bc::Regularization regularization{1e-3 * std::sqrt(s.gravity / s.grains.diameter),
+                                          1e-4 * s.solid_fraction * s.grains.density * s.gravity * s.depth};
+  const bc::MuOfIRheology rheology(bagnold::fitting::jop_forterre_pouliquen_2006(), s.grains, regularization,
+                                   bc::PartialRegularization{});
+  const bc::ChuteResult result = bc::run_chute(s, rheology);
+  const bc::ChuteResult standard = bc::run_chute(s, glass_beads(s));
+  EXPECT_LT(result.exact.inertial_number, standard.exact.inertial_number);
+  EXPECT_LT(largest_relative_profile_error(result), 0.01);
+  EXPECT_LT(result.relative_velocity_l2_error, 1e-3);
+}
+
 // Too few iterations: the solver says so, with the residual history, and writes nothing.
 TEST(Chute, NonConvergenceReportsTheResidualHistoryAndWritesNothing) {
   bc::ChuteSettings s = glass_bead_chute(3);
