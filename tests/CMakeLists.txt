@@ -15,6 +15,7 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(invariants)
 add_subdirectory(validation)
+add_subdirectory(continuum)
 
 # Command-line behaviour on bad input and unstable runs (a script driving the executable).
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input.sh $<TARGET_FILE:bagnold>)
@@ -26,3 +27,7 @@ set_tests_properties(cli.sweep PROPERTIES LABELS unit)
 bagnold_add_test(cli_fit_command LABEL unit SOURCES cli/test_fit_command.cpp LIBS bagnold_fit_app bagnold_app_io)
 target_compile_definitions(cli_fit_command PRIVATE BAGNOLD_EXE="$<TARGET_FILE:bagnold>")
 add_dependencies(cli_fit_command bagnold)
+
+add_test(NAME cli.chute COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_chute_command.sh $<TARGET_FILE:bagnold>
+         ${CMAKE_SOURCE_DIR}/studies/continuum/chute.prm)
+set_tests_properties(cli.chute PROPERTIES LABELS invariants)

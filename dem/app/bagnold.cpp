@@ -18,6 +18,7 @@
 
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
+#include "chute_command.h"
 #include "fit_command.h"
 #include "shear_cell.h"
 #include "shear_cell_command.h"
@@ -51,7 +52,10 @@ const char* usage =
     "                      ...) and which physics it can drop or must keep\n"
     "  fit FILE.prm [--set \"Fit/Key=value\"]... [--output DIR]\n"
     "                      fits a closure law to a sweep table; writes DIR/closure.json and a report\n"
-    "  params shear-cell|sweep|fit\n"
+    "  chute FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
+    "                      steady mu(I) chute flow (deal.II) against the Bagnold profile; writes\n"
+    "                      DIR/summary.h5 and VTU\n"
+    "  params shear-cell|sweep|fit|chute\n"
     "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
@@ -135,12 +139,13 @@ int advise(const std::vector<std::string>& args) {
 }
 
 int params(const std::vector<std::string>& args) {
-  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit");
+  if (args.size() == 1 && args[0] == "chute") return app::print_chute_parameters();
+  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute");
   cli::ParameterHandler prm;
   if (args[0] == "shear-cell") app::declare_shear_cell_parameters(prm);
   else if (args[0] == "sweep") app::declare_sweep_parameters(prm);
   else if (args[0] == "fit") app::declare_fit_parameters(prm);
-  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit)");
+  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit, chute)");
   std::cout << prm.print_declarations();
   return ok;
 }
@@ -162,6 +167,7 @@ int main(int argc, char** argv) {
     if (command == "sweep") return sweep(args, command_line, argv[0]);
     if (command == "advise") return advise(args);
     if (command == "fit") return app::run_fit_command(args, command_line);
+    if (command == "chute") return app::chute_command(args, command_line);
     if (command == "params") return params(args);
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";
