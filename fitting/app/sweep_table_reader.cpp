@@ -78,10 +78,17 @@ DataTable read_sweep_hdf5(const std::filesystem::path& path) {
     if (set.id < 0) throw FitInputError(where + " is not a dataset");
     Handle type{H5Dget_type(set.id), H5Tclose};
     const H5T_class_t type_class = H5Tget_class(type.id);
-    if (type_class != H5T_FLOAT && type_class != H5T_INTEGER)
-      throw FitInputError(where + " is not numeric (every column of /points is float64)");
     Handle space{H5Dget_space(set.id), H5Sclose};
-    if (H5Sget_simple_extent_ndims(space.id) != 1) throw FitInputError(where + " is not one-dimensional");
+    // A text column (the error message of a failed point) or a non-vector is kept out of the
+    // numeric table; asking for it names the reason.
+    if (type_class != H5T_FLOAT && type_class != H5T_INTEGER) {
+      table.non_numeric[name] = where + " is not numeric";
+      continue;
+    }
+    if (H5Sget_simple_extent_ndims(space.id) != 1) {
+      table.non_numeric[name] = where + " is not one-dimensional";
+      continue;
+    }
     hsize_t n = 0;
     H5Sget_simple_extent_dims(space.id, &n, nullptr);
     if (!table.columns.empty() && n != table.rows())

@@ -28,6 +28,25 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+// One CSV line into fields: commas separate, a field in double quotes may hold commas and "" for a
+// quote (RFC 4180), as an error message column would.
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { fields.back() += '"'; ++i; }
+      else if (c == '"') quoted = false;
+      else fields.back() += c;
+    } else if (c == '"') quoted = true;
+    else if (c == ',') fields.emplace_back();
+    else fields.back() += c;
+  }
+  for (auto& f : fields) f = trim(f);
+  return fields;
+}
+
 bool parse_double(const std::string& text, double& x) {
   const std::string t = trim(text);
   if (t.empty()) return false;
@@ -49,6 +68,7 @@ bool DataTable::has(const std::string& name) const {
 
 const std::vector<double>& DataTable::column(const std::string& name) const {
   const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end() && non_numeric.count(name)) throw FitInputError(non_numeric.at(name));
   if (it == names.end()) {
     std::string present;
     for (const auto& n : names) present += (present.empty() ? "" : ", ") + n;
@@ -106,6 +126,7 @@ DataTable read_csv_table(const std::filesystem::path& path) {
   if (!in) throw FitInputError(path.string() + ": cannot open the sweep table");
   DataTable table;
   std::vector<std::vector<double>> columns;
+  std::vector<std::string> text_reason;  // why a column is not numeric; empty while it is
   std::string line;
   int line_number = 0;
   bool header = false;
@@ -113,7 +134,7 @@ DataTable read_csv_table(const std::filesystem::path& path) {
     ++line_number;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto fields = split(t, ',');
+    const auto fields = split_csv(t);
     if (!header) {
       for (const auto& f : fields) {
         if (f.empty()) throw FitInputError(path.string() + " line " + std::to_string(line_number) + ": empty column name");
@@ -122,6 +143,7 @@ DataTable read_csv_table(const std::filesystem::path& path) {
         table.names.push_back(f);
       }
       columns.resize(fields.size());
+      text_reason.resize(fields.size());
       header = true;
       continue;
     }
@@ -130,16 +152,22 @@ DataTable read_csv_table(const std::filesystem::path& path) {
                           std::to_string(fields.size()) + " fields, the header has " +
                           std::to_string(table.names.size()));
     for (std::size_t k = 0; k < fields.size(); ++k) {
-      double x;
-      if (!parse_double(fields[k], x))
-        throw FitInputError(path.string() + " line " + std::to_string(line_number) + ": column '" + table.names[k] +
-                            "' holds \"" + fields[k] + "\", not a number");
+      double x = std::numeric_limits<double>::quiet_NaN();
+      // A text column (an error message, say) is kept out of the numeric table; asking for it
+      // later names the first value that is not a number.
+      if (!parse_double(fields[k], x) && text_reason[k].empty() && !fields[k].empty())
+        text_reason[k] = path.string() + " line " + std::to_string(line_number) + ": column '" + table.names[k] +
+                         "' holds \"" + fields[k] + "\", not a number";
       columns[k].push_back(x);
     }
   }
   if (!header) throw FitInputError(path.string() + ": no header line (the file is empty)");
-  table.columns = std::move(columns);
-  return table;
+  DataTable numeric;
+  for (std::size_t k = 0; k < table.names.size(); ++k) {
+    if (text_reason[k].empty()) numeric.add(table.names[k], std::move(columns[k]));
+    else numeric.non_numeric[table.names[k]] = text_reason[k];
+  }
+  return numeric;
 }
 
 void write_csv_table(const DataTable& table, const std::filesystem::path& path) {

@@ -86,8 +86,24 @@ TEST(Sha256, KnownVectors) {
 TEST_F(FitCommand, Hdf5TableReadsBack) {
   const bf::DataTable t = mu_sweep();
   write_hdf5_sweep(t, work_dir() / "sweep.h5");
+  {  // A text column, as the error message of failed points might be stored: set aside, not fatal.
+    const hid_t file = H5Fopen((work_dir() / "sweep.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 8);
+    const hsize_t n = t.rows();
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t set = H5Dcreate2(file, "/points/error", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const std::vector<char> text(8 * n, 'x');
+    H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data());
+    H5Dclose(set);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Fclose(file);
+  }
   const bf::DataTable back = bagnold::app::read_sweep_table(work_dir() / "sweep.h5");
   ASSERT_EQ(back.rows(), t.rows());
+  EXPECT_EQ(back.non_numeric.count("error"), 1u);
+  EXPECT_FALSE(back.has("error"));
   for (std::size_t k = 0; k < t.names.size(); ++k) EXPECT_EQ(back.column(t.names[k]), t.columns[k]) << t.names[k];
   EXPECT_EQ(back.units.at("diameter"), "m");
   EXPECT_EQ(back.attributes.at("git_hash"), "feedc0de");

@@ -198,9 +198,14 @@ TEST(FitTable, CsvRoundTripAndErrors) {
   const bf::DataTable back = bf::read_csv_table(dir / "bagnold_test_table.csv");
   EXPECT_EQ(back.names, t.names);
   EXPECT_EQ(back.columns, t.columns);  // 17 digits round-trip exactly
-  std::ofstream(dir / "bagnold_test_bad.csv") << "# comment\na,b\n1,2\n\n3,x\n";
+  // A text column (quoted, with a comma) is set aside; asking for it names the first text value.
+  std::ofstream(dir / "bagnold_test_bad.csv") << "# comment\na,b,error\n1,2,\n\n3,x,\"diverged, dt too large\"\n";
+  const bf::DataTable mixed = bf::read_csv_table(dir / "bagnold_test_bad.csv");
+  EXPECT_EQ(mixed.names, std::vector<std::string>{"a"});
+  EXPECT_EQ(mixed.column("a"), (std::vector<double>{1, 3}));
+  EXPECT_EQ(mixed.non_numeric.count("error"), 1u);
   try {
-    bf::read_csv_table(dir / "bagnold_test_bad.csv");
+    mixed.column("b");
     FAIL() << "no error";
   } catch (const bf::FitInputError& e) {
     EXPECT_NE(std::string(e.what()).find("line 5: column 'b' holds \"x\""), std::string::npos) << e.what();

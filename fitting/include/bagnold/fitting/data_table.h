@@ -29,6 +29,9 @@ struct DataTable {
   std::vector<std::vector<double>> columns;    // columns[k] belongs to names[k]; all of length rows()
   std::map<std::string, std::string> units;    // optional, by column name
   std::map<std::string, std::string> attributes;  // file-level metadata (code_version, git_hash, ...)
+  /// Columns of the file that are not numbers (an error message column): name -> why, which
+  /// column() reports when such a column is asked for.
+  std::map<std::string, std::string> non_numeric;
 
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
   bool has(const std::string& name) const;
@@ -50,9 +53,10 @@ struct RowCondition {
 /// Parses "friction = 0.5; aspect_ratio >= 2" (';' or ',' between conditions; empty = no filter).
 std::vector<RowCondition> parse_filter(const std::string& text);
 
-/// Reads a CSV table: one header line of names, then one line of numbers per row; lines starting
-/// with '#' and blank lines are skipped; "nan", "inf" are accepted. Throws FitInputError with the
-/// file and line on malformed input.
+/// Reads a CSV table: one header line of names, then one line per row; lines starting with '#'
+/// and blank lines are skipped; "nan", "inf" and empty fields (NaN) are accepted, fields may be
+/// double-quoted (RFC 4180). A column holding text goes to non_numeric. Throws FitInputError with
+/// the file and line on malformed input (wrong number of fields, duplicate names).
 DataTable read_csv_table(const std::filesystem::path& path);
 void write_csv_table(const DataTable& table, const std::filesystem::path& path);
 
