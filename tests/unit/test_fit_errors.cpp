@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "bagnold/fitting/closure_file.h"
+#include "bagnold/fitting/closure_laws.h"
 #include "bagnold/fitting/closure_validity.h"
 #include "bagnold/fitting/fit.h"
 #include "../support/synthetic_sweep.h"
@@ -243,6 +244,11 @@ TEST(FitTable, ClosureOfAFitRoundTrips) {
   EXPECT_EQ(back.covariance, c.covariance);
   EXPECT_EQ(back.options.at("response"), "friction_coefficient");
   EXPECT_EQ(back.points, 12);
+  // The continuum side's view: the parameter struct of the law, and a clear error for another law.
+  const bf::MuOfIParameters<double> p = bf::mu_of_I_parameters(back);
+  EXPECT_EQ(p.I_0, c.parameters.at("I_0").value);
+  EXPECT_THROW(bf::phi_of_I_parameters(back), bf::ClosureFileError);
+  EXPECT_THROW(bf::stress_component(back), bf::ClosureFileError);
 }
 
 TEST(FitTable, ValidityWarnsOnceAndCounts) {
