@@ -66,7 +66,7 @@ inline StressComponent stress_component(const Closure& c) {
 }
 
 /// The kinetic-theory baseline of aeff-dilute and the kinetic-theory form (options.kinetic_theory).
-inline KineticTheory kinetic_theory(const Closure& c) {
+inline KineticTheory kinetic_theory_of(const Closure& c) {
   const auto it = c.options.find("kinetic_theory");
   if (it != c.options.end() && it->second == "lun") return KineticTheory::lun_1984;
   if (it != c.options.end() && it->second == "garzo-dufty") return KineticTheory::garzo_dufty_1999;
