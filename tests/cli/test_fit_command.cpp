@@ -22,9 +22,10 @@ using bagnold::test::logspace;
 
 namespace {
 
+// One folder per test, so that ctest -j runs them side by side.
 fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / "bagnold_test_fit_command";
-  return d;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::temp_directory_path() / ("bagnold_test_fit_command_" + std::string(info ? info->name() : "none"));
 }
 
 struct CommandResult {
