@@ -421,6 +421,14 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Kinetic theory", "lun", Pattern::selection({"lun", "garzo-dufty"}),
                     "Sphere baseline of aeff-dilute and of the kinetic-theory form: Lun et al. (1984) or Garzo & "
                     "Dufty (1999), Carnahan-Starling g0, at each point's restitution.");
+  prm.declare_entry("Radial distribution", "carnahan-starling",
+                    Pattern::selection({"carnahan-starling", "lun-savage", "chialvo-sundaresan"}),
+                    "g0 of the kinetic-theory baseline: Carnahan-Starling (finite up to nu = 1), Lun-Savage "
+                    "(diverges at the packing limit) or Chialvo-Sundaresan (diverges at phi_c, continued linearly "
+                    "from phi_c - 0.01).");
+  prm.declare_entry("Packing limit", "0.64", Pattern::real(0, 1, true, true),
+                    "nu_max of Lun-Savage or phi_c of Chialvo-Sundaresan (about 0.64 frictionless, 0.59 for "
+                    "particle friction 0.5); not used by Carnahan-Starling.");
   prm.declare_entry("Response", "", Pattern::anything(),
                     "Fitted column (its standard error is the column + _stderr). Empty: normalized_shear_stress "
                     "for aeff-dilute and stress-solid-fraction (normalized_pressure for chialvo-sun-sundaresan), "
@@ -506,6 +514,8 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     spec.law = prm.get("Fit/Law");
     spec.form = prm.get("Fit/Form");
     spec.kinetic_theory = prm.get("Fit/Kinetic theory");
+    spec.radial_distribution = prm.get("Fit/Radial distribution");
+    spec.packing_limit = prm.get_double("Fit/Packing limit");
     spec.response = prm.get("Fit/Response");
     spec.expression = prm.get("Fit/Expression");
     spec.parameters = split_names(prm.get("Fit/Parameters"));

@@ -88,6 +88,7 @@ void check_restitution(const FitData& d, std::size_t k) {
 struct StressSettings {
   StressComponent component;
   KineticTheory theory;
+  RadialDistributionChoice g0;
 };
 
 struct DiluteAeffForm : FormBase {
@@ -95,7 +96,7 @@ struct DiluteAeffForm : FormBase {
   StressSettings s;
   template <class T>
   T operator()(const T* p, const double* x) const {
-    return T(dilute_aeff_stress(x[1], x[0], x[2], s.component, s.theory, DiluteAeffParameters<T>{p[0], p[1]}));
+    return T(dilute_aeff_stress(x[1], x[0], x[2], s.component, s.theory, DiluteAeffParameters<T>{p[0], p[1]}, s.g0));
   }
   std::vector<double> initial_values(const FitData&) const { return {1.0, 2.0}; }
   std::vector<ParameterBound> bounds(const FitData&) const { return {{0.0, inf}, {-inf, inf}}; }
@@ -114,7 +115,7 @@ struct KineticTheoryForm : FormBase {
   template <class T>
   T operator()(const T* p, const double* x) const {
     return T(corrected_kinetic_theory_stress(x[0], x[1], s.component, s.theory,
-                                             KineticTheoryCorrectionParameters<T>{p[0], p[1]}));
+                                             KineticTheoryCorrectionParameters<T>{p[0], p[1]}, s.g0));
   }
   std::vector<double> initial_values(const FitData&) const { return {1.0, 0.0}; }
   std::vector<ParameterBound> bounds(const FitData&) const { return {{0.0, inf}, {-inf, inf}}; }
@@ -316,6 +317,16 @@ StressSettings stress_settings(const LawSpec& spec, const std::string& response)
   if (spec.kinetic_theory == "lun") s.theory = KineticTheory::lun_1984;
   else if (spec.kinetic_theory == "garzo-dufty") s.theory = KineticTheory::garzo_dufty_1999;
   else throw FitInputError("unknown kinetic theory '" + spec.kinetic_theory + "' (lun | garzo-dufty)");
+  using kinetic_theory::RadialDistribution;
+  if (spec.radial_distribution == "carnahan-starling") s.g0.model = RadialDistribution::carnahan_starling;
+  else if (spec.radial_distribution == "lun-savage") s.g0.model = RadialDistribution::lun_savage;
+  else if (spec.radial_distribution == "chialvo-sundaresan") s.g0.model = RadialDistribution::chialvo_sundaresan;
+  else
+    throw FitInputError("unknown radial distribution '" + spec.radial_distribution +
+                        "' (carnahan-starling | lun-savage | chialvo-sundaresan)");
+  if (!(spec.packing_limit > 0.0 && spec.packing_limit < 1.0))
+    throw FitInputError("packing limit " + std::to_string(spec.packing_limit) + " is not in (0, 1)");
+  s.g0.packing_limit = spec.packing_limit;
   return s;
 }
 
@@ -328,6 +339,17 @@ void describe(Form& f, std::string law, std::string response, std::vector<std::s
   f.inputs = std::move(inputs);
   f.formula = std::move(formula);
   f.options["response"] = f.response;
+}
+
+void set_kinetic_options(FormBase& f, const LawSpec& spec) {
+  f.options["kinetic_theory"] = spec.kinetic_theory;
+  f.options["radial_distribution"] = spec.radial_distribution;
+  if (spec.radial_distribution != "carnahan-starling") {
+    std::ostringstream limit;
+    limit.precision(17);
+    limit << spec.packing_limit;
+    f.options["packing_limit"] = limit.str();
+  }
 }
 
 std::string fixed_response(const LawSpec& spec, const std::string& column) {
@@ -352,8 +374,8 @@ std::unique_ptr<Law> make_law(const LawSpec& spec) {
     f.s = stress_settings(spec, response);
     describe(f, spec.law, response, {"c", "n"}, {"a_eff", "solid_fraction", "restitution"},
              response + " = sigma*_sphere(nu, e) c A_eff^(-n), sphere baseline " + theory_name +
-                 " with Carnahan-Starling g0");
-    f.options["kinetic_theory"] = spec.kinetic_theory;
+                 " with " + spec.radial_distribution + " g0");
+    set_kinetic_options(f, spec);
     return std::make_unique<AutoDiffLaw<DiluteAeffForm>>(f);
   }
   if (spec.law == "stress-solid-fraction") {
@@ -364,9 +386,9 @@ std::unique_ptr<Law> make_law(const LawSpec& spec) {
       KineticTheoryForm f;
       f.s = stress_settings(spec, response);
       describe(f, spec.law, response, {"c", "b"}, {"solid_fraction", "restitution"},
-               response + " = sigma*_KT(nu, e) c (1 + b nu), " + theory_name + " with Carnahan-Starling g0");
+               response + " = sigma*_KT(nu, e) c (1 + b nu), " + theory_name + " with " + spec.radial_distribution + " g0");
       f.options["form"] = spec.form;
-      f.options["kinetic_theory"] = spec.kinetic_theory;
+      set_kinetic_options(f, spec);
       return std::make_unique<AutoDiffLaw<KineticTheoryForm>>(f);
     }
     stress_settings(spec, response);  // checks the response

@@ -99,6 +99,10 @@ TEST(FitCoverage, KineticTheoryCorrection) {
   spec.form = "kinetic-theory";
   expect_coverage("stress-nu kinetic-theory",
                   Case{spec, {1.1, 0.5}, along("solid_fraction", linspace(0.05, 0.5, 10)), relative(0.03)});
+  spec.radial_distribution = "chialvo-sundaresan";
+  spec.packing_limit = 0.62;
+  expect_coverage("stress-nu kinetic-theory (CS g0)",
+                  Case{spec, {0.8, -0.4}, along("solid_fraction", linspace(0.05, 0.58, 10)), relative(0.03)});
 }
 
 TEST(FitCoverage, JammingDivergence) {

@@ -43,6 +43,14 @@ std::vector<Probe> probes() {
       s.form = "kinetic-theory";
       out.push_back({s, {{0.05, 0.9}, {0.3, 0.8}, {0.5, 0.95}}, {{1.0, 0.0}, {1.2, 0.8}}});
     }
+  for (const char* g0 : {"lun-savage", "chialvo-sundaresan"}) {
+    bf::LawSpec s{"stress-solid-fraction", "normalized_pressure", "kinetic-theory"};
+    s.radial_distribution = g0;
+    s.packing_limit = 0.62;
+    out.push_back({s, {{0.05, 0.9}, {0.4, 0.8}, {0.6, 0.95}}, {{1.0, 0.0}, {1.2, 0.8}}});
+    s.law = "aeff-dilute";
+    out.push_back({s, dilute_x, {{1.0, 2.0}, {0.7, 1.3}}});
+  }
   bf::LawSpec jam{"stress-solid-fraction", "normalized_pressure", "jamming"};
   out.push_back({jam, {{0.3}, {0.5}, {0.58}}, {{0.05, 0.6, 2.0}, {1.3, 0.63, 1.4}}});
   bf::LawSpec css{"stress-solid-fraction", "normalized_pressure", "chialvo-sun-sundaresan"};
@@ -85,7 +93,9 @@ double jacobian_error(const ceres::CostFunction& cost, std::vector<double> p) {
 
 std::string title(const bf::LawSpec& s) {
   return s.law + (s.law == "stress-solid-fraction" ? "/" + s.form : "") +
-         (s.law == "aeff-dilute" || (s.law == "stress-solid-fraction" && s.form == "kinetic-theory") ? "/" + s.kinetic_theory : "") + " " +
+         (s.law == "aeff-dilute" || (s.law == "stress-solid-fraction" && s.form == "kinetic-theory")
+              ? "/" + s.kinetic_theory + "/" + s.radial_distribution
+              : "") + " " +
          (s.response.empty() ? "" : s.response);
 }
 

@@ -27,16 +27,23 @@ enum class StressComponent { pressure, shear_stress };
 /// Which kinetic theory supplies the sphere baseline.
 enum class KineticTheory { lun_1984, garzo_dufty_1999 };
 
+/// The radial distribution at contact of the baseline and its packing limit (kinetic_theory.h).
+struct RadialDistributionChoice {
+  kinetic_theory::RadialDistribution model = kinetic_theory::RadialDistribution::carnahan_starling;
+  double packing_limit = 0.64;  // nu_max (Lun-Savage) or phi_c (Chialvo-Sundaresan)
+};
+
 /**
  * Sphere baseline of kinetic theory in steady simple shear (physics-references.md 5.1):
  * p* = H J / K or tau* = J^(3/2) / K^(1/2), with the coefficients of the selected theory and the
- * Carnahan-Starling g0 (dilute and moderately dense flow; the dense branch is the jamming form).
+ * selected g0 (Carnahan-Starling by default: dilute and moderately dense flow).
  * Requires e < 1 (no steady state without dissipation).
  */
 template <class T>
-T kinetic_theory_stress(const T& nu, double e, StressComponent component, KineticTheory theory) {
+T kinetic_theory_stress(const T& nu, double e, StressComponent component, KineticTheory theory,
+                        RadialDistributionChoice g = {}) {
   namespace kt = kinetic_theory;
-  const T g0 = kt::g0_carnahan_starling(nu);
+  const T g0 = kt::radial_distribution(g.model, nu, g.packing_limit);
   const kt::Coefficients<T> c =
       theory == KineticTheory::lun_1984 ? kt::lun_1984(nu, e, g0) : kt::garzo_dufty_1999(nu, e, g0);
   const kt::SimpleShear<T> s = kt::simple_shear(c);
@@ -53,12 +60,12 @@ struct DiluteAeffParameters {
 
 template <class T, class P>
 auto dilute_aeff_stress(const T& nu, const T& a_eff, double e, StressComponent component, KineticTheory theory,
-                        const DiluteAeffParameters<P>& p) {
+                        const DiluteAeffParameters<P>& p, RadialDistributionChoice g = {}) {
   using std::exp;
   using std::log;
   // A*^(-n) = exp(-n ln A*): defined for A* > 0 and differentiable in n at A* = 1 (pow is not
   // always, for Jets).
-  return kinetic_theory_stress(nu, e, component, theory) * p.c * exp(-p.n * log(a_eff));
+  return kinetic_theory_stress(nu, e, component, theory, g) * p.c * exp(-p.n * log(a_eff));
 }
 
 /// sigma*(nu) = sigma*_KT(nu, e) c (1 + b nu): the kinetic-theory baseline times a fitted linear
@@ -71,8 +78,8 @@ struct KineticTheoryCorrectionParameters {
 
 template <class T, class P>
 auto corrected_kinetic_theory_stress(const T& nu, double e, StressComponent component, KineticTheory theory,
-                                     const KineticTheoryCorrectionParameters<P>& p) {
-  return kinetic_theory_stress(nu, e, component, theory) * p.c * (1.0 + p.b * nu);
+                                     const KineticTheoryCorrectionParameters<P>& p, RadialDistributionChoice g = {}) {
+  return kinetic_theory_stress(nu, e, component, theory, g) * p.c * (1.0 + p.b * nu);
 }
 
 /// sigma*(nu) = k (nu_c - nu)^(-alpha): the divergence of the stresses at the jamming fraction

@@ -73,4 +73,20 @@ inline KineticTheory kinetic_theory_of(const Closure& c) {
   throw ClosureFileError("closure " + c.law + " does not name its kinetic theory (options.kinetic_theory)");
 }
 
+/// The g0 of the kinetic-theory baseline (options.radial_distribution, packing_limit); closures
+/// that do not name one use Carnahan-Starling.
+inline RadialDistributionChoice radial_distribution_of(const Closure& c) {
+  using kinetic_theory::RadialDistribution;
+  RadialDistributionChoice g;
+  const auto it = c.options.find("radial_distribution");
+  const std::string name = it == c.options.end() ? "carnahan-starling" : it->second;
+  if (name == "lun-savage") g.model = RadialDistribution::lun_savage;
+  else if (name == "chialvo-sundaresan") g.model = RadialDistribution::chialvo_sundaresan;
+  else if (name != "carnahan-starling")
+    throw ClosureFileError("closure " + c.law + " has an unknown radial distribution '" + name + "'");
+  if (const auto limit = c.options.find("packing_limit"); limit != c.options.end())
+    g.packing_limit = std::stod(limit->second);
+  return g;
+}
+
 }  // namespace bagnold::fitting

@@ -91,6 +91,8 @@ struct LawSpec {
   std::string response;             // empty: the law's default column
   std::string form = "kinetic-theory";  // stress-solid-fraction: kinetic-theory | jamming | chialvo-sun-sundaresan
   std::string kinetic_theory = "lun";   // lun | garzo-dufty
+  std::string radial_distribution = "carnahan-starling";  // | lun-savage | chialvo-sundaresan
+  double packing_limit = 0.64;                             // nu_max or phi_c of that g0
   std::string expression;           // law expression: right-hand side in columns and parameters
   std::vector<std::string> parameters;  // law expression: parameter names
   std::vector<std::string> columns;     // law expression: the table's column names (the variables it may use)
