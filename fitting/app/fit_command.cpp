@@ -149,6 +149,14 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
       warnings.push_back("the fitted rows have more than one " + std::string(col) +
                          "; closure.json records the first (" + fmt(first) + ")");
   }
+  if (c.options.count("form") && c.options.at("form") == "chialvo-sun-sundaresan" && s.table.has("shear_rate")) {
+    const auto& v = s.table.column("shear_rate");
+    const auto [lo, hi] = std::minmax_element(data.rows.begin(), data.rows.end(),
+                                              [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+    if (v[*hi] > v[*lo] * (1 + 1e-9))
+      warnings.push_back("the fitted points span shear rates " + fmt(v[*lo]) + " to " + fmt(v[*hi]) +
+                         " 1/s: the intermediate branch a_int of the blend is a constant only at one shear rate");
+  }
   c.provenance["sweep_file"] = fs::absolute(s.sweep).lexically_normal().string();
   c.provenance["sweep_sha256"] = sha256_file(s.sweep);
   c.provenance["code_version"] = bagnold::version;
@@ -407,8 +415,8 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.enter_subsection("Fit");
   prm.declare_entry("Sweep file", "sweep/sweep.h5", Pattern::anything(),
                     "The sweep table to fit: DIR/sweep.h5 (HDF5, group /points) or DIR/sweep.csv, as written by "
-                    "bagnold sweep, or the folder DIR (its sweep.h5, else sweep.csv). A relative path is taken from the current folder, else from the parameter "
-                    "file's folder.");
+                    "bagnold sweep, or the folder DIR (its sweep.h5, else sweep.csv). A relative path is taken "
+                    "from the current folder, else from the parameter file's folder.");
   prm.declare_entry("Law", "mu-of-I",
                     Pattern::selection({"aeff-dilute", "stress-solid-fraction", "mu-of-I", "phi-of-I", "expression"}),
                     "Closure form. aeff-dilute: sigma* = sigma*_sphere(nu, e) c A_eff^(-n) (fits c, n); "
@@ -417,7 +425,8 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Form", "kinetic-theory", Pattern::selection({"kinetic-theory", "jamming", "chialvo-sun-sundaresan"}),
                     "For stress-solid-fraction: kinetic-theory: sigma*_KT(nu, e) c (1 + b nu) (fits c, b); "
                     "jamming: k (nu_c - nu)^(-alpha) (fits k, nu_c, alpha); chialvo-sun-sundaresan: pressure "
-                    "1/((phi_c - nu)^2/b^2 + 1/a_int) (fits b, phi_c, a_int).");
+                    "1/((phi_c - nu)^2/b^2 + 1/a_int) (fits b, phi_c, a_int; a_int, the intermediate branch, is a "
+                    "constant only at one shear rate and contact stiffness: filter on shear_rate).");
   prm.declare_entry("Kinetic theory", "lun", Pattern::selection({"lun", "garzo-dufty"}),
                     "Sphere baseline of aeff-dilute and of the kinetic-theory form: Lun et al. (1984) or Garzo & "
                     "Dufty (1999), Carnahan-Starling g0, at each point's restitution.");
