@@ -239,7 +239,7 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
       << " non-finite skipped)\n";
   rep << "weights      " << (selection.weighted ? "1/stderr^2 of " + law.response() + "_stderr" : "none")
       << ", robust loss " << s.options.robust_loss
-      << (s.options.robust_loss != "none" ? " (scale " + fmt(s.options.robust_scale) + " stderr)" : "") << "\n";
+      << (s.options.robust_loss != "none" ? " (scale " + fmt(s.options.robust_scale) + (selection.weighted ? " stderr)" : " in units of the response)") : "") << "\n";
   rep << "covariance   " << (s.options.scale_covariance ? "scaled by chi2_reduced" : "absolute (stderr taken as exact)")
       << "\n\n";
   rep << std::left << std::setw(12) << "parameter" << std::right << std::setw(14) << "value" << std::setw(12)
@@ -468,7 +468,8 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Robust loss", "none", Pattern::selection({"none", "huber", "cauchy", "soft-l1"}),
                     "Robust loss on the normalized residuals (y - f)/stderr, to reduce the pull of outliers.");
   prm.declare_entry("Robust loss scale", "2", Pattern::real(0, inf, true),
-                    "Residual (in standard errors) beyond which the robust loss grows slower than quadratically.");
+                    "Residual (in standard errors; in units of the response with Weights = none) beyond which the "
+                    "robust loss grows slower than quadratically.");
   prm.declare_entry("Scale covariance", "false", Pattern::boolean(),
                     "Multiply the covariance by the reduced chi-square (when the standard errors are only "
                     "relative weights).");
