@@ -202,7 +202,8 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
     }
     out << "x,y,stderr,prediction,group,row\n" << std::setprecision(12);
     for (std::size_t i = 0; i < data.size(); ++i)
-      out << (data.inputs[i].empty() ? double(i) : data.inputs[i][0]) << ',' << data.y[i] << ',' << data.sigma[i]
+      out << (data.inputs[i].empty() ? double(i) : data.inputs[i][0]) << ',' << data.y[i] << ','
+          << (r.effective_sigma.empty() ? data.sigma[i] : r.effective_sigma[i])
           << ',' << law.predict(r.values.data(), data.inputs[i]) << ',' << point_group[i] << ',' << data.rows[i]
           << '\n';
   }
@@ -240,6 +241,8 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
   rep << "weights      " << (selection.weighted ? "1/stderr^2 of " + law.response() + "_stderr" : "none")
       << ", robust loss " << s.options.robust_loss
       << (s.options.robust_loss != "none" ? " (scale " + fmt(s.options.robust_scale) + (selection.weighted ? " stderr)" : " in units of the response)") : "") << "\n";
+  if (!r.effective_sigma.empty())
+    rep << "abscissa     " << data.input_names[0] << "_stderr propagated (effective variance)\n";
   rep << "covariance   " << (s.options.scale_covariance ? "scaled by chi2_reduced" : "absolute (stderr taken as exact)")
       << "\n\n";
   rep << std::left << std::setw(12) << "parameter" << std::right << std::setw(14) << "value" << std::setw(12)
@@ -463,6 +466,10 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Weights", "stderr", Pattern::selection({"stderr", "none"}),
                     "stderr: weighted least squares with the DEM standard errors; none: unit weights, the "
                     "covariance is then scaled by the reduced chi-square.");
+  prm.declare_entry("Abscissa errors", "false", Pattern::boolean(),
+                    "Propagate the standard error of the law's first input too (inertial_number_stderr for "
+                    "mu-of-I, solid_fraction_stderr for stress-solid-fraction), by the effective variance "
+                    "s_eff^2 = s_y^2 + (df/dx)^2 s_x^2, iterated with the fit.");
   prm.declare_entry("Use unconverged points", "false", Pattern::boolean(),
                     "Fit rows with converged = 0 (the run stopped before its error target) too.");
   prm.declare_entry("Robust loss", "none", Pattern::selection({"none", "huber", "cauchy", "soft-l1"}),
@@ -543,6 +550,7 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     selection.filter = bf::parse_filter(prm.get("Fit/Filter"));
     selection.use_unconverged = prm.get_bool("Fit/Use unconverged points");
     selection.weighted = prm.get("Fit/Weights") == "stderr";
+    selection.abscissa_errors = prm.get_bool("Fit/Abscissa errors");
     bf::FitOptions options;
     options.initial_values = prm.get_list_of_doubles("Fit/Initial values");
     if (!options.initial_values.empty() && options.initial_values.size() != names.size())
@@ -553,6 +561,7 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     options.scale_covariance = prm.get_bool("Fit/Scale covariance") || !selection.weighted;
     options.bootstrap_samples = static_cast<int>(prm.get_integer("Fit/Bootstrap samples"));
     options.seed = static_cast<std::uint64_t>(prm.get_integer("Fit/Seed"));
+    options.abscissa_errors = selection.abscissa_errors;
 
     FitSetup setup{prm, table, sweep, *law, spec, options, command_line};
     const std::string groups_text = prm.get("Fit/Group by");

@@ -148,6 +148,13 @@ Selection select_points(const DataTable& table, const Law& law, const SelectionO
     throw FitInputError("the sweep table has no column '" + stderr_name + "' to weight " + law.response() +
                         " with (set Fit/Weights = none for an unweighted fit)");
   const std::vector<double>* s = options.weighted ? &table.column(stderr_name) : nullptr;
+  const std::vector<double>* sx = nullptr;
+  if (options.abscissa_errors && !sel.data.input_names.empty()) {
+    const std::string name = sel.data.input_names[0] + "_stderr";
+    if (!table.has(name))
+      throw FitInputError("the sweep table has no column '" + name + "' for the abscissa errors (Fit/Abscissa errors)");
+    sx = &table.column(name);
+  }
   std::vector<const std::vector<double>*> inputs;
   for (const auto& n : sel.data.input_names) inputs.push_back(&table.column(n));
   std::vector<const std::vector<double>*> filter_columns;
@@ -162,7 +169,7 @@ Selection select_points(const DataTable& table, const Law& law, const SelectionO
     for (std::size_t c = 0; c < options.filter.size() && keep; ++c) keep = options.filter[c].accepts((*filter_columns[c])[r]);
     if (!keep) { ++sel.filtered; continue; }
     std::vector<double> x;
-    bool finite = std::isfinite(y[r]) && (!s || std::isfinite((*s)[r]));
+    bool finite = std::isfinite(y[r]) && (!s || std::isfinite((*s)[r])) && (!sx || std::isfinite((*sx)[r]));
     for (const auto* in : inputs) {
       x.push_back((*in)[r]);
       finite = finite && std::isfinite(x.back());
@@ -171,12 +178,54 @@ Selection select_points(const DataTable& table, const Law& law, const SelectionO
     sel.data.inputs.push_back(std::move(x));
     sel.data.y.push_back(y[r]);
     sel.data.sigma.push_back(s ? (*s)[r] : 1.0);
+    if (sx) sel.data.sigma_x.push_back((*sx)[r]);
     sel.data.rows.push_back(r);
   }
   return sel;
 }
 
+namespace {
+FitResult fit_with_fixed_weights(const Law& law, const FitData& data, const FitOptions& options);
+}
+
 FitResult fit(const Law& law, const FitData& data, const FitOptions& options) {
+  if (!options.abscissa_errors || data.sigma_x.empty()) return fit_with_fixed_weights(law, data, options);
+  if (data.sigma_x.size() != data.size()) throw std::invalid_argument("FitData::sigma_x has the wrong length");
+  // Effective variance: refit with the abscissa errors mapped through the slope of the current fit
+  // until the weights settle (a few rounds; the slope changes little once the fit is close).
+  FitData working = data;
+  FitOptions round = options;
+  round.bootstrap_samples = 0;
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    const FitResult r = fit_with_fixed_weights(law, working, round);
+    round.initial_values = r.values;
+    double change = 0.0;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      std::vector<double> x = data.inputs[i];
+      const double h = 1e-6 * std::max(std::abs(x[0]), 1e-12);
+      x[0] = data.inputs[i][0] + h;
+      const double up = law.predict(r.values.data(), x);
+      x[0] = data.inputs[i][0] - h;
+      const double down = law.predict(r.values.data(), x);
+      const double slope = (up - down) / (2 * h);
+      const double s = std::sqrt(data.sigma[i] * data.sigma[i] + slope * slope * data.sigma_x[i] * data.sigma_x[i]);
+      if (!std::isfinite(s)) throw FitError("the effective standard error of row " + std::to_string(data.rows[i]) +
+                                            " is not finite (the law's slope there is not)");
+      change = std::max(change, std::abs(s - working.sigma[i]) / working.sigma[i]);
+      working.sigma[i] = s;
+    }
+    if (change < 1e-6) break;
+  }
+  FitOptions last = options;
+  last.initial_values = round.initial_values;
+  FitResult r = fit_with_fixed_weights(law, working, last);
+  r.effective_sigma = working.sigma;
+  return r;
+}
+
+namespace {
+
+FitResult fit_with_fixed_weights(const Law& law, const FitData& data, const FitOptions& options) {
   const std::vector<std::string> names = law.parameter_names();
   const std::size_t k = names.size();
   check_data(law, data);
@@ -292,6 +341,8 @@ FitResult fit(const Law& law, const FitData& data, const FitOptions& options) {
   }
   return r;
 }
+
+}  // namespace
 
 Prediction predict(const Law& law, const FitResult& fit, const std::vector<double>& x) {
   Prediction out;

@@ -225,6 +225,9 @@ TEST_F(FitCommand, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("Initial values has 2 value(s)"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(work_dir() / "f"));
+  r = run_bagnold("fit f.prm --set \"Fit/Abscissa errors=true\"");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("no column 'inertial_number_stderr' for the abscissa errors"), std::string::npos) << r.out;
   r = run_bagnold("params fit");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("Bootstrap samples"), std::string::npos);

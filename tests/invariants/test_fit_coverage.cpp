@@ -170,3 +170,45 @@ TEST(FitCoverage, BootstrapAgreesWithCovariance) {
     EXPECT_LT(ratio[j], 1.4);
   }
 }
+
+// Errors in the abscissa (the measured inertial number scatters too): the effective variance keeps
+// the intervals honest; ignoring the abscissa errors makes them too narrow.
+TEST(FitCoverage, AbscissaErrorsByEffectiveVariance) {
+  const auto law = bf::make_law({"mu-of-I"});
+  const std::vector<double> truth = {0.38, 0.64, 0.279};
+  const auto I = logspace(1e-3, 0.5, 15);
+  std::vector<double> with(3), without(3);
+  const int trials = 100;
+  for (int t = 0; t < trials; ++t) {
+    std::mt19937_64 rng(20000 + t);
+    bf::DataTable table = bagnold::test::synthetic_table(*law, truth, along("inertial_number", I),
+                                                         [](double) { return 0.002; }, rng);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    auto& measured = table.columns[std::find(table.names.begin(), table.names.end(), "inertial_number") -
+                                   table.names.begin()];
+    std::vector<double> sx;
+    for (double& x : measured) {
+      sx.push_back(0.1 * x);
+      x += sx.back() * gauss(rng);
+    }
+    table.add("inertial_number_stderr", sx);
+    bf::SelectionOptions select;
+    select.abscissa_errors = true;
+    const bf::FitData data = bf::select_points(table, *law, select).data;
+    ASSERT_EQ(data.sigma_x.size(), data.size());
+    bf::FitOptions options;
+    options.abscissa_errors = true;
+    const bf::FitResult r = bf::fit(*law, data, options);
+    const bf::FitResult naive = bf::fit(*law, data);
+    for (int j = 0; j < 3; ++j) {
+      with[j] += std::abs(r.values[j] - truth[j]) <= 1.959964 * r.standard_errors[j] ? 1.0 / trials : 0.0;
+      without[j] += std::abs(naive.values[j] - truth[j]) <= 1.959964 * naive.standard_errors[j] ? 1.0 / trials : 0.0;
+    }
+  }
+  for (int j = 0; j < 3; ++j) {
+    std::printf("abscissa errors, parameter %d: in 95%% %.2f with effective variance, %.2f ignoring them\n", j, with[j],
+                without[j]);
+    EXPECT_GE(with[j], 0.90);
+  }
+  EXPECT_LT(*std::min_element(without.begin(), without.end()), 0.85);
+}

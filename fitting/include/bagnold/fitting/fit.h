@@ -44,6 +44,7 @@ struct FitData {
   std::vector<std::vector<double>> inputs;  // inputs[i][k]: point i, input k
   std::vector<double> y;
   std::vector<double> sigma;
+  std::vector<double> sigma_x;    // standard error of the first input; empty when not used
   std::vector<std::size_t> rows;  // row of the sweep table each point came from
   std::size_t size() const { return y.size(); }
 };
@@ -105,6 +106,7 @@ struct SelectionOptions {
   std::vector<RowCondition> filter;
   bool use_unconverged = false;  // rows with converged = 0 are skipped unless set
   bool weighted = true;          // false: unit standard errors (the covariance is then chi2-scaled)
+  bool abscissa_errors = false;  // read the first input's standard error (column + "_stderr") too
 };
 
 /// Rows kept and why the others were dropped.
@@ -125,6 +127,9 @@ struct FitOptions {
   int bootstrap_samples = 0;
   std::uint64_t seed = 1;
   int max_iterations = 500;
+  /// Propagate FitData::sigma_x by the effective variance method (Orear 1982): the weight of
+  /// point i is 1 / (s_i^2 + (df/dx)^2 sx_i^2), df/dx at the current fit, iterated to a fixed point.
+  bool abscissa_errors = false;
 };
 
 struct FitResult {
@@ -147,11 +152,13 @@ struct FitResult {
   // Bootstrap over points (empty when not requested or fewer than 10 refits converged): half the
   // 15.9-84.1 percentile range of the refitted values, one standard error for a Gaussian.
   std::vector<double> bootstrap_standard_errors;
+  std::vector<double> effective_sigma;  // abscissa_errors: sqrt(s^2 + (df/dx)^2 sx^2) per point
   int bootstrap_successes = 0;
   int bootstrap_samples = 0;
 };
 
-/// Fits the law to the data (throws FitInputError or FitError; see the file comment).
+/// Fits the law to the data (throws FitInputError or FitError; see the file comment). With
+/// abscissa_errors, FitResult::effective_sigma holds the weights' standard errors used.
 FitResult fit(const Law& law, const FitData& data, const FitOptions& options = {});
 
 /// Value and one-sigma band of the fitted law at x (delta method: g^T C g, g = df/dp by central
