@@ -149,6 +149,14 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
       warnings.push_back("the fitted rows have more than one " + std::string(col) +
                          "; closure.json records the first (" + fmt(first) + ")");
   }
+  if (c.options.count("form") && c.options.at("form") == "chialvo-sun-sundaresan" && s.table.has("shear_rate")) {
+    const auto& v = s.table.column("shear_rate");
+    const auto [lo, hi] = std::minmax_element(data.rows.begin(), data.rows.end(),
+                                              [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+    if (v[*hi] > v[*lo] * (1 + 1e-9))
+      warnings.push_back("the fitted points span shear rates " + fmt(v[*lo]) + " to " + fmt(v[*hi]) +
+                         " 1/s: the intermediate branch a_int of the blend is a constant only at one shear rate");
+  }
   c.provenance["sweep_file"] = fs::absolute(s.sweep).lexically_normal().string();
   c.provenance["sweep_sha256"] = sha256_file(s.sweep);
   c.provenance["code_version"] = bagnold::version;
@@ -194,7 +202,8 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
     }
     out << "x,y,stderr,prediction,group,row\n" << std::setprecision(12);
     for (std::size_t i = 0; i < data.size(); ++i)
-      out << (data.inputs[i].empty() ? double(i) : data.inputs[i][0]) << ',' << data.y[i] << ',' << data.sigma[i]
+      out << (data.inputs[i].empty() ? double(i) : data.inputs[i][0]) << ',' << data.y[i] << ','
+          << (r.effective_sigma.empty() ? data.sigma[i] : r.effective_sigma[i])
           << ',' << law.predict(r.values.data(), data.inputs[i]) << ',' << point_group[i] << ',' << data.rows[i]
           << '\n';
   }
@@ -231,7 +240,9 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
       << " non-finite skipped)\n";
   rep << "weights      " << (selection.weighted ? "1/stderr^2 of " + law.response() + "_stderr" : "none")
       << ", robust loss " << s.options.robust_loss
-      << (s.options.robust_loss != "none" ? " (scale " + fmt(s.options.robust_scale) + " stderr)" : "") << "\n";
+      << (s.options.robust_loss != "none" ? " (scale " + fmt(s.options.robust_scale) + (selection.weighted ? " stderr)" : " in units of the response)") : "") << "\n";
+  if (!r.effective_sigma.empty())
+    rep << "abscissa     " << data.input_names[0] << "_stderr propagated (effective variance)\n";
   rep << "covariance   " << (s.options.scale_covariance ? "scaled by chi2_reduced" : "absolute (stderr taken as exact)")
       << "\n\n";
   rep << std::left << std::setw(12) << "parameter" << std::right << std::setw(14) << "value" << std::setw(12)
@@ -407,8 +418,8 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.enter_subsection("Fit");
   prm.declare_entry("Sweep file", "sweep/sweep.h5", Pattern::anything(),
                     "The sweep table to fit: DIR/sweep.h5 (HDF5, group /points) or DIR/sweep.csv, as written by "
-                    "bagnold sweep, or the folder DIR (its sweep.h5, else sweep.csv). A relative path is taken from the current folder, else from the parameter "
-                    "file's folder.");
+                    "bagnold sweep, or the folder DIR (its sweep.h5, else sweep.csv). A relative path is taken "
+                    "from the current folder, else from the parameter file's folder.");
   prm.declare_entry("Law", "mu-of-I",
                     Pattern::selection({"aeff-dilute", "stress-solid-fraction", "mu-of-I", "phi-of-I", "expression"}),
                     "Closure form. aeff-dilute: sigma* = sigma*_sphere(nu, e) c A_eff^(-n) (fits c, n); "
@@ -417,10 +428,19 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Form", "kinetic-theory", Pattern::selection({"kinetic-theory", "jamming", "chialvo-sun-sundaresan"}),
                     "For stress-solid-fraction: kinetic-theory: sigma*_KT(nu, e) c (1 + b nu) (fits c, b); "
                     "jamming: k (nu_c - nu)^(-alpha) (fits k, nu_c, alpha); chialvo-sun-sundaresan: pressure "
-                    "1/((phi_c - nu)^2/b^2 + 1/a_int) (fits b, phi_c, a_int).");
+                    "1/((phi_c - nu)^2/b^2 + 1/a_int) (fits b, phi_c, a_int; a_int, the intermediate branch, is a "
+                    "constant only at one shear rate and contact stiffness: filter on shear_rate).");
   prm.declare_entry("Kinetic theory", "lun", Pattern::selection({"lun", "garzo-dufty"}),
                     "Sphere baseline of aeff-dilute and of the kinetic-theory form: Lun et al. (1984) or Garzo & "
                     "Dufty (1999), Carnahan-Starling g0, at each point's restitution.");
+  prm.declare_entry("Radial distribution", "carnahan-starling",
+                    Pattern::selection({"carnahan-starling", "lun-savage", "chialvo-sundaresan"}),
+                    "g0 of the kinetic-theory baseline: Carnahan-Starling (finite up to nu = 1), Lun-Savage "
+                    "(diverges at the packing limit) or Chialvo-Sundaresan (diverges at phi_c, continued linearly "
+                    "from phi_c - 0.01).");
+  prm.declare_entry("Packing limit", "0.64", Pattern::real(0, 1, true, true),
+                    "nu_max of Lun-Savage or phi_c of Chialvo-Sundaresan (about 0.64 frictionless, 0.59 for "
+                    "particle friction 0.5); not used by Carnahan-Starling.");
   prm.declare_entry("Response", "", Pattern::anything(),
                     "Fitted column (its standard error is the column + _stderr). Empty: normalized_shear_stress "
                     "for aeff-dilute and stress-solid-fraction (normalized_pressure for chialvo-sun-sundaresan), "
@@ -446,12 +466,17 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Weights", "stderr", Pattern::selection({"stderr", "none"}),
                     "stderr: weighted least squares with the DEM standard errors; none: unit weights, the "
                     "covariance is then scaled by the reduced chi-square.");
+  prm.declare_entry("Abscissa errors", "false", Pattern::boolean(),
+                    "Propagate the standard error of the law's first input too (inertial_number_stderr for "
+                    "mu-of-I, solid_fraction_stderr for stress-solid-fraction), by the effective variance "
+                    "s_eff^2 = s_y^2 + (df/dx)^2 s_x^2, iterated with the fit.");
   prm.declare_entry("Use unconverged points", "false", Pattern::boolean(),
                     "Fit rows with converged = 0 (the run stopped before its error target) too.");
   prm.declare_entry("Robust loss", "none", Pattern::selection({"none", "huber", "cauchy", "soft-l1"}),
                     "Robust loss on the normalized residuals (y - f)/stderr, to reduce the pull of outliers.");
   prm.declare_entry("Robust loss scale", "2", Pattern::real(0, inf, true),
-                    "Residual (in standard errors) beyond which the robust loss grows slower than quadratically.");
+                    "Residual (in standard errors; in units of the response with Weights = none) beyond which the "
+                    "robust loss grows slower than quadratically.");
   prm.declare_entry("Scale covariance", "false", Pattern::boolean(),
                     "Multiply the covariance by the reduced chi-square (when the standard errors are only "
                     "relative weights).");
@@ -506,6 +531,8 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     spec.law = prm.get("Fit/Law");
     spec.form = prm.get("Fit/Form");
     spec.kinetic_theory = prm.get("Fit/Kinetic theory");
+    spec.radial_distribution = prm.get("Fit/Radial distribution");
+    spec.packing_limit = prm.get_double("Fit/Packing limit");
     spec.response = prm.get("Fit/Response");
     spec.expression = prm.get("Fit/Expression");
     spec.parameters = split_names(prm.get("Fit/Parameters"));
@@ -523,6 +550,7 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     selection.filter = bf::parse_filter(prm.get("Fit/Filter"));
     selection.use_unconverged = prm.get_bool("Fit/Use unconverged points");
     selection.weighted = prm.get("Fit/Weights") == "stderr";
+    selection.abscissa_errors = prm.get_bool("Fit/Abscissa errors");
     bf::FitOptions options;
     options.initial_values = prm.get_list_of_doubles("Fit/Initial values");
     if (!options.initial_values.empty() && options.initial_values.size() != names.size())
@@ -533,6 +561,7 @@ int run_fit_command(const std::vector<std::string>& args, const std::string& com
     options.scale_covariance = prm.get_bool("Fit/Scale covariance") || !selection.weighted;
     options.bootstrap_samples = static_cast<int>(prm.get_integer("Fit/Bootstrap samples"));
     options.seed = static_cast<std::uint64_t>(prm.get_integer("Fit/Seed"));
+    options.abscissa_errors = selection.abscissa_errors;
 
     FitSetup setup{prm, table, sweep, *law, spec, options, command_line};
     const std::string groups_text = prm.get("Fit/Group by");
