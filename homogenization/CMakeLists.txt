@@ -1,7 +1,8 @@
-# Homogenization: statistics of time series now; stresses, fabric and coarse graining join this
-# library with their issues.
+# Homogenization: statistics of time series, and the microstructure and stresses of snapshots that
+# any scene fills with plain structs (snapshot.h).
 add_library(bagnold_homogenization STATIC
   src/time_series_statistics.cpp
-  src/stress.cpp)
+  src/stress.cpp
+  src/snapshot_stress.cpp)
 target_include_directories(bagnold_homogenization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bagnold_homogenization PUBLIC bagnold_dem)
+target_link_libraries(bagnold_homogenization PUBLIC bagnold_dem Eigen3::Eigen)

@@ -1,0 +1,59 @@
+#pragma once
+// Volume-averaged stress of a snapshot of rigid, possibly non-spherical bodies, compressive
+// positive:
+//   sigma_ij = (1/V) [ sum_p m_p v'_p,i v'_p,j  +  sum_c f_c,i l_c,j ]
+// with v' = v - u(x_p) the fluctuation of the centre-of-mass velocity about the mean flow, f_c the
+// force on i from j and l_c = x_i - x_j the centre-to-centre branch vector through the nearest
+// image.
+//
+// Which branch vector. Summing each body's moment of its contact forces about its own centre,
+// sum_p sum_{c on p} (x_c - x_p) (x) F, gives -f (x) (branch_i - branch_j) per pair, which equals
+// f (x) (x_i - x_j) exactly when both bodies report the same contact point. We use the
+// centre-to-centre form: it does not depend on where the narrow phase puts the contact point of
+// two overlapping soft bodies (the two forms then differ by f (x) (gap between the two points),
+// an artefact of the overlap), and it is the pair virial that is well defined in a periodic box.
+//
+// Rotational subtleties. (1) The kinetic part uses centre-of-mass velocities only: the momentum
+// flux carried by the rotation of a rigid body about its centre, -d/dt sum_p int rho r (x) (w x r),
+// is a time derivative whose average over a steady state vanishes, and rotational kinetic energy
+// carries no momentum. (2) For non-spherical bodies the contact force is not parallel to the
+// branch vector, so sigma is not symmetric: its axial vector eps_kij sigma_ij = (1/V) sum_c
+// (f x l)_k equals (1/V) times the total contact torque on all bodies, i.e. the rate of change of
+// their spin angular momentum per volume. It vanishes on average in a steady state but not in a
+// snapshot; we report the symmetric part and the norm of the antisymmetric part as a check.
+// Bonds may also carry moments; a moment contributes only to the couple stress, not to sigma.
+#include <span>
+
+#include "bagnold/homogenization/snapshot.h"
+
+namespace bagnold::homogenization {
+
+struct SnapshotStress {
+  Eigen::Matrix3d kinetic = Eigen::Matrix3d::Zero();   // Pa
+  Eigen::Matrix3d contact = Eigen::Matrix3d::Zero();   // touching bodies, Pa
+  Eigen::Matrix3d bond = Eigen::Matrix3d::Zero();      // bonded-particle links, Pa
+  Eigen::Matrix3d cohesion = Eigen::Matrix3d::Zero();  // attraction without contact, Pa
+
+  Eigen::Matrix3d total() const { return kinetic + contact + bond + cohesion; }
+  Eigen::Matrix3d symmetric() const;
+  // Frobenius norm of (sigma - sigma^T)/2 = |axial vector| / sqrt 2, Pa.
+  double antisymmetric_norm() const;
+};
+
+// (1/V) sum_p m_p v'_p (x) v'_p, Pa.
+Eigen::Matrix3d kinetic_stress(std::span<const ParticleSample> particles, double volume, const SimpleShearFlow& flow);
+
+// (1/V) sum over the interactions of one kind of f (x) (x_i - x_j), Pa.
+Eigen::Matrix3d interaction_stress(std::span<const ContactSample> contacts, double volume, InteractionKind kind);
+
+SnapshotStress snapshot_stress(std::span<const ParticleSample> particles, std::span<const ContactSample> contacts,
+                               double volume, const SimpleShearFlow& flow);
+
+// Translational granular temperature T = sum_p m_p |v'_p|^2 / (3 sum_p m_p), m^2/s^2.
+double translational_temperature(std::span<const ParticleSample> particles, const SimpleShearFlow& flow);
+
+// Rotational temperature on the same per-mass scale, T_rot = sum_p w'_p . I_p w'_p / (3 sum_p m_p),
+// with w' = w - flow.spin() and I_p the axisymmetric inertia tensor, m^2/s^2.
+double rotational_temperature(std::span<const ParticleSample> particles, const SimpleShearFlow& flow);
+
+}  // namespace bagnold::homogenization
