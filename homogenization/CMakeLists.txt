@@ -4,6 +4,7 @@ add_library(bagnold_homogenization STATIC
   src/time_series_statistics.cpp
   src/stress.cpp
   src/snapshot_stress.cpp
-  src/orientation_order.cpp)
+  src/orientation_order.cpp
+  src/projected_area.cpp)
 target_include_directories(bagnold_homogenization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bagnold_homogenization PUBLIC bagnold_dem Eigen3::Eigen)

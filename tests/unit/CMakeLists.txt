@@ -3,6 +3,7 @@ bagnold_add_test(unit_parameter_handler LABEL unit SOURCES test_parameter_handle
 bagnold_add_test(unit_time_series_statistics LABEL unit SOURCES test_time_series_statistics.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_snapshot_stress LABEL unit SOURCES test_snapshot_stress.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_orientation_order LABEL unit SOURCES test_orientation_order.cpp LIBS bagnold_homogenization)
+bagnold_add_test(unit_projected_area LABEL unit SOURCES test_projected_area.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_kinetic_theory LABEL unit SOURCES test_kinetic_theory.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_closure_file LABEL unit SOURCES test_closure_file.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_shape_contacts LABEL unit SOURCES test_shape_contacts.cpp LIBS bagnold_dem)
