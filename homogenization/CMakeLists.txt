@@ -5,6 +5,8 @@ add_library(bagnold_homogenization STATIC
   src/stress.cpp
   src/snapshot_stress.cpp
   src/orientation_order.cpp
-  src/projected_area.cpp)
+  src/projected_area.cpp
+  src/coordination.cpp
+  src/contact_fabric.cpp)
 target_include_directories(bagnold_homogenization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bagnold_homogenization PUBLIC bagnold_dem Eigen3::Eigen)

@@ -6,15 +6,9 @@
 #include <optional>
 #include <stdexcept>
 
-namespace bagnold::homogenization {
+#include "bagnold/homogenization/flow_plane_angle.h"
 
-namespace {
-// Folds an axis angle (defined modulo pi) into [-pi/2, pi/2).
-double fold_half_turn(double angle) {
-  constexpr double pi = std::numbers::pi;
-  return angle - pi * std::floor((angle + 0.5 * pi) / pi);
-}
-}  // namespace
+namespace bagnold::homogenization {
 
 OrientationOrder orientation_order(std::span<const ParticleSample> particles) {
   if (particles.empty()) throw std::invalid_argument("orientation_order: no particles");

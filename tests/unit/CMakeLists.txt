@@ -4,6 +4,8 @@ bagnold_add_test(unit_time_series_statistics LABEL unit SOURCES test_time_series
 bagnold_add_test(unit_snapshot_stress LABEL unit SOURCES test_snapshot_stress.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_orientation_order LABEL unit SOURCES test_orientation_order.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_projected_area LABEL unit SOURCES test_projected_area.cpp LIBS bagnold_homogenization)
+bagnold_add_test(unit_coordination LABEL unit SOURCES test_coordination.cpp LIBS bagnold_homogenization)
+bagnold_add_test(unit_contact_fabric LABEL unit SOURCES test_contact_fabric.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_kinetic_theory LABEL unit SOURCES test_kinetic_theory.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_closure_file LABEL unit SOURCES test_closure_file.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_shape_contacts LABEL unit SOURCES test_shape_contacts.cpp LIBS bagnold_dem)
