@@ -7,6 +7,8 @@ add_library(bagnold_homogenization STATIC
   src/orientation_order.cpp
   src/projected_area.cpp
   src/coordination.cpp
-  src/contact_fabric.cpp)
+  src/contact_fabric.cpp
+  src/velocity_profile.cpp
+  src/radial_distribution.cpp)
 target_include_directories(bagnold_homogenization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bagnold_homogenization PUBLIC bagnold_dem Eigen3::Eigen)

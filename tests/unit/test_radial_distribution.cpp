@@ -1,0 +1,57 @@
+// Radial distribution of an ideal gas in a Lees-Edwards box and of a cubic lattice.
+#include "bagnold/homogenization/radial_distribution.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "../support/cubic_lattice.h"
+#include "bagnold/dem/lees_edwards_box.h"
+
+namespace bagnold::homogenization {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+SeparationFunction nearest_image(const dem::LeesEdwardsBox& box, const std::vector<Vec3>& positions) {
+  return [&box, &positions](std::size_t i, std::size_t j) { return box.minimum_image(positions[i], positions[j]).dx; };
+}
+
+TEST(RadialDistribution, IdealGasInAShearedBoxIsOne) {
+  // Uniform positions stay uncorrelated through the sliding images (offset 3.7 of 10).
+  dem::LeesEdwardsBox box({10, 10, 10}, 1.0);
+  box.advance(0.37);
+  std::mt19937_64 generator(5);
+  std::uniform_real_distribution<double> uniform(0.0, 10.0);
+  const std::size_t n = 2000;
+  std::vector<Vec3> positions(n);
+  for (Vec3& x : positions) x = {uniform(generator), uniform(generator), uniform(generator)};
+  const RadialDistribution d = radial_distribution(n, box.volume(), nearest_image(box, positions), 0.5, 4.5, 8);
+  const double pair_density = 0.5 * n * (n - 1) / box.volume();
+  for (std::size_t k = 0; k < d.g.size(); ++k) {
+    // Poisson count: relative deviation 1 / sqrt(expected pairs), at least 1 / sqrt(9000).
+    const double inner = d.r[k] - 0.25, outer = d.r[k] + 0.25;
+    const double expected = pair_density * 4.0 / 3.0 * pi * (std::pow(outer, 3) - std::pow(inner, 3));
+    EXPECT_NEAR(d.g[k], 1.0, 5.0 / std::sqrt(expected));
+  }
+}
+
+TEST(RadialDistribution, CubicLatticeContactShellHoldsTheSixNeighbours) {
+  // 4^3 sites at unit spacing: 3 N pairs at distance 1, none elsewhere in the shell.
+  const test::CubicLattice lattice = test::cubic_lattice(4, 1.0, 1.0, 1.0);
+  const dem::LeesEdwardsBox box({4, 4, 4}, 0.0);
+  std::vector<Vec3> positions;
+  for (const ParticleSample& p : lattice.particles) positions.push_back(p.position);
+  const double n = 64, width = 0.1;
+  const double expected = 3 * n / (0.5 * n * (n - 1) / 64 * 4.0 / 3.0 * pi * (std::pow(1.05, 3) - std::pow(0.95, 3)));
+  EXPECT_NEAR(contact_radial_distribution(64, 64.0, nearest_image(box, positions), 0.95, width), expected,
+              1e-12 * expected);
+  // Next shell out to sqrt 2 - 0.05 is empty.
+  EXPECT_EQ(contact_radial_distribution(64, 64.0, nearest_image(box, positions), 1.05, 0.3), 0.0);
+}
+
+}  // namespace
+}  // namespace bagnold::homogenization
