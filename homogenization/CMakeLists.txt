@@ -9,6 +9,7 @@ add_library(bagnold_homogenization STATIC
   src/coordination.cpp
   src/contact_fabric.cpp
   src/velocity_profile.cpp
-  src/radial_distribution.cpp)
+  src/radial_distribution.cpp
+  src/coarse_graining.cpp)
 target_include_directories(bagnold_homogenization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bagnold_homogenization PUBLIC bagnold_dem Eigen3::Eigen)
