@@ -10,6 +10,7 @@ add_library(bagnold_homogenization STATIC
   src/contact_fabric.cpp
   src/velocity_profile.cpp
   src/radial_distribution.cpp
-  src/coarse_graining.cpp)
+  src/coarse_graining.cpp
+  src/microstructure_summary.cpp)
 target_include_directories(bagnold_homogenization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bagnold_homogenization PUBLIC bagnold_dem Eigen3::Eigen)
