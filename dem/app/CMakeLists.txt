@@ -13,3 +13,8 @@ target_link_libraries(bagnold_app_io PUBLIC bagnold_shear_cell bagnold_cli bagno
 add_executable(bagnold bagnold.cpp)
 target_link_libraries(bagnold PRIVATE bagnold_app_io)
 set_target_properties(bagnold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Homogenization results in the run's HDF5 file: the library's structs laid out with units and
+# definitions, kept here so that bagnold_homogenization needs no HDF5.
+add_library(bagnold_homogenization_output homogenization_output.cpp)
+target_link_libraries(bagnold_homogenization_output PUBLIC bagnold_app_io bagnold_homogenization)

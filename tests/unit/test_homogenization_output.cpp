@@ -1,0 +1,163 @@
+// The homogenization results read back from the HDF5 file at the documented paths, with units and
+// definitions, and the XDMF description of the coarse-grained fields.
+#include "homogenization_output.h"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace bagnold::app {
+namespace {
+
+namespace hom = homogenization;
+
+// A file name of this test process in the temporary directory, removed at the end.
+struct TemporaryFile {
+  std::filesystem::path path;
+  explicit TemporaryFile(const std::string& suffix)
+      : path(std::filesystem::temp_directory_path() / ("bagnold_homogenization_" + std::to_string(getpid()) + suffix)) {}
+  ~TemporaryFile() { std::filesystem::remove(path); }
+};
+
+std::vector<double> read_doubles(hid_t file, const std::string& path) {
+  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  EXPECT_GE(set, 0) << path;
+  const hid_t space = H5Dget_space(set);
+  std::vector<double> values(std::size_t(H5Sget_simple_extent_npoints(space)));
+  H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  H5Sclose(space);
+  H5Dclose(set);
+  return values;
+}
+
+std::string read_text_attribute(hid_t file, const std::string& path, const std::string& name) {
+  const hid_t attr = H5Aopen_by_name(file, path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  EXPECT_GE(attr, 0) << path << " @" << name;
+  const hid_t type = H5Aget_type(attr);
+  std::string text(H5Tget_size(type), '\0');
+  H5Aread(attr, type, text.data());
+  H5Tclose(type);
+  H5Aclose(attr);
+  return text.substr(0, text.find('\0'));
+}
+
+hom::MicrostructureSummary known_summary() {
+  hom::MicrostructureSummary m;
+  m.first_steady_snapshot = 120;
+  m.snapshots = 1000;
+  m.steady = true;
+  m.order_parameter = {0.42, 0.01, 80.0};
+  m.effective_projected_area = {1.3, 0.002, 200.0};
+  m.coordination_number = {4.5, 0.05, 90.0};
+  m.director = {0.8, 0.6, 0.0};
+  m.contact_fabric.mean << 0.4, 0.1, 0.0,  //
+      0.05, 0.35, 0.0,                      //
+      0.0, 0.0, 0.25;
+  for (std::size_t k = 0; k < m.anisotropies.size(); ++k) m.anisotropies[k].magnitude = {0.1 * double(k + 1), 0.01, 50};
+  return m;
+}
+
+TEST(HomogenizationOutput, SummaryIsReadBackAtTheDocumentedPaths) {
+  const TemporaryFile h5(".h5");
+  {
+    Hdf5File file(h5.path.string());
+    write_microstructure_summary(file, known_summary());
+    file.close();
+  }
+  const hid_t file = H5Fopen(h5.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  EXPECT_EQ(read_doubles(file, "/summary/order_parameter"), std::vector<double>{0.42});
+  EXPECT_EQ(read_doubles(file, "/summary/order_parameter_stderr"), std::vector<double>{0.01});
+  EXPECT_EQ(read_text_attribute(file, "/summary/order_parameter", "unit"), "1");
+  EXPECT_NE(read_text_attribute(file, "/summary/order_parameter", "definition").find("largest eigenvalue"),
+            std::string::npos);
+  EXPECT_EQ(read_doubles(file, "/summary/A_eff"), std::vector<double>{1.3});
+  EXPECT_EQ(read_doubles(file, "/summary/coordination_number"), std::vector<double>{4.5});
+  EXPECT_EQ(read_doubles(file, "/summary/director"), (std::vector<double>{0.8, 0.6, 0.0}));
+  // Row-major: the second value is fabric(0, 1), the fourth fabric(1, 0).
+  const std::vector<double> fabric = read_doubles(file, "/summary/fabric");
+  EXPECT_EQ(fabric[1], 0.1);
+  EXPECT_EQ(fabric[3], 0.05);
+  EXPECT_EQ(read_doubles(file, "/summary/anisotropies"), (std::vector<double>{0.1, 0.2, 0.30000000000000004, 0.4, 0.5}));
+  EXPECT_EQ(read_text_attribute(file, "/summary/anisotropies", "components"), "a_c a_n a_t a_ln a_lt");
+  EXPECT_EQ(read_doubles(file, "/summary/microstructure_window"), (std::vector<double>{120, 1000, 1}));
+  H5Fclose(file);
+}
+
+TEST(HomogenizationOutput, DistributionsAreReadBackAtTheDocumentedPaths) {
+  const TemporaryFile h5(".h5");
+  hom::PolarDistributions contacts;
+  contacts.angle = {0.5, 1.5};
+  contacts.contact_density = {0.4, 0.2};
+  contacts.mean_normal_force = {2.0, 1.0};
+  contacts.mean_tangential_force = {0.1, -0.1};
+  contacts.mean_normal_branch = {1.0, 1.1};
+  contacts.mean_tangential_branch = {0.0, 0.01};
+  const hom::AngleDensity plane{-1.5, 1.5, {0.25, 0.5, 0.25}}, polar{0.0, 1.5, {0.5, 1.0 / 6.0}};
+  hom::VelocityProfile profile;
+  profile.y = {0.25, 0.75};
+  profile.mean_velocity_x = {-0.5, 0.5};
+  profile.particle_count = {10, 12};
+  profile.fitted_shear_rate = 2.0;
+  {
+    Hdf5File file(h5.path.string());
+    write_contact_distributions(file, contacts);
+    write_orientation_distributions(file, plane, polar);
+    write_radial_distribution(file, {{1.05, 1.15}, {2.5, 1.2}});
+    write_velocity_profile(file, profile);
+    file.close();
+  }
+  const hid_t file = H5Fopen(h5.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  EXPECT_EQ(read_doubles(file, "/distributions/contacts/mean_tangential_force"), (std::vector<double>{0.1, -0.1}));
+  EXPECT_EQ(read_text_attribute(file, "/distributions/contacts/mean_normal_force", "unit"), "N");
+  EXPECT_EQ(read_doubles(file, "/distributions/orientation/flow_plane_angle/angle"), (std::vector<double>{-1, 0, 1}));
+  EXPECT_EQ(read_doubles(file, "/distributions/orientation/flow_polar_angle/density")[0], 0.5);
+  EXPECT_EQ(read_doubles(file, "/distributions/radial/g"), (std::vector<double>{2.5, 1.2}));
+  EXPECT_EQ(read_doubles(file, "/distributions/velocity_profile/mean_velocity_x"), (std::vector<double>{-0.5, 0.5}));
+  H5Fclose(file);
+}
+
+TEST(HomogenizationOutput, FieldsAndTheirXdmfDescription) {
+  const TemporaryFile h5(".h5"), xdmf(".xdmf");
+  const hom::CoarseGrainingGrid grid{.axis = 1, .lower = 0, .upper = 4, .points = 8};
+  hom::CoarseGrainedFields fields;
+  for (std::size_t k = 0; k < grid.points; ++k) {
+    fields.position.push_back(0.25 + 0.5 * double(k));
+    fields.density.push_back(double(k));
+    fields.momentum_density.push_back({double(k), 0, 0});
+    fields.velocity.push_back({1, 0, 0});
+    fields.kinetic_stress.push_back(Eigen::Matrix3d::Zero());
+    Eigen::Matrix3d contact = Eigen::Matrix3d::Zero();
+    contact(0, 1) = double(k);  // sigma_xy
+    fields.contact_stress.push_back(contact);
+  }
+  {
+    Hdf5File file(h5.path.string());
+    write_coarse_grained_fields(file, fields, grid);
+    file.close();
+  }
+  write_coarse_grained_xdmf(xdmf.path.string(), h5.path.filename().string(), grid);
+  const hid_t file = H5Fopen(h5.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const std::vector<double> contact = read_doubles(file, "/fields/contact_stress");
+  ASSERT_EQ(contact.size(), 72u);
+  EXPECT_EQ(contact[9 * 5 + 1], 5.0);  // node 5, sigma_xy
+  EXPECT_EQ(contact[9 * 5 + 3], 0.0);  // node 5, sigma_yx
+  EXPECT_EQ(read_doubles(file, "/fields/density")[7], 7.0);
+  H5Fclose(file);
+  std::stringstream text;
+  text << std::ifstream(xdmf.path).rdbuf();
+  EXPECT_NE(text.str().find("TopologyType=\"3DCoRectMesh\" Dimensions=\"1 8 1\""), std::string::npos);
+  EXPECT_NE(text.str().find("Dimensions=\"1 8 1 9\">" + h5.path.filename().string() + ":/fields/contact_stress"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace bagnold::app
