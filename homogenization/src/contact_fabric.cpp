@@ -21,7 +21,7 @@ Eigen::Matrix3d direction_fabric(std::span<const ContactSample> contacts, Vec3 C
       fabric += u * u.transpose();
       ++count;
     }
-  return fabric / double(count);
+  return count == 0 ? fabric : Eigen::Matrix3d(fabric / double(count));
 }
 
 // A contact as seen in the flow-gradient plane.
@@ -69,6 +69,7 @@ ContactAnisotropies contact_anisotropies(std::span<const ContactSample> contacts
     normal_force_sum += c->normal_force;
     normal_branch_sum += c->normal_branch;
   }
+  if (count == 0) return {};
   const Complex i{0.0, 1.0};
   const Complex a_c = 2.0 * harmonic / count;
   return {from_amplitude(a_c), from_amplitude(2.0 * normal_force / normal_force_sum - a_c),
@@ -105,7 +106,7 @@ PolarDistributions polar_distributions(std::span<const ContactSample> contacts, 
     if (in_bin > 0)
       for (auto* v : {&d.mean_normal_force, &d.mean_tangential_force, &d.mean_normal_branch, &d.mean_tangential_branch})
         (*v)[k] /= in_bin;
-    d.contact_density[k] = in_bin / (count * width);
+    if (count > 0) d.contact_density[k] = in_bin / (count * width);
   }
   return d;
 }

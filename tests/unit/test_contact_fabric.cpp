@@ -29,6 +29,14 @@ TEST(ContactFabric, CubicLatticeIsIsotropic) {
   EXPECT_LT(a.tangential_force.magnitude, 1e-15);
 }
 
+TEST(ContactFabric, NoContactsGiveZeros) {
+  // A dilute snapshot without contacts: zeros rather than 0/0.
+  const std::vector<ContactSample> none;
+  EXPECT_EQ(contact_normal_fabric(none).norm(), 0.0);
+  EXPECT_EQ(contact_anisotropies(none).normal_force.magnitude, 0.0);
+  EXPECT_EQ(polar_distributions(none, 4).contact_density, std::vector<double>(4, 0.0));
+}
+
 // In-plane contacts with normal angle drawn from P(theta) = (1 + a_c cos 2(theta - theta_c))/(2 pi)
 // and forces and branches following the harmonic forms of contact_fabric.h exactly.
 struct Harmonics {

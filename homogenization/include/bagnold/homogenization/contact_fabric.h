@@ -32,6 +32,8 @@
 // To first order, for coaxial anisotropies, the in-plane stress ratio follows from the contact
 // stress integral: (sigma_1 - sigma_2) / (sigma_1 + sigma_2) ~ (a_c + a_n + a_t + a_ln + a_lt) / 2.
 // Contacts whose normal is along z have no in-plane direction and are left out; only contacts count.
+// Without contacts every tensor, anisotropy and distribution here is zero. A dilute snapshot holds
+// few contacts: pool the contacts of many snapshots rather than average per-snapshot values.
 #include <span>
 #include <vector>
 

@@ -55,6 +55,8 @@ struct MicrostructureSummary {
   // than half the run, or the run has fewer than 100 snapshots to judge by.
   std::size_t first_steady_snapshot = 0, snapshots = 0;
   bool steady = false;
+  // Angles (director, anisotropy directions) are averaged as numbers in [-pi/2, pi/2): meaningful
+  // while they stay away from the fold at +-pi/2, as the directions of shear flows do.
   SteadyMean order_parameter, director_angle, effective_projected_area;
   SteadyMean coordination_number, rattler_fraction, network_coordination_number;
   // Principal axis of the time-averaged order tensor (the per-snapshot director has no sign to
