@@ -75,7 +75,7 @@ void write_microstructure_summary(Hdf5File& f, const hom::MicrostructureSummary&
   write_mean(f, "network_coordination_number", m.network_coordination_number, "1",
              "Z of the load-bearing network, rattlers removed");
   write_tensor(f, "fabric", m.contact_fabric, "contact-normal fabric <n n>, trace 1");
-  write_tensor(f, "branch_fabric", m.branch_fabric, "fabric <l l>/|l|^2 of centre-to-centre branch directions");
+  write_tensor(f, "branch_fabric", m.branch_fabric, "fabric <l l / |l|^2> of the centre-to-centre branch directions, trace 1");
   write_anisotropies(f, m.anisotropies);
   f.write("/summary/microstructure_window",
           std::vector<double>{double(m.first_steady_snapshot), double(m.snapshots), m.steady ? 1.0 : 0.0}, "1");

@@ -6,21 +6,24 @@
 // force on i from j and l_c = x_i - x_j the centre-to-centre branch vector through the nearest
 // image.
 //
-// Which branch vector. Summing each body's moment of its contact forces about its own centre,
-// sum_p sum_{c on p} (x_c - x_p) (x) F, gives -f (x) (branch_i - branch_j) per pair, which equals
-// f (x) (x_i - x_j) exactly when both bodies report the same contact point. We use the
+// Which branch vector. Written body by body, about each body's own centre, the contact term is
+// -(1/V) sum_p sum_{c on p} F_c (x) (x_c - x_p), which is -f (x) (branch_i - branch_j) per pair and
+// equals f (x) (x_i - x_j) exactly when both bodies report the same contact point. We use the
 // centre-to-centre form: it does not depend on where the narrow phase puts the contact point of
 // two overlapping soft bodies (the two forms then differ by f (x) (gap between the two points),
-// an artefact of the overlap), and it is the pair virial that is well defined in a periodic box.
+// an artefact of the overlap), and it needs no contact point at all, so the same formula serves
+// bonds and cohesive bridges between bodies that do not touch.
 //
-// Rotational subtleties. (1) The kinetic part uses centre-of-mass velocities only: the momentum
-// flux carried by the rotation of a rigid body about its centre, -d/dt sum_p int rho r (x) (w x r),
-// is a time derivative whose average over a steady state vanishes, and rotational kinetic energy
-// carries no momentum. (2) For non-spherical bodies the contact force is not parallel to the
-// branch vector, so sigma is not symmetric: its axial vector eps_kij sigma_ij = (1/V) sum_c
+// Rotational subtleties. (1) The kinetic part uses centre-of-mass velocities only: the flux
+// int rho (w x r) (x) (w x r) dV that a body's spin carries is cancelled exactly by its centripetal
+// internal stress, and the rotation leaves only (1/V) d/dt sum_p int rho (w x r) (x) r dV, a time
+// derivative whose steady-state average vanishes (r from the centre of mass of p). (2) For
+// non-spherical bodies the contact force is not parallel to the branch vector, so sigma is not
+// symmetric: its axial vector eps_kij sigma_ij = (1/V) sum_c
 // (f x l)_k equals (1/V) times the total contact torque on all bodies, i.e. the rate of change of
 // their spin angular momentum per volume. It vanishes on average in a steady state but not in a
-// snapshot; we report the symmetric part and the norm of the antisymmetric part as a check.
+// snapshot, where the antisymmetric part of the time derivative in (1) cancels it; we report the
+// symmetric part and the norm of the antisymmetric part as a check.
 // Bonds may also carry moments; a moment contributes only to the couple stress, not to sigma.
 #include <span>
 
