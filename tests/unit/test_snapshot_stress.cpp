@@ -8,6 +8,9 @@
 #include <random>
 #include <vector>
 
+#include "../support/gas.h"
+#include "bagnold/homogenization/stress.h"
+
 namespace bagnold::homogenization {
 namespace {
 
@@ -123,6 +126,29 @@ TEST(SnapshotStress, MaxwellianGasGivesNmTIdentity) {
       EXPECT_NEAR(s(a, b), a == b ? nmT : 0.0, 5.0 * nmT * std::sqrt((a == b ? 2.0 : 1.0) / double(n)));
   EXPECT_NEAR(translational_temperature(gas, flow), temperature, 5.0 * temperature * std::sqrt(2.0 / (3.0 * n)));
   EXPECT_NEAR(rotational_temperature(gas, flow), temperature, 5.0 * temperature * std::sqrt(2.0 / (3.0 * n)));
+}
+
+TEST(SnapshotStress, AgreesWithTheEngineStressOfSpheres) {
+  // The shear cell's ParticleStore functions and the snapshot ones on the same sheared sphere gas,
+  // with the Lees-Edwards mean flow u_x = shear_rate (y - L_y/2).
+  dem::Packing gas = test::random_gas(300, 0.2, 1e-3, 0.1, 8);
+  const dem::LeesEdwardsBox box(gas.box_lengths, 40.0);
+  std::vector<ParticleSample> samples;
+  for (std::size_t p = 0; p < gas.particles.size(); ++p) {
+    gas.particles.velocity[p].x += box.mean_velocity_x(gas.particles.position[p].y);
+    ParticleSample s;
+    s.position = gas.particles.position[p];
+    s.velocity = gas.particles.velocity[p];
+    s.mass = gas.particles.mass[p];
+    samples.push_back(s);
+  }
+  const SimpleShearFlow flow{box.shear_rate(), 0.5 * gas.box_lengths.y};
+  const Tensor3 engine = kinetic_stress(gas.particles, box);
+  const Eigen::Matrix3d snapshot = kinetic_stress(samples, box.volume(), flow);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) EXPECT_NEAR(snapshot(a, b), engine.a[a][b], 1e-12 * engine.trace());
+  EXPECT_NEAR(translational_temperature(samples, flow), granular_temperature(gas.particles, box),
+              1e-12 * granular_temperature(gas.particles, box));
 }
 
 }  // namespace
