@@ -159,8 +159,8 @@ std::vector<double> table(const std::vector<Fixed>& rows) {
 
 void write_coarse_grained_fields(Hdf5File& f, const hom::CoarseGrainedFields& c, const hom::CoarseGrainingGrid& grid) {
   const std::size_t n = c.position.size();
-  f.write("/fields/position", c.position, "m");
-  describe(f, "/fields/position", std::string("nodes along ") + "xyz"[grid.axis]);
+  f.write_matrix("/fields/position", table(c.position).data(), n, 3, "m");
+  describe(f, "/fields/position", "grid nodes, first grid axis fastest (0 along the directions averaged over)");
   f.attribute("/fields/position", "kernel_width", grid.kernel_width);
   f.write("/fields/density", c.density, "kg/m^3");
   f.write_matrix("/fields/momentum_density", table(c.momentum_density).data(), n, 3, "kg/(m^2 s)");
@@ -176,10 +176,12 @@ void write_coarse_grained_xdmf(const std::string& xdmf_path, const std::string& 
   // A CoRectMesh lists its sizes, origin and spacing in z, y, x order; the fields vary along one.
   std::array<std::size_t, 3> size{1, 1, 1};
   std::array<double, 3> origin{0, 0, 0}, spacing{1, 1, 1};
-  const int slot = 2 - grid.axis;
-  size[slot] = grid.points;
-  origin[slot] = grid.lower + 0.5 * grid.spacing();
-  spacing[slot] = grid.spacing();
+  for (const hom::GridAxis& a : grid.axes) {
+    const int slot = 2 - a.axis;
+    size[slot] = a.points;
+    origin[slot] = a.lower + 0.5 * a.spacing();
+    spacing[slot] = a.spacing();
+  }
   const std::string dims =
       std::to_string(size[0]) + " " + std::to_string(size[1]) + " " + std::to_string(size[2]);
   std::ofstream x(xdmf_path);

@@ -40,7 +40,9 @@ void write_coarse_grained_fields(Hdf5File& file, const homogenization::CoarseGra
                                  const homogenization::CoarseGrainingGrid& grid);
 
 // An XDMF 3 description of the /fields datasets in `hdf5_file_name` (as the XDMF file will find
-// it, usually the bare file name) as a line of nodes along the grid's axis.
+// it, usually the bare file name) as a line or plane of nodes, a 3D mesh one node thick along the
+// directions averaged over; the grid's node numbering (first axis fastest, axes in increasing
+// order) is the mesh's x-fastest order.
 void write_coarse_grained_xdmf(const std::string& xdmf_path, const std::string& hdf5_file_name,
                                const homogenization::CoarseGrainingGrid& grid);
 

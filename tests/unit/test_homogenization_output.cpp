@@ -126,10 +126,10 @@ TEST(HomogenizationOutput, DistributionsAreReadBackAtTheDocumentedPaths) {
 
 TEST(HomogenizationOutput, FieldsAndTheirXdmfDescription) {
   const TemporaryFile h5(".h5"), xdmf(".xdmf");
-  const hom::CoarseGrainingGrid grid{.axis = 1, .lower = 0, .upper = 4, .points = 8};
+  const hom::CoarseGrainingGrid grid{.axes = {{.axis = 1, .lower = 0, .upper = 4, .points = 8}}};
   hom::CoarseGrainedFields fields;
-  for (std::size_t k = 0; k < grid.points; ++k) {
-    fields.position.push_back(0.25 + 0.5 * double(k));
+  for (std::size_t k = 0; k < grid.nodes(); ++k) {
+    fields.position.push_back({0.0, 0.25 + 0.5 * double(k), 0.0});
     fields.density.push_back(double(k));
     fields.momentum_density.push_back({double(k), 0, 0});
     fields.velocity.push_back({1, 0, 0});
@@ -151,12 +151,25 @@ TEST(HomogenizationOutput, FieldsAndTheirXdmfDescription) {
   EXPECT_EQ(contact[9 * 5 + 1], 5.0);  // node 5, sigma_xy
   EXPECT_EQ(contact[9 * 5 + 3], 0.0);  // node 5, sigma_yx
   EXPECT_EQ(read_doubles(file, "/fields/density")[7], 7.0);
+  EXPECT_EQ(read_doubles(file, "/fields/position")[3 * 7 + 1], 3.75);  // node 7, y
   H5Fclose(file);
   std::stringstream text;
   text << std::ifstream(xdmf.path).rdbuf();
   EXPECT_NE(text.str().find("TopologyType=\"3DCoRectMesh\" Dimensions=\"1 8 1\""), std::string::npos);
   EXPECT_NE(text.str().find("Dimensions=\"1 8 1 9\">" + h5.path.filename().string() + ":/fields/contact_stress"),
             std::string::npos);
+}
+
+TEST(HomogenizationOutput, XdmfOfAPlaneGridListsItsSizesZFirst) {
+  const TemporaryFile xdmf(".xdmf");
+  const hom::CoarseGrainingGrid grid{.axes = {{.axis = 0, .lower = 0, .upper = 4, .points = 4},
+                                              {.axis = 1, .lower = -1, .upper = 2, .points = 3}}};
+  write_coarse_grained_xdmf(xdmf.path.string(), "run.h5", grid);
+  std::stringstream text;
+  text << std::ifstream(xdmf.path).rdbuf();
+  EXPECT_NE(text.str().find("TopologyType=\"3DCoRectMesh\" Dimensions=\"1 3 4\""), std::string::npos);
+  EXPECT_NE(text.str().find("<DataItem Format=\"XML\" Dimensions=\"3\">0 -0.5 0.5</DataItem>"), std::string::npos);
+  EXPECT_NE(text.str().find("Dimensions=\"1 3 4 3\">run.h5:/fields/velocity"), std::string::npos);
 }
 
 }  // namespace
