@@ -6,7 +6,9 @@
 // supply its nearest (sheared) image. Every pair is visited: O(N^2), meant for snapshots.
 // The value at contact g_0, the collision-frequency factor of kinetic theory, is g on one shell
 // [d, d + w) just outside the contact distance d (a shell reaching inside d collects the overlaps
-// of soft particles); w trades its statistical error against the decay of g beyond d.
+// of soft particles); w trades its statistical error against the decay of g beyond d. For
+// non-spherical particles the contact distance of centres depends on the orientations, so g_0 in
+// this sense belongs to spheres; g(r) of the centres is still the orientation-averaged structure.
 #include <cstddef>
 #include <functional>
 #include <vector>
