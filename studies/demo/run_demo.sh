@@ -11,7 +11,7 @@ mkdir -p "$out"
 start=$(date +%s)
 step() { echo; echo "==== demo $1 ($(($(date +%s) - start)) s) ===="; }
 
-step "1/4: shear-cell sweep over the inertial number (8 points, 2 at a time)"
+step "1/4: shear-cell sweep over the inertial number (9 points, 2 at a time)"
 "$bagnold" sweep "$here/sweep.prm" --output "$out/sweep"
 
 step "2/4: fit mu(I) with standard errors"
