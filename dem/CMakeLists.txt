@@ -19,6 +19,10 @@ target_sources(bagnold_dem PRIVATE
   src/shapes/sphere_spherocylinder.cpp
   src/shapes/sphere_cylinder.cpp
   src/shapes/cylinder_cylinder.cpp
+  src/rigid/body_shape.cpp
+  src/rigid/rigid_bodies.cpp
+  src/rigid/rigid_body_verlet.cpp
+  src/rigid/rigid_packing.cpp
 )
 
 add_subdirectory(cli)

@@ -4,3 +4,5 @@ bagnold_add_test(invariants_conservation LABEL invariants SOURCES test_conservat
 bagnold_add_test(invariants_lees_edwards LABEL invariants SOURCES test_lees_edwards.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_shear_cell LABEL invariants SOURCES test_shear_cell.cpp LIBS bagnold_shear_cell)
 bagnold_add_test(invariants_rigid_body_rotation LABEL invariants SOURCES test_rigid_body_rotation.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_rigid_impacts LABEL invariants SOURCES test_rigid_impacts.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_rigid_gas LABEL invariants SOURCES test_rigid_gas.cpp LIBS bagnold_dem)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 #include <vector>
@@ -229,27 +230,75 @@ Vec3 contact_point(const CylinderFeature& f_i, const CylinderFeature& f_j, const
   return centroid + mid_depth;
 }
 
-}  // namespace
+// Local minimum of G on the great circle perpendicular to the axis of i (or of j), from the point of
+// the circle nearest to `start`: Newton in the angle with backtracking (steps of at most 0.1 rad,
+// each must lower G). Value +infinity when `start` is (nearly) along the axis, where the nearest
+// point of the circle is not defined.
+Direction local_minimum_on_great_circle(const DepthFunction& depth, bool around_i, const Vec3& start) {
+  const Vec3& axis = around_i ? depth.i.axis : depth.j.axis;
+  const Vec3 projected = start - dot(start, axis) * axis;
+  if (norm(projected) < 1e-3) return {start, std::numeric_limits<double>::infinity()};
+  const auto [u, v] = perpendicular_basis(axis);
+  const auto at = [&](double theta) { return std::cos(theta) * u + std::sin(theta) * v; };
+  double theta = std::atan2(dot(projected, v), dot(projected, u));
+  double value = depth(at(theta));
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const auto [slope, curvature] = depth.derivatives_on_circle(at(theta), around_i);
+    if (slope == 0.0) break;  // converged, or on a kink of the other body (an isolated point)
+    double step = curvature > 0.0 ? -slope / curvature : -std::copysign(0.05, slope);
+    step = std::clamp(step, -0.1, 0.1);
+    bool lowered = false;
+    for (int halving = 0; halving < 30 && std::abs(step) > 1e-14 && !lowered; ++halving, step *= 0.5) {
+      const double trial = depth(at(theta + step));
+      if (trial < value) {
+        theta += step;
+        value = trial;
+        lowered = true;
+      }
+    }
+    if (!lowered) break;
+  }
+  return {at(theta), value};
+}
 
-ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j) {
-  const DepthFunction depth{i, j};
-  const double size = norm(depth.d) + i.half_length + i.radius + j.half_length + j.radius;
+// Newton in the smooth region from `start` and from eight points 0.01 and 0.1 rad around it: an
+// edge-edge minimum can lie next to the face or side direction the pair was last minimised at,
+// separated from it by a kink that Newton from `start` itself cannot cross.
+Direction local_minimum_in_smooth_region(const DepthFunction& depth, double size, const Vec3& start) {
+  Direction best{start, depth(start)};
+  for (int iteration = 0; iteration < 60 && depth.newton_step(best.m, best.value, size); ++iteration) {}
+  const auto [t1, t2] = perpendicular_basis(start);
+  for (const double offset : {1e-2, 1e-1})
+    for (const Vec3& t : {t1, t2, -1.0 * t1, -1.0 * t2}) {
+      Direction current{unit(start + offset * t), 0.0};
+      current.value = depth(current.m);
+      for (int iteration = 0; iteration < 60 && depth.newton_step(current.m, current.value, size); ++iteration) {}
+      if (current.value < best.value) best = current;
+    }
+  return best;
+}
 
-  // Exact strata first: face normals, the common perpendicular of the axes, the two side circles.
-  std::vector<Vec3> isolated{i.axis, -1.0 * i.axis, j.axis, -1.0 * j.axis};
-  const Vec3 common = cross(i.axis, j.axis);
-  if (norm(common) > 1e-12) isolated.insert(isolated.end(), {unit(common), -1.0 * unit(common)});
-  Direction best{isolated.front(), depth(isolated.front())};
-  for (const Vec3& m : isolated)
+// The isolated strata: face normals and the common perpendicular of the axes (exact minimisers of
+// the face-X and skew side-side contacts).
+Direction minimum_over_isolated_points(const DepthFunction& depth) {
+  const Cylinder &i = depth.i, &j = depth.j;
+  Direction best{i.axis, depth(i.axis)};
+  const auto consider = [&](const Vec3& m) {
     if (const double g = depth(m); g < best.value) best = {m, g};
-  for (const bool around_i : {true, false})
-    if (const Direction on_circle = minimum_on_great_circle(depth, around_i); on_circle.value < best.value)
-      best = on_circle;
-  // The smooth interior wins only if it is clearly lower, so that a minimiser on a stratum keeps its
-  // exact direction rather than a Newton approximation of it.
-  if (const Direction interior = minimum_in_smooth_region(depth, size, best.m); interior.value < best.value - 1e-13 * size)
-    best = interior;
+  };
+  consider(-1.0 * i.axis);
+  consider(j.axis);
+  consider(-1.0 * j.axis);
+  const Vec3 common = cross(i.axis, j.axis);
+  if (norm(common) > 1e-12) {
+    consider(unit(common));
+    consider(-1.0 * unit(common));
+  }
+  return best;
+}
 
+// The contact record for the minimising direction.
+ShapeContact contact_along(const Cylinder& i, const Cylinder& j, const Direction& best) {
   const Vec3 m = best.m;
   const CylinderFeature f_i = cylinder_support_feature(i, -1.0 * m), f_j = cylinder_support_feature(j, m);
   ShapeContact contact;
@@ -261,6 +310,70 @@ ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j) {
   contact.feature_j = f_j.kind;
   contact.r_eff = hertz_equivalent_radius(cylinder_feature_curvature(i, f_i.kind, -1.0 * m),
                                           cylinder_feature_curvature(j, f_j.kind, m));
+  return contact;
+}
+
+double size_of(const DepthFunction& depth) {
+  return norm(depth.d) + depth.i.half_length + depth.i.radius + depth.j.half_length + depth.j.radius;
+}
+
+}  // namespace
+
+ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j) {
+  const DepthFunction depth{i, j};
+  const double size = size_of(depth);
+  // Exact strata first: face normals, the common perpendicular of the axes, the two side circles.
+  Direction best = minimum_over_isolated_points(depth);
+  for (const bool around_i : {true, false})
+    if (const Direction on_circle = minimum_on_great_circle(depth, around_i); on_circle.value < best.value)
+      best = on_circle;
+  // The smooth interior wins only if it is clearly lower, so that a minimiser on a stratum keeps its
+  // exact direction rather than a Newton approximation of it.
+  if (const Direction interior = minimum_in_smooth_region(depth, size, best.m); interior.value < best.value - 1e-13 * size)
+    best = interior;
+  return contact_along(i, j, best);
+}
+
+ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j, const Vec3& previous) {
+  const DepthFunction depth{i, j};
+  const double size = size_of(depth);
+  Direction best = minimum_over_isolated_points(depth);
+  for (const bool around_i : {true, false})
+    if (const Direction on_circle = local_minimum_on_great_circle(depth, around_i, previous); on_circle.value < best.value)
+      best = on_circle;
+  if (const Direction interior = local_minimum_in_smooth_region(depth, size, previous);
+      interior.value < best.value - 1e-13 * size)
+    best = interior;
+  return contact_along(i, j, best);
+}
+
+ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double* state) {
+  const Vec3 previous{state[0], state[1], state[2]};
+  const bool has_previous = norm2(previous) > 0.0;
+  const DepthFunction depth{i, j};
+  const auto remember = [state](const Vec3& m) {
+    state[0] = m.x;
+    state[1] = m.y;
+    state[2] = m.z;
+  };
+  // Separating-axis test on the stored direction and the centre line: G(m) < 0 for any m proves
+  // that the slabs of the two bodies along m are disjoint.
+  Direction witness{previous, has_previous ? depth(previous) : std::numeric_limits<double>::infinity()};
+  if (norm2(depth.d) > 0.0)
+    if (const Vec3 m = unit(depth.d); depth(m) < witness.value) witness = {m, depth(m)};
+  if (witness.value < 0.0) {
+    remember(witness.m);
+    ShapeContact apart;
+    apart.overlap = witness.value;
+    apart.normal = witness.m;
+    return apart;
+  }
+  ShapeContact contact = has_previous ? cylinder_cylinder_contact(i, j, previous) : cylinder_cylinder_contact(i, j);
+  // A local search can only overestimate the overlap (every G(m) is above the minimum); an overlap
+  // beyond what a resolved contact reaches is checked by the global search.
+  const double plausible = 0.02 * std::min({2.0 * i.radius, 2.0 * i.half_length, 2.0 * j.radius, 2.0 * j.half_length});
+  if (has_previous && contact.overlap > plausible) contact = cylinder_cylinder_contact(i, j);
+  remember(contact.normal);
   return contact;
 }
 

@@ -28,14 +28,35 @@
 // extreme along the normal, seen along the normal, at mid-depth: the lens centroid for face-face, the
 // middle of the chord for side-face, the middle of the common part for parallel sides.
 //
-// Cost: the searches take about 0.2 ms per pair (measured in the unit tests, 2-core machine), far
-// above a sphere pair; warm-starting from the previous step's
-// normal is the planned optimisation.
+// Cost: the global search takes about 0.2 ms per pair (2-core machine), far above a sphere pair, so
+// a simulation uses it only to start tracking a pair; from then on the warm-started local search
+// below follows the minimiser from step to step.
 #include "bagnold/dem/shapes/shape_contact.h"
 #include "bagnold/dem/shapes/shapes.h"
 
 namespace bagnold::dem::shapes {
 
+// Global search (above).
 ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j);
+
+// Warm start from the minimiser `previous` of a nearby pose (the previous time step). The minimiser
+// moves continuously with the poses except where two local minima of G exchange order, so a local
+// search from it suffices: the isolated points (exact and cheap) are always evaluated, each side
+// circle is searched by Newton from the point nearest to `previous`, and the smooth interior by
+// Newton from `previous`. Any direction found gives an upper bound of the overlap: a warm start can
+// overestimate an overlap (a missed exchange of minima), never underestimate it.
+ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j, const Vec3& previous);
+
+// The narrow phase of the pair loop, with 3 doubles of per-pair state holding the last minimising
+// (or separating) direction, zero for a pair not yet seen:
+//   1. separating-axis test: G(m) < 0 at the stored direction or along the centre line proves
+//      separation (the stored direction is kept up to date by the winner);
+//   2. otherwise the warm-started search from the stored direction, or the global search for a pair
+//      without one;
+//   3. a warm overlap beyond 2% of the smallest body dimension (more than a resolved contact
+//      reaches) is re-checked by the global search, which removes the one failure mode of step 2.
+// A pair that is separated by this test reports touching = false with overlap = G(witness), an
+// upper bound of minus the gap.
+ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double* state);
 
 }  // namespace bagnold::dem::shapes

@@ -1,0 +1,71 @@
+#pragma once
+// One time step of rigid bodies of one shape in a Lees-Edwards box, in the order of the sphere
+// path (sphere_simulation.h):
+//   box offset advance -> first half-kick, free rotation, drift, wrap -> neighbour rebuild if needed
+//   -> contact forces and torques -> second half-kick.
+// The neighbour list is built on bounding spheres and carries, per pair, the law's history followed
+// by the shape's narrow-phase state (the cylinder's tracked direction).
+#include "bagnold/dem/rigid/rigid_body_verlet.h"
+#include "bagnold/dem/rigid/rigid_contact_force_loop.h"
+
+namespace bagnold::dem {
+
+template <class Shape, class Law>
+class RigidBodySimulation {
+ public:
+  RigidBodySimulation(RigidBodyStore bodies, const Shape& shape, LeesEdwardsBox box, Law law, double dt, double skin,
+                      int threads)
+      : state_(std::move(bodies)), shape_(shape), box_(box), law_(law),
+        list_(Law::history_size + Shape::history_size, skin, threads), dt_(dt), threads_(threads) {
+    list_.build(state_.bodies, box_);
+    compute_forces(false);
+  }
+
+  void step(bool gather = false) {
+    box_.advance(dt_);
+    rigid_body_verlet_first_half(state_, box_, list_, dt_, threads_);
+    if (list_.needs_rebuild(box_)) list_.build(state_.bodies, box_);
+    compute_forces(gather);
+    rigid_body_verlet_second_half(state_, dt_, threads_);
+    ++steps_;
+  }
+
+  // Rescales the box height and, affinely, the heights of the centres (pressure servo).
+  void scale_height(double scale) {
+    for (Vec3& x : state_.bodies.position) x.y *= scale;
+    box_.scale_height(scale);
+  }
+
+  const RigidBodyStore& state() const { return state_; }
+  RigidBodyStore& state() { return state_; }
+  // The centre-of-mass columns, as the sphere path's particles() (stresses, temperature).
+  const ParticleStore& particles() const { return state_.bodies; }
+  const Shape& shape() const { return shape_; }
+  const LeesEdwardsBox& box() const { return box_; }
+  const NeighborList& neighbors() const { return list_; }
+  const ContactSums& contact_sums() const { return sums_; }
+  double time_step() const { return dt_; }
+  std::uint64_t steps() const { return steps_; }
+
+ private:
+  void compute_forces(bool gather) {
+    if (gather)
+      compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
+    else
+      compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_,
+                                                      nullptr);
+  }
+
+  RigidBodyStore state_;
+  Shape shape_;
+  LeesEdwardsBox box_;
+  Law law_;
+  NeighborList list_;
+  ForceScratch scratch_;
+  ContactSums sums_;
+  double dt_;
+  int threads_;
+  std::uint64_t steps_ = 0;
+};
+
+}  // namespace bagnold::dem

@@ -1,0 +1,36 @@
+#include "bagnold/dem/rigid/rigid_bodies.h"
+
+namespace bagnold::dem {
+
+void RigidBodyStore::add_body(const Vec3& centre, const Quaternion& q, double mass, double bounding_radius) {
+  ParticleStore& p = bodies;
+  p.tag.push_back(p.position.size());
+  p.position.push_back(centre);
+  p.velocity.push_back({});
+  p.angular_velocity.push_back({});
+  p.force.push_back({});
+  p.torque.push_back({});
+  p.radius.push_back(bounding_radius);
+  p.mass.push_back(mass);
+  p.type.push_back(0);
+  orientation.push_back(normalized(q));
+  angular_momentum.push_back({});
+}
+
+// L = I omega = R diag(I_k) R^T omega.
+void RigidBodyStore::set_angular_velocity(std::size_t k, const Vec3& omega) {
+  const Vec3 b = rotate_inverse(orientation[k], omega);
+  const Vec3& I = inertia.moments;
+  angular_momentum[k] = rotate(orientation[k], {I.x * b.x, I.y * b.y, I.z * b.z});
+  bodies.angular_velocity[k] = omega;
+}
+
+double kinetic_energy(const RigidBodyStore& s) {
+  double e = 0.0;
+  for (std::size_t k = 0; k < s.size(); ++k)
+    e += 0.5 * s.bodies.mass[k] * norm2(s.bodies.velocity[k]) +
+         rotational_kinetic_energy(s.orientation[k], s.angular_momentum[k], s.inertia);
+  return e;
+}
+
+}  // namespace bagnold::dem

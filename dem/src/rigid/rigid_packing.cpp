@@ -1,0 +1,144 @@
+#include "bagnold/dem/rigid/rigid_packing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "bagnold/dem/contact/restitution.h"
+#include "bagnold/dem/random.h"
+#include "bagnold/dem/rigid/rigid_body_simulation.h"
+
+namespace bagnold::dem {
+namespace {
+
+constexpr double rsa_fraction = 0.25;
+
+// Uniform random rotation (Shoemake 1992, Graphics Gems III): a unit quaternion from three uniforms.
+Quaternion random_orientation(Random& rng) {
+  const double u1 = rng.uniform(), u2 = 2.0 * std::numbers::pi * rng.uniform(), u3 = 2.0 * std::numbers::pi * rng.uniform();
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  return {a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)};
+}
+
+template <class Shape>
+RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number, double density, const Vec3& L,
+                                          Random& rng) {
+  const double reach = 2.0 * shape.bounding_radius();
+  const int nx = std::max(1, int(L.x / reach)), ny = std::max(1, int(L.y / reach)), nz = std::max(1, int(L.z / reach));
+  std::vector<std::vector<std::uint32_t>> grid(std::size_t(nx) * ny * nz);
+  const auto cell = [&](int cx, int cy, int cz) -> auto& {
+    cx = (cx % nx + nx) % nx; cy = (cy % ny + ny) % ny; cz = (cz % nz + nz) % nz;
+    return grid[(std::size_t(cz) * ny + cy) * nx + cx];
+  };
+  const LeesEdwardsBox box(L, 0.0);
+  RigidBodyStore s;
+  s.inertia = shape.principal_inertia(density);
+  const double mass = density * shape.volume();
+  std::vector<double> state(std::max(1, Shape::history_size));
+  for (std::size_t k = 0; k < number; ++k) {
+    bool placed = false;
+    for (int attempt = 0; attempt < 200'000 && !placed; ++attempt) {
+      const Vec3 x{rng.uniform(0, L.x), rng.uniform(0, L.y), rng.uniform(0, L.z)};
+      const Quaternion q = random_orientation(rng);
+      const auto body = shape.posed(x, body_axis(q));
+      const int cx = std::min(nx - 1, int(x.x / L.x * nx)), cy = std::min(ny - 1, int(x.y / L.y * ny)),
+                cz = std::min(nz - 1, int(x.z / L.z * nz));
+      bool free = true;
+      for (int dx = -1; dx <= 1 && free; ++dx)
+        for (int dy = -1; dy <= 1 && free; ++dy)
+          for (int dz = -1; dz <= 1 && free; ++dz)
+            for (std::uint32_t j : cell(cx + dx, cy + dy, cz + dz)) {
+              const Vec3 d = box.minimum_image(x, s.bodies.position[j]).dx;
+              if (norm2(d) >= reach * reach) continue;
+              std::fill(state.begin(), state.end(), 0.0);  // exact test: no warm start
+              if (Shape::contact(body, shape.posed(x - d, body_axis(s.orientation[j])), state.data()).touching) {
+                free = false;
+                break;
+              }
+            }
+      if (!free) continue;
+      cell(cx, cy, cz).push_back(std::uint32_t(s.size()));
+      s.add_body(x, q, mass, shape.bounding_radius());
+      placed = true;
+    }
+    if (!placed) throw std::runtime_error("random sequential addition failed to place a body");
+  }
+  return s;
+}
+
+// Quenched frictionless soft-body dynamics until the largest overlap is below the tolerance.
+template <class Shape>
+double relax_overlaps(RigidBodyStore& s, const Shape& shape, const Vec3& L, double tolerance, int threads) {
+  using RelaxLaw = contact::ContactLaw<contact::HookeNormal, contact::RestitutionDamping, contact::NoTangential,
+                                       contact::NoRolling>;
+  // Units: the body's mass and a spring with time scale tau = 1; the smallest effective mass of a
+  // contact (at the tip of a rod of aspect ratio 6) is about m/8, so dt = 0.05 tau still resolves
+  // the shortest contact in some 20 steps.
+  const double m = s.bodies.mass[0], tau = 1.0;
+  const RelaxLaw law{{m / (tau * tau)}, {contact::damping_for_restitution(0.3, contact::ElasticExponent::linear)}, {}, {}};
+  RigidBodySimulation<Shape, RelaxLaw> sim(std::move(s), shape, LeesEdwardsBox(L, 0.0), law, 0.05 * tau,
+                                           0.3 * shape.smallest_dimension(), threads);
+  const auto quench = [&sim] {
+    RigidBodyStore& q = sim.state();
+    std::fill(q.bodies.velocity.begin(), q.bodies.velocity.end(), Vec3{});
+    std::fill(q.bodies.angular_velocity.begin(), q.bodies.angular_velocity.end(), Vec3{});
+    std::fill(q.angular_momentum.begin(), q.angular_momentum.end(), Vec3{});
+  };
+  double overlap = 1.0;
+  for (int chunk = 0; chunk < 4000; ++chunk) {
+    for (int k = 0; k < 19; ++k) sim.step(false);
+    sim.step(true);
+    quench();
+    overlap = sim.contact_sums().max_overlap_ratio;
+    if (overlap < tolerance) break;
+  }
+  s = std::move(sim.state());
+  return overlap;
+}
+
+}  // namespace
+
+template <class Shape>
+RigidPacking generate_rigid_packing(const Shape& shape, const RigidPackingRequest& q) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("rigid packing: " + what); };
+  if (q.number < 2) fail("need at least 2 bodies");
+  if (!(q.solid_fraction > 0.0 && q.solid_fraction <= max_rigid_packing_fraction)) {
+    std::ostringstream m;
+    m << "solid fraction " << q.solid_fraction << " is outside (0, " << max_rigid_packing_fraction << "]";
+    fail(m.str());
+  }
+  if (!(q.density > 0.0)) fail("density must be positive");
+
+  Random rng(q.seed);
+  const double solid_volume = double(q.number) * shape.volume();
+  const double aspect_volume = q.box_aspect.x * q.box_aspect.y * q.box_aspect.z;
+  const auto box_for = [&](double nu) { return std::cbrt(solid_volume / nu / aspect_volume) * q.box_aspect; };
+  double nu = std::min(q.solid_fraction, rsa_fraction);
+  Vec3 L = box_for(nu);
+  RigidBodyStore s = random_sequential_addition(shape, q.number, q.density, L, rng);
+
+  double overlap = 0.0;
+  while (nu < q.solid_fraction) {
+    const double nu_next = std::min(q.solid_fraction, nu + 0.02);
+    const double scale = std::cbrt(nu / nu_next);
+    for (Vec3& x : s.bodies.position) x *= scale;
+    L *= scale;
+    nu = nu_next;
+    overlap = relax_overlaps(s, shape, L, nu < q.solid_fraction ? 0.02 : q.overlap_tolerance, q.threads);
+  }
+  if (overlap > q.overlap_tolerance) {
+    std::ostringstream m;
+    m << "compression to solid fraction " << q.solid_fraction << " left overlaps of " << overlap
+      << " of the smallest body dimension (tolerance " << q.overlap_tolerance << ")";
+    throw std::runtime_error(m.str());
+  }
+  return {std::move(s), L, overlap};
+}
+
+template RigidPacking generate_rigid_packing(const SpherocylinderBody&, const RigidPackingRequest&);
+template RigidPacking generate_rigid_packing(const CylinderBody&, const RigidPackingRequest&);
+
+}  // namespace bagnold::dem
