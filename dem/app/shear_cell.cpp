@@ -9,6 +9,8 @@
 
 #include "bagnold/dem/packing.h"
 #include "bagnold/dem/random.h"
+#include "bagnold/dem/rigid/rigid_body_simulation.h"
+#include "bagnold/dem/rigid/rigid_packing.h"
 #include "bagnold/dem/sphere_simulation.h"
 #include "bagnold/dem/time_step.h"
 #include "bagnold/fitting/kinetic_theory.h"
@@ -49,15 +51,12 @@ double sum_volume(const dem::ParticleStore& p) {
   return v;
 }
 
-template <class Law>
-ShearCellResult run_with_law(const ShearCellSettings& s, const Law& law, dem::Packing packing,
-                             ShearCellResult result,
-                             const std::function<void(const ShearCellProgress&)>& progress) {
-  const Clock::time_point start = Clock::now();
-  dem::SphereSimulation<Law> sim(std::move(packing.particles), dem::LeesEdwardsBox(packing.box_lengths, s.shear_rate),
-                                 law, result.time_step, s.neighbor_skin * s.diameter, s.threads);
+// Shears `sim` (a SphereSimulation or a RigidBodySimulation) to a steady state and averages.
+template <class Simulation>
+ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, double solid_volume,
+                                 ShearCellResult result, const std::function<void(const ShearCellProgress&)>& progress,
+                                 Clock::time_point start) {
   const double dt = result.time_step;
-  const double solid_volume = sum_volume(sim.particles());
   const std::uint64_t steps_per_sample =
       std::max<std::uint64_t>(1, std::llround(s.sample_strain / (s.shear_rate * dt)));
   const bool servo = s.control == ShearControl::fixed_pressure;
@@ -193,9 +192,48 @@ ShearCellResult run_with_law(const ShearCellSettings& s, const Law& law, dem::Pa
   return result;
 }
 
-}  // namespace
+// Time step and contact law from the impact of two bodies of effective mass m_eff on the effective
+// radius r_eff, at the impact speed scale.
+dem::contact::PresetLaw choose_time_step_and_law(const ShearCellSettings& s, double m_eff, double r_eff,
+                                                 double box_height, ShearCellResult& result) {
+  const double r = 0.5 * s.diameter;
+  const double e_star = dem::contact::effective_modulus(s.material);
+  result.impact_speed_scale = impact_speed_scale(s, box_height);
+  result.rayleigh_time = dem::rayleigh_time(r, s.material.density, s.material.young_modulus, s.material.poisson_ratio);
+  if (s.normal_model == dem::contact::NormalModel::hertz) {
+    result.contact_time = dem::hertz_contact_time(m_eff, r_eff, e_star, result.impact_speed_scale);
+  } else {
+    result.normal_stiffness = s.normal_stiffness > 0.0
+                                  ? s.normal_stiffness
+                                  : dem::hertz_equivalent_stiffness(m_eff, r_eff, e_star, result.impact_speed_scale);
+    result.contact_time = dem::linear_contact_time(m_eff, result.normal_stiffness);
+  }
+  result.time_step = s.time_step > 0.0 ? s.time_step : s.time_step_factor * result.contact_time;
+  const dem::contact::PresetLaw law = dem::contact::make_contact_law(s.normal_model, s.material, result.normal_stiffness);
+  result.contact_law = dem::contact::describe(law);
+  return law;
+}
 
-ShearCellResult run_shear_cell(const ShearCellSettings& s, const std::function<void(const ShearCellProgress&)>& progress) {
+// Start from the mean shear flow plus small random fluctuations (10% of the shear velocity across a
+// diameter), so the first collisions are not all synchronous.
+void set_initial_velocities(const ShearCellSettings& s, double box_height, dem::ParticleStore& p) {
+  dem::Random rng(s.seed ^ 0x5DEECE66DULL);
+  const double fluctuation = 0.1 * s.shear_rate * s.diameter;
+  std::vector<Vec3> noise(p.size());
+  Vec3 mean{};
+  for (Vec3& n : noise) {
+    n = fluctuation * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    mean += (1.0 / double(p.size())) * n;
+  }
+  // Zero momentum relative to the mean flow: Lees-Edwards dynamics conserve it, so the mean flow
+  // cannot drift.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.velocity[i] = Vec3{s.shear_rate * (p.position[i].y - 0.5 * box_height), 0, 0} + noise[i] - mean;
+    p.angular_velocity[i] = {0, 0, -0.5 * s.shear_rate};
+  }
+}
+
+ShearCellResult run_spheres(const ShearCellSettings& s, const std::function<void(const ShearCellProgress&)>& progress) {
   dem::PackingRequest request;
   request.number = s.number;
   request.diameter = s.diameter;
@@ -209,43 +247,68 @@ ShearCellResult run_shear_cell(const ShearCellSettings& s, const std::function<v
 
   ShearCellResult result;
   result.shear_rate = s.shear_rate;
-  const double r = 0.5 * s.diameter;
   const double m = s.material.density * std::numbers::pi / 6.0 * s.diameter * s.diameter * s.diameter;
-  const double m_eff = 0.5 * m, r_eff = 0.5 * r;
-  const double e_star = dem::contact::effective_modulus(s.material);
-  result.impact_speed_scale = impact_speed_scale(s, packing.box_lengths.y);
-  result.rayleigh_time = dem::rayleigh_time(r, s.material.density, s.material.young_modulus, s.material.poisson_ratio);
-  if (s.normal_model == dem::contact::NormalModel::hertz) {
-    result.contact_time = dem::hertz_contact_time(m_eff, r_eff, e_star, result.impact_speed_scale);
-  } else {
-    result.normal_stiffness = s.normal_stiffness > 0.0
-                                  ? s.normal_stiffness
-                                  : dem::hertz_equivalent_stiffness(m_eff, r_eff, e_star, result.impact_speed_scale);
-    result.contact_time = dem::linear_contact_time(m_eff, result.normal_stiffness);
-  }
-  result.time_step = s.time_step > 0.0 ? s.time_step : s.time_step_factor * result.contact_time;
-  const dem::contact::PresetLaw law = dem::contact::make_contact_law(s.normal_model, s.material, result.normal_stiffness);
-  result.contact_law = dem::contact::describe(law);
+  const dem::contact::PresetLaw law =
+      choose_time_step_and_law(s, 0.5 * m, 0.25 * s.diameter, packing.box_lengths.y, result);
+  set_initial_velocities(s, packing.box_lengths.y, packing.particles);
+  return std::visit(
+      [&](const auto& l) {
+        const Clock::time_point start = Clock::now();
+        dem::SphereSimulation sim(std::move(packing.particles), dem::LeesEdwardsBox(packing.box_lengths, s.shear_rate),
+                                  l, result.time_step, s.neighbor_skin * s.diameter, s.threads);
+        const double solid_volume = sum_volume(sim.particles());
+        return run_steady_shear(s, sim, solid_volume, std::move(result), progress, start);
+      },
+      law);
+}
 
-  // Start from the mean shear flow plus small random fluctuations (10% of the shear velocity across a
-  // diameter), so the first collisions are not all synchronous.
-  dem::Random rng(s.seed ^ 0x5DEECE66DULL);
-  auto& p = packing.particles;
-  const double fluctuation = 0.1 * s.shear_rate * s.diameter;
-  std::vector<Vec3> noise(p.size());
-  Vec3 mean{};
-  for (Vec3& n : noise) {
-    n = fluctuation * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
-    mean += (1.0 / double(p.size())) * n;
+// Rigid bodies of one shape. The time step resolves the shortest contact: the capped effective
+// radius r (rigid_contact_force_loop.h), the largest any contact uses, and the smallest effective
+// mass, that of a tip-to-tip impact with both lever arms (the bounding radius b) perpendicular to
+// the normal, 1/m* = 2/m + 2 b^2/I_perp. Initial orientations are isotropic (the packing's), spins
+// those of the mean flow.
+template <class Shape>
+ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
+                                 const std::function<void(const ShearCellProgress&)>& progress) {
+  dem::RigidPackingRequest request;
+  request.number = s.number;
+  request.density = s.material.density;
+  request.solid_fraction = s.solid_fraction;
+  request.box_aspect = s.box_aspect;
+  request.seed = s.seed;
+  request.threads = s.threads;
+  dem::RigidPacking packing = dem::generate_rigid_packing(shape, request);
+
+  ShearCellResult result;
+  result.shear_rate = s.shear_rate;
+  const double m = s.material.density * shape.volume(), b = shape.bounding_radius();
+  const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / packing.bodies.inertia.moments.x);
+  const dem::contact::PresetLaw law = choose_time_step_and_law(s, m_eff, shape.radius, packing.box_lengths.y, result);
+  result.contact_law += std::string(" on ") + Shape::name + "s";
+  dem::RigidBodyStore& bodies = packing.bodies;
+  set_initial_velocities(s, packing.box_lengths.y, bodies.bodies);
+  for (std::size_t k = 0; k < bodies.size(); ++k) bodies.set_angular_velocity(k, bodies.bodies.angular_velocity[k]);
+  return std::visit(
+      [&](const auto& l) {
+        const Clock::time_point start = Clock::now();
+        dem::RigidBodySimulation sim(std::move(bodies), shape, dem::LeesEdwardsBox(packing.box_lengths, s.shear_rate), l,
+                                     result.time_step, s.neighbor_skin * s.diameter, s.threads);
+        return run_steady_shear(s, sim, double(s.number) * shape.volume(), std::move(result), progress, start);
+      },
+      law);
+}
+
+}  // namespace
+
+ShearCellResult run_shear_cell(const ShearCellSettings& s, const std::function<void(const ShearCellProgress&)>& progress) {
+  switch (s.shape) {
+    case ParticleShape::spherocylinder:
+      return run_rigid_bodies(s, dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio), progress);
+    case ParticleShape::cylinder:
+      return run_rigid_bodies(s, dem::CylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio), progress);
+    default:
+      return run_spheres(s, progress);
   }
-  // Zero momentum relative to the mean flow: Lees-Edwards dynamics conserve it, so the mean flow
-  // cannot drift.
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.velocity[i] = Vec3{s.shear_rate * (p.position[i].y - 0.5 * packing.box_lengths.y), 0, 0} + noise[i] - mean;
-    p.angular_velocity[i] = {0, 0, -0.5 * s.shear_rate};
-  }
-  return std::visit([&](const auto& l) { return run_with_law(s, l, std::move(packing), std::move(result), progress); },
-                    law);
 }
 
 }  // namespace bagnold::app

@@ -17,10 +17,15 @@ using dem::Vec3;
 
 enum class ShearControl { fixed_solid_fraction, fixed_pressure };
 
+// Spheres take the sphere path; the others are rigid bodies (dem/rigid/).
+enum class ParticleShape { sphere, spherocylinder, cylinder };
+
 struct ShearCellSettings {
   // Particles
+  ParticleShape shape = ParticleShape::sphere;
+  double aspect_ratio = 1.0;   // L/d of the non-spherical shapes (rigid/body_shape.h)
   std::size_t number = 1000;
-  double diameter = 1e-3;      // m
+  double diameter = 1e-3;      // m; for non-spherical shapes the equal-volume sphere's diameter
   double size_spread = 0.0;    // diameters uniform in d (1 +- spread)
   // Material (density included)
   dem::contact::Material material;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -76,8 +77,9 @@ void write_summary(const std::filesystem::path& path, const ShearCellSettings& s
   number("density", s.material.density);
   number("friction", s.material.friction);
   number("restitution", s.material.restitution);
-  number("aspect_ratio", 1.0);
-  number("a_eff", 1.0);
+  number("aspect_ratio", s.aspect_ratio);
+  // The effective projected area of non-spherical shapes is not measured yet: null.
+  number("a_eff", s.shape == ParticleShape::sphere ? 1.0 : std::numeric_limits<double>::quiet_NaN());
   number("number", double(s.number));
   estimate("pressure", r.pressure);
   estimate("shear_stress", r.shear_stress);

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "bagnold/dem/packing.h"
+#include "bagnold/dem/rigid/body_shape.h"
+#include "bagnold/dem/rigid/rigid_packing.h"
 
 namespace bagnold::app {
 
@@ -17,11 +19,12 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 void declare_shear_cell_parameters(cli::ParameterHandler& prm) {
   prm.enter_subsection("Particles");
-  prm.declare_entry("Shape", "sphere", Pattern::selection({"sphere"}),
-                    "Particle shape. Spheres for now; cylinders, spherocylinders, glued spheres and superquadrics "
-                    "join with the non-spherical shapes.");
+  prm.declare_entry("Shape", "sphere", Pattern::selection({"sphere", "spherocylinder", "cylinder"}),
+                    "Particle shape: spheres, or rigid spherocylinders or flat-ended cylinders (rods, and disks "
+                    "for an aspect ratio below 1) with isotropic initial orientations.");
   prm.declare_entry("Aspect ratio", "1", Pattern::real(0, inf, true),
-                    "Length over diameter of elongated shapes; must be 1 for spheres.");
+                    "L/d: total length over the diameter of the circular cross-section (for a spherocylinder L "
+                    "includes both caps, so at least 1). Must be 1 for spheres.");
   prm.declare_entry("Equivalent diameter", "1e-3", Pattern::real(0, inf, true),
                     "Diameter of the sphere of equal volume (the mean diameter for a size spread).", "m");
   prm.declare_entry("Size spread", "0", Pattern::real(0, 0.5, false, true),
@@ -94,10 +97,19 @@ ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) 
   const auto fail = [](const std::string& key, const std::string& value, const std::string& why) {
     throw cli::ParameterError("Parameter \"" + key + "\" = \"" + value + "\" " + why);
   };
-  if (prm.get_double("Particles/Aspect ratio") != 1.0)
+  const std::string shape = prm.get("Particles/Shape");
+  s.shape = shape == "cylinder" ? ParticleShape::cylinder
+                                : (shape == "spherocylinder" ? ParticleShape::spherocylinder : ParticleShape::sphere);
+  s.aspect_ratio = prm.get_double("Particles/Aspect ratio");
+  if (s.shape == ParticleShape::sphere && s.aspect_ratio != 1.0)
     fail("Particles/Aspect ratio", prm.get("Particles/Aspect ratio"), "must be 1 for Shape = sphere");
+  if (s.shape == ParticleShape::spherocylinder && s.aspect_ratio < 1.0)
+    fail("Particles/Aspect ratio", prm.get("Particles/Aspect ratio"),
+         "must be at least 1 for Shape = spherocylinder (L includes both caps)");
   s.diameter = prm.get_double("Particles/Equivalent diameter");
   s.size_spread = prm.get_double("Particles/Size spread");
+  if (s.shape != ParticleShape::sphere && s.size_spread != 0.0)
+    fail("Particles/Size spread", prm.get("Particles/Size spread"), "must be 0 for non-spherical shapes");
   s.material.density = prm.get_double("Particles/Density");
   s.number = std::size_t(prm.get_integer("Particles/Number"));
 
@@ -116,6 +128,9 @@ ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) 
   s.control = prm.get("Shear cell/Control") == "fixed pressure" ? ShearControl::fixed_pressure
                                                                  : ShearControl::fixed_solid_fraction;
   s.solid_fraction = prm.get_double("Shear cell/Solid fraction");
+  if (s.shape != ParticleShape::sphere && s.solid_fraction > dem::max_rigid_packing_fraction)
+    fail("Shear cell/Solid fraction", prm.get("Shear cell/Solid fraction"),
+         "exceeds " + std::to_string(dem::max_rigid_packing_fraction) + ", the densest packing of non-spherical shapes");
   s.pressure = prm.get_double("Shear cell/Pressure");
   s.shear_rate = prm.get_double("Shear cell/Shear rate");
   const std::vector<double> aspect = prm.get_list_of_doubles("Shear cell/Box aspect");
@@ -136,7 +151,12 @@ ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) 
 
   // The periodic box must exceed twice the pair range 2 d_max + skin in every direction, so that
   // each pair has one nearest image.
-  const double d_max = s.diameter * (1.0 + s.size_spread);
+  // d_max: the largest diameter, of the bounding sphere for non-spherical shapes.
+  double d_max = s.diameter * (1.0 + s.size_spread);
+  if (s.shape == ParticleShape::spherocylinder)
+    d_max = 2.0 * dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio).bounding_radius();
+  if (s.shape == ParticleShape::cylinder)
+    d_max = 2.0 * dem::CylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio).bounding_radius();
   const double volume = double(s.number) * std::numbers::pi / 6.0 * std::pow(s.diameter, 3) *
                         (1.0 + s.size_spread * s.size_spread) / s.solid_fraction;
   const double scale = std::cbrt(volume / (s.box_aspect.x * s.box_aspect.y * s.box_aspect.z));

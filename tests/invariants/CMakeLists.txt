@@ -6,3 +6,4 @@ bagnold_add_test(invariants_shear_cell LABEL invariants SOURCES test_shear_cell.
 bagnold_add_test(invariants_rigid_body_rotation LABEL invariants SOURCES test_rigid_body_rotation.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_rigid_impacts LABEL invariants SOURCES test_rigid_impacts.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_rigid_gas LABEL invariants SOURCES test_rigid_gas.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_rigid_shear_cell LABEL invariants SOURCES test_rigid_shear_cell.cpp LIBS bagnold_shear_cell)
