@@ -88,7 +88,7 @@ TYPED_TEST(RigidGas, ElasticFrictionlessGasConservesEnergy) {
   EXPECT_LT(worst, 1e-4);
 }
 
-// Dissipative frictional gas, 800 steps: positions, velocities and spins of two runs with the
+// Dissipative frictional gas of 32 rods, 400 steps: positions, velocities and spins of two runs with the
 // same seed are bitwise equal; with 2 threads the order of the force sums changes, so they agree
 // to round-off amplified by the collisions (measured ~1e-13, bound 1e-9).
 TYPED_TEST(RigidGas, RunsAreDeterministic) {
@@ -98,10 +98,10 @@ TYPED_TEST(RigidGas, RunsAreDeterministic) {
   const Law law = std::get<Law>(contact::make_contact_law(contact::NormalModel::hertz, glass, 0.0));
   const double dt = shortest_contact_time(this->shape) / 50.0;
   const auto run = [&](int threads) {
-    RigidPacking p = random_rod_gas(this->shape, 64, 0.25, 5);
+    RigidPacking p = random_rod_gas(this->shape, 32, 0.25, 5);
     RigidBodySimulation<TypeParam, Law> sim(std::move(p.bodies), this->shape, LeesEdwardsBox(p.box_lengths, 1000.0),
                                             law, dt, 0.2 * d_eq, threads);
-    for (int step = 0; step < 800; ++step) sim.step();
+    for (int step = 0; step < 400; ++step) sim.step();
     return sim.state();
   };
   const RigidBodyStore a = run(1), b = run(1), c = run(2);

@@ -266,13 +266,13 @@ Direction local_minimum_on_great_circle(const DepthFunction& depth, bool around_
 // separated from it by a kink that Newton from `start` itself cannot cross.
 Direction local_minimum_in_smooth_region(const DepthFunction& depth, double size, const Vec3& start) {
   Direction best{start, depth(start)};
-  for (int iteration = 0; iteration < 60 && depth.newton_step(best.m, best.value, size); ++iteration) {}
+  for (int iteration = 0; iteration < 12 && depth.newton_step(best.m, best.value, size); ++iteration) {}
   const auto [t1, t2] = perpendicular_basis(start);
   for (const double offset : {1e-2, 1e-1})
     for (const Vec3& t : {t1, t2, -1.0 * t1, -1.0 * t2}) {
       Direction current{unit(start + offset * t), 0.0};
       current.value = depth(current.m);
-      for (int iteration = 0; iteration < 60 && depth.newton_step(current.m, current.value, size); ++iteration) {}
+      for (int iteration = 0; iteration < 12 && depth.newton_step(current.m, current.value, size); ++iteration) {}
       if (current.value < best.value) best = current;
     }
   return best;

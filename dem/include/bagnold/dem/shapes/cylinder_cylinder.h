@@ -28,9 +28,11 @@
 // extreme along the normal, seen along the normal, at mid-depth: the lens centroid for face-face, the
 // middle of the chord for side-face, the middle of the common part for parallel sides.
 //
-// Cost: the global search takes about 0.2 ms per pair (2-core machine), far above a sphere pair, so
-// a simulation uses it only to start tracking a pair; from then on the warm-started local search
-// below follows the minimiser from step to step.
+// Cost (unit_cylinder_contact_tracking, 2-core machine): the global search about 0.13-0.19 ms per
+// pair, so a simulation uses it only to start tracking a pair; from then on the warm-started local
+// search below follows the minimiser from step to step, at about 0.05 ms per touching or nearly
+// touching pair, still ~350 times a spherocylinder pair. Most of it is spent in the last, failing
+// Newton steps (40 halvings each) of the nine smooth-region starts: the next optimisation.
 #include "bagnold/dem/shapes/shape_contact.h"
 #include "bagnold/dem/shapes/shapes.h"
 

@@ -1,0 +1,51 @@
+#pragma once
+// Smoke run of rigid rods in the shear cell (200 bodies, aspect ratio 2, nu = 0.3, e = 0.95,
+// mu = 0.5, 1.5 strain units, 25 steps per contact) beside spheres at the same solid fraction: the
+// run finishes, pressure and shear stress are positive, the collisional stress (centre-to-contact-
+// point branch vectors) dominates at this density, and the normalised shear stress
+// -sigma_xy / (rho d_eq^2 gamma^2) is within a factor of 5 of the spheres' (the review's Figs 4-5 put
+// rods of AR 2 within a factor of a few of spheres at nu = 0.3); the numbers are recorded.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "shear_cell.h"
+
+namespace bagnold::test {
+
+inline bagnold::app::ShearCellSettings smoke_cell(bagnold::app::ParticleShape shape) {
+  bagnold::app::ShearCellSettings s;
+  s.shape = shape;
+  s.aspect_ratio = shape == bagnold::app::ParticleShape::sphere ? 1.0 : 2.0;
+  s.number = 200;
+  s.solid_fraction = 0.3;
+  s.max_strain = 1.5;
+  s.min_steady_strain = 0.5;
+  s.time_step_factor = 0.04;
+  s.target_relative_error = 0.01;
+  s.threads = 2;
+  return s;
+}
+
+inline const bagnold::app::ShearCellResult& spheres_at_the_same_solid_fraction() {
+  static const bagnold::app::ShearCellResult result = bagnold::app::run_shear_cell(smoke_cell(bagnold::app::ParticleShape::sphere));
+  return result;
+}
+
+inline void expect_plausible_rod_shear(bagnold::app::ParticleShape shape, const char* name) {
+  const bagnold::app::ShearCellResult r = bagnold::app::run_shear_cell(smoke_cell(shape));
+  const double spheres = spheres_at_the_same_solid_fraction().normalized_shear_stress.mean;
+  ::testing::Test::RecordProperty(std::string(name) + "_normalized_shear_stress", std::to_string(r.normalized_shear_stress.mean));
+  ::testing::Test::RecordProperty("sphere_normalized_shear_stress", std::to_string(spheres));
+  ::testing::Test::RecordProperty(std::string(name) + "_particle_steps_per_second", std::to_string(r.particle_steps_per_second));
+  ::testing::Test::RecordProperty("sphere_particle_steps_per_second",
+                                  std::to_string(spheres_at_the_same_solid_fraction().particle_steps_per_second));
+  EXPECT_GT(r.pressure.mean, 0.0);
+  EXPECT_GT(r.shear_stress.mean, 0.0);
+  EXPECT_GT(r.stress_collisional.trace(), r.stress_kinetic.trace());
+  EXPECT_GT(r.normalized_shear_stress.mean, 0.2 * spheres);
+  EXPECT_LT(r.normalized_shear_stress.mean, 5.0 * spheres);
+  EXPECT_LT(r.max_overlap, 0.05);
+}
+
+}  // namespace bagnold::test
