@@ -5,3 +5,6 @@ bagnold_add_test(invariants_lees_edwards LABEL invariants SOURCES test_lees_edwa
 bagnold_add_test(invariants_shear_cell LABEL invariants SOURCES test_shear_cell.cpp LIBS bagnold_shear_cell)
 bagnold_add_test(invariants_rigid_body_rotation LABEL invariants SOURCES test_rigid_body_rotation.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_fit_coverage LABEL invariants SOURCES test_fit_coverage.cpp LIBS bagnold_fitting)
+bagnold_add_test(invariants_rigid_impacts LABEL invariants SOURCES test_rigid_impacts.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_rigid_gas LABEL invariants SOURCES test_rigid_gas.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_rigid_shear_cell LABEL invariants SOURCES test_rigid_shear_cell.cpp LIBS bagnold_shear_cell)
