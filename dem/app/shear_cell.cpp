@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <type_traits>
 
 #include "bagnold/dem/packing.h"
 #include "bagnold/dem/random.h"
@@ -14,6 +15,8 @@
 #include "bagnold/dem/sphere_simulation.h"
 #include "bagnold/dem/time_step.h"
 #include "bagnold/fitting/kinetic_theory.h"
+#include "bagnold/homogenization/orientation_order.h"
+#include "bagnold/homogenization/projected_area.h"
 #include "bagnold/homogenization/stress.h"
 #include "bagnold/homogenization/time_series_statistics.h"
 
@@ -44,6 +47,29 @@ struct Sample {
   Tensor3 kinetic, collisional;
   double temperature, coordination, solid_fraction, box_height, max_overlap;
 };
+
+// Orientation statistics of rigid bodies from their symmetry axes (the rod axis, or a disk's normal:
+// the axis the review's S and A_eff refer to). Spheres have none.
+template <class Simulation>
+void sample_orientations(const Simulation& sim, ShearCellTimeSeries& ts) {
+  if constexpr (requires { sim.state().orientation; }) {
+    using Shape = std::decay_t<decltype(sim.shape())>;
+    const auto& shape = sim.shape();
+    const bool cylinder = std::is_same_v<Shape, dem::CylinderBody>;
+    std::vector<hom::ParticleSample> bodies(sim.state().orientation.size());
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      hom::ParticleSample& b = bodies[k];
+      b.axis = dem::body_axis(sim.state().orientation[k]);
+      b.shape = cylinder ? hom::ShapeKind::cylinder : hom::ShapeKind::spherocylinder;
+      b.diameter = 2.0 * shape.radius;
+      b.length = 2.0 * shape.half_length + (cylinder ? 0.0 : 2.0 * shape.radius);
+    }
+    const hom::OrientationOrder order = hom::orientation_order(bodies);
+    ts.order_parameter.push_back(order.order_parameter);
+    ts.director_angle.push_back(order.director_angle);
+    ts.a_eff.push_back(hom::effective_projected_area(bodies));
+  }
+}
 
 double sum_volume(const dem::ParticleStore& p) {
   double v = 0.0;
@@ -107,6 +133,7 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
     ts.solid_fraction.push_back(smp.solid_fraction);
     ts.box_height.push_back(smp.box_height);
     ts.max_overlap.push_back(smp.max_overlap);
+    sample_orientations(sim, ts);
   };
 
   while (true) {
@@ -168,6 +195,11 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   result.granular_temperature = est(steady(ts.granular_temperature));
   result.coordination_number = est(steady(ts.coordination_number));
   result.solid_fraction = est(steady(ts.solid_fraction));
+  if (!ts.order_parameter.empty()) {
+    result.order_parameter = est(steady(ts.order_parameter));
+    result.director_angle = est(steady(ts.director_angle));
+    result.a_eff = est(steady(ts.a_eff));
+  }
   const double inertial = s.shear_rate * s.diameter / std::sqrt(result.pressure.mean / s.material.density);
   result.inertial_number = {inertial, 0.5 * inertial * result.pressure.standard_error / result.pressure.mean};
   const hom::BlockAverage tau_block = steady(ts.shear_stress);

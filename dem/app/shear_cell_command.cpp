@@ -79,7 +79,9 @@ void write_summary(const std::filesystem::path& path, const ShearCellSettings& s
   number("restitution", s.material.restitution);
   number("aspect_ratio", s.aspect_ratio);
   // The effective projected area of non-spherical shapes is not measured yet: null.
-  number("a_eff", s.shape == ParticleShape::sphere ? 1.0 : std::numeric_limits<double>::quiet_NaN());
+  estimate("a_eff", r.a_eff);
+  estimate("order_parameter", r.order_parameter);
+  estimate("director_angle", r.director_angle);
   number("number", double(s.number));
   estimate("pressure", r.pressure);
   estimate("shear_stress", r.shear_stress);

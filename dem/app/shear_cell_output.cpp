@@ -34,6 +34,17 @@ void write_shear_cell_results(const std::string& path, const ShearCellResult& r,
     write_estimate(f, "coordination_number", r.coordination_number, "1");
     write_estimate(f, "solid_fraction", r.solid_fraction, "1");
     write_estimate(f, "inertial_number", r.inertial_number, "1");
+    write_estimate(f, "a_eff", r.a_eff, "1");
+    if (!r.series.order_parameter.empty()) {
+      write_estimate(f, "order_parameter", r.order_parameter, "1");
+      write_estimate(f, "director_angle", r.director_angle, "rad");
+      f.attribute("/summary/order_parameter", "definition",
+                  "largest eigenvalue S of Q = (3/2N) sum(a a - I/3) over the bodies' symmetry axes a (rod axis, disk normal)");
+      f.attribute("/summary/director_angle", "definition",
+                  "angle of the director's projection on the flow-gradient plane to the flow direction x, towards y");
+      f.attribute("/summary/a_eff", "definition",
+                  "mean projected area of the bodies on the plane normal to the flow, over that of the equal-volume sphere");
+    }
     write_tensor(f, "/summary/stress", r.stress);
     write_tensor(f, "/summary/stress_kinetic", r.stress_kinetic);
     write_tensor(f, "/summary/stress_collisional", r.stress_collisional);
@@ -71,6 +82,11 @@ void write_shear_cell_results(const std::string& path, const ShearCellResult& r,
     f.write("/timeseries/solid_fraction", s.solid_fraction, "1");
     f.write("/timeseries/box_height", s.box_height, "m");
     f.write("/timeseries/max_overlap", s.max_overlap, "diameters");
+    if (!s.order_parameter.empty()) {
+      f.write("/timeseries/order_parameter", s.order_parameter, "1");
+      f.write("/timeseries/director_angle", s.director_angle, "rad");
+      f.write("/timeseries/a_eff", s.a_eff, "1");
+    }
 
     f.attribute("/", "program", "bagnold shear-cell");
     f.attribute("/", "version", bagnold::version);

@@ -7,7 +7,11 @@
 // rods of AR 2 within a factor of a few of spheres at nu = 0.3); the numbers are recorded.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+
+#include "bagnold/dem/rigid/body_shape.h"
 
 #include "shear_cell.h"
 
@@ -46,6 +50,35 @@ inline void expect_plausible_rod_shear(bagnold::app::ParticleShape shape, const 
   EXPECT_GT(r.normalized_shear_stress.mean, 0.2 * spheres);
   EXPECT_LT(r.normalized_shear_stress.mean, 5.0 * spheres);
   EXPECT_LT(r.max_overlap, 0.05);
+
+  // Orientation statistics: one sample per stress sample; S is an eigenvalue of a traceless
+  // order tensor of unit vectors, so 0 <= S <= 1; A_eff lies between the smallest and largest
+  // projection of the body (a_eff of one body at angle theta to the flow, over all theta).
+  ::testing::Test::RecordProperty(std::string(name) + "_order_parameter", std::to_string(r.order_parameter.mean));
+  ::testing::Test::RecordProperty(std::string(name) + "_a_eff", std::to_string(r.a_eff.mean));
+  EXPECT_EQ(r.series.order_parameter.size(), r.series.strain.size());
+  EXPECT_GT(r.order_parameter.mean, 0.0);
+  EXPECT_LE(r.order_parameter.mean, 1.0);
+  const auto s = smoke_cell(shape);
+  const bool cylinder = shape == bagnold::app::ParticleShape::cylinder;
+  double radius, side;  // cross-section radius, and the straight length of the side
+  if (cylinder) {
+    const auto c = bagnold::dem::CylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio);
+    radius = c.radius, side = 2.0 * c.half_length;
+  } else {
+    const auto c = bagnold::dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio);
+    radius = c.radius, side = 2.0 * c.half_length;
+  }
+  const double pi = 3.14159265358979323846, sphere = pi * s.diameter * s.diameter / 4.0;
+  double lo = 1e300, hi = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.5 * pi * k / 1000.0;
+    const double area = (cylinder ? pi * radius * radius * std::cos(t) : pi * radius * radius) + 2.0 * radius * side * std::sin(t);
+    lo = std::min(lo, area / sphere);
+    hi = std::max(hi, area / sphere);
+  }
+  EXPECT_GT(r.a_eff.mean, lo);
+  EXPECT_LT(r.a_eff.mean, hi);
 }
 
 }  // namespace bagnold::test
