@@ -9,13 +9,20 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_ilu.h>
+#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/numerics/vector_tools_boundary.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+#include "bagnold/continuum/parallel_environment.h"
 
 namespace bagnold::continuum {
 
@@ -82,6 +89,17 @@ void NonlinearStokesSolver<dim>::setup_dofs() {
   DoFTools::make_sparsity_pattern(dof_handler_, coupling, dsp, nonzero_constraints_, false);
   sparsity_pattern_.copy_from(dsp);
   system_matrix_.reinit(sparsity_pattern_);
+
+  if (settings_.linear_solver == LinearSolver::iterative) {
+    Table<2, DoFTools::Coupling> pressure_coupling(dim + 1, dim + 1);
+    pressure_coupling.fill(DoFTools::none);
+    pressure_coupling[dim][dim] = DoFTools::always;
+    BlockDynamicSparsityPattern preconditioner_dsp(dofs_per_block, dofs_per_block);
+    DoFTools::make_sparsity_pattern(dof_handler_, pressure_coupling, preconditioner_dsp, nonzero_constraints_, false);
+    preconditioner_sparsity_pattern_.copy_from(preconditioner_dsp);
+    preconditioner_matrix_.reinit(preconditioner_sparsity_pattern_);
+    DoFTools::extract_constant_modes(dof_handler_, velocity_mask, velocity_constant_modes_);
+  }
   solution_.reinit(dofs_per_block);
   residual_.reinit(dofs_per_block);
 }
@@ -106,7 +124,9 @@ void NonlinearStokesSolver<dim>::setup_dofs() {
 template <int dim>
 void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Linearization linearization,
                                           bool with_matrix) {
+  const bool with_preconditioner = with_matrix && settings_.linear_solver == LinearSolver::iterative;
   if (with_matrix) system_matrix_ = 0;
+  if (with_preconditioner) preconditioner_matrix_ = 0;
   residual_ = 0;
 
   const QGauss<dim> quadrature(fe_.degree + 1);
@@ -119,7 +139,7 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
 
   const unsigned int dofs_per_cell = fe_.n_dofs_per_cell();
   const unsigned int n_q_points = quadrature.size();
-  FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
+  FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell), cell_preconditioner(dofs_per_cell, dofs_per_cell);
   Vector<double> cell_rhs(dofs_per_cell);
   std::vector<types::global_dof_index> local_dof_indices(dofs_per_cell);
 
@@ -137,6 +157,7 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
   for (const auto& cell : dof_handler_.active_cell_iterators()) {
     fe_values.reinit(cell);
     cell_matrix = 0;
+    cell_preconditioner = 0;
     cell_rhs = 0;
     fe_values[velocities].get_function_symmetric_gradients(state, strain_rates);
     fe_values[velocities].get_function_divergences(state, divergences);
@@ -165,7 +186,7 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
         const double gamma = in.strain_rate[q];
         const double c = gamma > 0.0 ? out.viscosity_derivative_strain_rate[q] / gamma : 0.0;
         const double a_b = c * gamma * gamma;
-        const double alpha = a_b > -spd_safety_factor_ * eta ? 1.0 : spd_safety_factor_ * std::abs(eta / a_b);
+        const double alpha = a_b > -settings_.spd_safety_factor * eta ? 1.0 : settings_.spd_safety_factor * std::abs(eta / a_b);
         newton_strain_factor = 4.0 * alpha * c;
         newton_pressure_factor = 2.0 * out.viscosity_derivative_pressure[q];
       }
@@ -181,6 +202,9 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
                                 newton_strain_factor * strain_rate_times_phi[i] * strain_rate_times_phi[j] +
                                 newton_pressure_factor * phi_p[j] * strain_rate_times_phi[i]) *
                                JxW;
+        if (with_preconditioner && phi_p[i] != 0.0)
+          for (unsigned int j = 0; j < dofs_per_cell; ++j)
+            cell_preconditioner(i, j) += phi_p[i] * phi_p[j] / eta * JxW;
       }
     }
 
@@ -197,6 +221,8 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
     }
 
     cell->get_dof_indices(local_dof_indices);
+    if (with_preconditioner)
+      zero_constraints_.distribute_local_to_global(cell_preconditioner, local_dof_indices, preconditioner_matrix_);
     if (with_matrix)
       zero_constraints_.distribute_local_to_global(cell_matrix, cell_rhs, local_dof_indices, system_matrix_,
                                                    residual_);
@@ -211,14 +237,83 @@ double NonlinearStokesSolver<dim>::residual_norm(const BlockVector<double>& stat
   return residual_.l2_norm();
 }
 
-// A sparse direct solve of the whole block system (UMFPACK), robust for the non-symmetric Newton matrix and
-// the large viscosity contrasts of granular flows; fine for the 2D problems and small 3D ones solved so far.
+// @sect3{Linear solvers}
+//
+// The direct solver: a sparse LU of the whole block system (UMFPACK), robust for the non-symmetric Newton
+// matrix and the large viscosity contrasts of granular flows.
+//
+// The iterative solver: FGMRES, right-preconditioned with the block upper-triangular
+//   P^{-1} = [A  B_1; 0  S]^{-1},   S = -B_2 A^{-1} B_1 ~ -M_p(1/eta),
+// as in step-56/57 and ASPECT. The velocity block A (symmetric and positive definite thanks to the SPD safety
+// factor) is approximated by one AMG V-cycle with the step-32 settings, the Schur complement by the
+// 1/eta-weighted pressure mass matrix, solved by CG with ILU to a loose tolerance. FGMRES is used because
+// this inner CG makes the preconditioner vary from one application to the next.
+namespace {
+
+class BlockTriangularPreconditioner {
+ public:
+  BlockTriangularPreconditioner(const BlockSparseMatrix<double>& system, const SparseMatrix<double>& schur_matrix,
+                                const TrilinosWrappers::PreconditionAMG& velocity_preconditioner,
+                                const SparseILU<double>& schur_preconditioner)
+      : system_(system),
+        schur_matrix_(schur_matrix),
+        velocity_preconditioner_(velocity_preconditioner),
+        schur_preconditioner_(schur_preconditioner),
+        velocity_rhs_(system.block(0, 0).m()) {}
+
+  void vmult(BlockVector<double>& dst, const BlockVector<double>& src) const {
+    SolverControl control(1000, 1e-6 * src.block(1).l2_norm());
+    SolverCG<Vector<double>> cg(control);
+    dst.block(1) = 0;
+    cg.solve(schur_matrix_, dst.block(1), src.block(1), schur_preconditioner_);
+    dst.block(1) *= -1.0;
+
+    system_.block(0, 1).vmult(velocity_rhs_, dst.block(1));
+    velocity_rhs_.sadd(-1.0, src.block(0));
+    velocity_preconditioner_.vmult(dst.block(0), velocity_rhs_);
+  }
+
+ private:
+  const BlockSparseMatrix<double>& system_;
+  const SparseMatrix<double>& schur_matrix_;
+  const TrilinosWrappers::PreconditionAMG& velocity_preconditioner_;
+  const SparseILU<double>& schur_preconditioner_;
+  mutable Vector<double> velocity_rhs_;
+};
+
+}  // namespace
+
 template <int dim>
-void NonlinearStokesSolver<dim>::solve_linear_system(BlockVector<double>& update) {
-  SparseDirectUMFPACK direct;
-  direct.initialize(system_matrix_);
-  direct.vmult(update, residual_);
+unsigned int NonlinearStokesSolver<dim>::solve_linear_system(BlockVector<double>& update) {
+  if (settings_.linear_solver == LinearSolver::direct) {
+    SparseDirectUMFPACK direct;
+    direct.initialize(system_matrix_);
+    direct.vmult(update, residual_);
+    zero_constraints_.distribute(update);
+    return 0;
+  }
+  if (!ParallelEnvironment::active())
+    throw std::logic_error("the iterative linear solver uses Trilinos and needs MPI: create a ParallelEnvironment");
+
+  TrilinosWrappers::PreconditionAMG velocity_preconditioner;
+  TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+  amg.constant_modes = velocity_constant_modes_;
+  amg.elliptic = true;
+  amg.higher_order_elements = true;
+  amg.smoother_sweeps = 2;
+  amg.aggregation_threshold = 0.02;
+  velocity_preconditioner.initialize(system_matrix_.block(0, 0), amg);
+  SparseILU<double> schur_preconditioner;
+  schur_preconditioner.initialize(preconditioner_matrix_.block(1, 1));
+  const BlockTriangularPreconditioner preconditioner(system_matrix_, preconditioner_matrix_.block(1, 1),
+                                                     velocity_preconditioner, schur_preconditioner);
+
+  SolverControl control(settings_.max_linear_iterations, settings_.linear_tolerance * residual_.l2_norm());
+  SolverFGMRES<BlockVector<double>> fgmres(control, SolverFGMRES<BlockVector<double>>::AdditionalData(100));
+  update = 0;
+  fgmres.solve(system_matrix_, update, residual_, preconditioner);
   zero_constraints_.distribute(update);
+  return control.last_step();
 }
 
 // @sect3{The nonlinear iteration}
@@ -234,7 +329,7 @@ void NonlinearStokesSolver<dim>::solve_linear_system(BlockVector<double>& update
 // returned; the exception carries the residual history.
 template <int dim>
 NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolverSettings& settings) {
-  spd_safety_factor_ = settings.spd_safety_factor;
+  settings_ = settings;
   setup_dofs();
   NonlinearSolverStatistics statistics;
 
@@ -248,10 +343,6 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolve
   }
 
   BlockVector<double> update(solution_), trial(solution_);
-  assemble(solution_, Linearization::newtonian_start, true);
-  solve_linear_system(update);
-  solution_ += update;
-
   const auto failure = [&](const std::string& why) {
     std::ostringstream s;
     s << "nonlinear solver " << why << " after " << statistics.picard_iterations << " Picard and "
@@ -259,6 +350,20 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolve
       << ", tolerance " << settings.tolerance << "); relative residual history: " << statistics.history_text();
     return NonlinearSolverFailure(s.str(), statistics);
   };
+
+  const auto solve_linearised_system = [&] {
+    try {
+      statistics.linear_iterations += solve_linear_system(update);
+    } catch (const SolverControl::NoConvergence& e) {
+      std::ostringstream why;
+      why << "stopped: the linear solver did not converge in " << e.last_step << " iterations (residual "
+          << e.last_residual << ")";
+      throw failure(why.str());
+    }
+  };
+  assemble(solution_, Linearization::newtonian_start, true);
+  solve_linearised_system();
+  solution_ += update;
 
   bool newton_rejected = false;
   for (unsigned int iteration = 0;; ++iteration) {
@@ -271,7 +376,7 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolve
     const bool newton = !newton_rejected && (relative < settings.newton_switch_tolerance ||
                                              statistics.picard_iterations >= settings.max_picard_iterations);
     assemble(solution_, newton ? Linearization::newton : Linearization::picard, true);
-    solve_linear_system(update);
+    solve_linearised_system();
     newton_rejected = false;
     if (!newton) {
       solution_ += update;

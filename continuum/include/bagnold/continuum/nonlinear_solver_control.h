@@ -11,6 +11,16 @@
 
 namespace bagnold::continuum {
 
+/// How each linearised system is solved.
+enum class LinearSolver {
+  /// Sparse LU of the whole block system (UMFPACK): robust, for 2D and small 3D problems.
+  direct,
+  /// FGMRES with the block upper-triangular preconditioner: one AMG V-cycle (Trilinos ML) on the velocity
+  /// block and the 1/eta-weighted pressure mass matrix for the Schur complement (ASPECT, step-32). Needs MPI
+  /// (a ParallelEnvironment), also in serial.
+  iterative
+};
+
 /// How the nonlinear iteration proceeds and when it stops.
 struct NonlinearSolverSettings {
   unsigned int max_iterations = 100;        ///< Picard + Newton iterations together
@@ -19,6 +29,9 @@ struct NonlinearSolverSettings {
   double newton_switch_tolerance = 1e-2;    ///< switch to Newton once the relative residual is below this
   double spd_safety_factor = 0.9;           ///< ASPECT's factor keeping the Newton velocity block positive definite
   unsigned int max_line_search_steps = 10;  ///< step halvings before a Newton step is given up for a Picard step
+  LinearSolver linear_solver = LinearSolver::direct;
+  double linear_tolerance = 1e-8;           ///< iterative: residual reduction of each linear solve
+  unsigned int max_linear_iterations = 1000;  ///< iterative: FGMRES iterations per linear solve
 };
 
 /// What the iteration did: the relative residual before each iteration (entry 0 is the Newtonian start).
@@ -27,6 +40,7 @@ struct NonlinearSolverStatistics {
   unsigned int picard_iterations = 0;
   unsigned int newton_iterations = 0;
   unsigned int line_search_halvings = 0;
+  unsigned int linear_iterations = 0;  ///< FGMRES iterations of all linear solves (0 for the direct solver)
   double reference_residual = 0.0;  ///< residual norm of the zero state, which relative residuals divide by
   std::vector<double> residual_history;
   double relative_residual() const { return residual_history.empty() ? 0.0 : residual_history.back(); }

@@ -84,15 +84,15 @@ class NonlinearStokesSolver {
   /// wanted, the matrix of the given linearisation.
   void assemble(const dealii::BlockVector<double>& state, Linearization linearization, bool with_matrix);
   double residual_norm(const dealii::BlockVector<double>& state);
-  /// Solves matrix * update = -residual.
-  void solve_linear_system(dealii::BlockVector<double>& update);
+  /// Solves matrix * update = -residual; returns the number of Krylov iterations (0 for the direct solver).
+  unsigned int solve_linear_system(dealii::BlockVector<double>& update);
 
   const dealii::Triangulation<dim>& triangulation_;
   const Rheology& rheology_;
   const dealii::TensorFunction<1, dim>& body_force_;
   const StokesBoundaryConditions<dim>& boundary_conditions_;
   const double initial_viscosity_;
-  double spd_safety_factor_ = 0.9;
+  NonlinearSolverSettings settings_;
 
   const dealii::FESystem<dim> fe_;
   dealii::DoFHandler<dim> dof_handler_;
@@ -100,6 +100,11 @@ class NonlinearStokesSolver {
   dealii::AffineConstraints<double> zero_constraints_;     // the same with homogeneous values (updates)
   dealii::BlockSparsityPattern sparsity_pattern_;
   dealii::BlockSparseMatrix<double> system_matrix_;
+  // For the iterative solver: the 1/eta-weighted pressure mass matrix in block (1,1), and the constant modes
+  // (rigid translations) of the velocity block for the AMG.
+  dealii::BlockSparsityPattern preconditioner_sparsity_pattern_;
+  dealii::BlockSparseMatrix<double> preconditioner_matrix_;
+  std::vector<std::vector<bool>> velocity_constant_modes_;
   dealii::BlockVector<double> solution_;
   dealii::BlockVector<double> residual_;
 };

@@ -1,0 +1,29 @@
+#include "bagnold/continuum/parallel_environment.h"
+
+#include <deal.II/base/mpi.h>
+#include <mpi.h>
+
+namespace bagnold::continuum {
+
+struct ParallelEnvironment::Mpi {
+  int argc = 1;
+  char name[8] = "bagnold";
+  char* arguments[2] = {name, nullptr};
+  char** argv = arguments;
+  dealii::Utilities::MPI::MPI_InitFinalize init{argc, argv, 1};
+};
+
+ParallelEnvironment::ParallelEnvironment() {
+  if (!active()) mpi_ = std::make_unique<Mpi>();
+}
+
+ParallelEnvironment::~ParallelEnvironment() = default;
+
+bool ParallelEnvironment::active() {
+  int initialized = 0, finalized = 0;
+  MPI_Initialized(&initialized);
+  MPI_Finalized(&finalized);
+  return initialized && !finalized;
+}
+
+}  // namespace bagnold::continuum
