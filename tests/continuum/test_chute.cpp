@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "bagnold/continuum/chute_flow.h"
+#include "bagnold/continuum/parallel_environment.h"
 
 namespace bc = bagnold::continuum;
 
@@ -41,6 +42,17 @@ double largest_relative_profile_error(const bc::ChuteResult& r) {
     e = std::max(e, std::abs(r.velocity[k] / r.exact_velocity[k] - 1.0));
   return e;
 }
+
+// MPI for the whole test program (the iterative solver's Trilinos AMG needs it).
+class MpiEnvironment : public testing::Environment {
+ public:
+  void SetUp() override { mpi_ = std::make_unique<bc::ParallelEnvironment>(); }
+  void TearDown() override { mpi_.reset(); }
+
+ private:
+  std::unique_ptr<bc::ParallelEnvironment> mpi_;
+};
+testing::Environment* const mpi_environment = testing::AddGlobalTestEnvironment(new MpiEnvironment);
 
 }  // namespace
 
@@ -97,6 +109,23 @@ TEST(Chute, ThreeDimensionalChuteEqualsTheTwoDimensionalOne) {
   EXPECT_NEAR(r3.relative_velocity_l2_error, r2.relative_velocity_l2_error, 1e-7);
   EXPECT_LT(largest_relative_profile_error(r3), 0.01);
   EXPECT_GT(r3.dofs, r2.dofs);
+}
+
+// FGMRES with AMG on the velocity block and the 1/eta pressure mass matrix reaches the same solution as the
+// direct solver (to the nonlinear tolerance), in 2D and 3D.
+TEST(Chute, IterativeLinearSolverAgreesWithTheDirectOne) {
+  for (unsigned int dimension : {2u, 3u}) {
+    bc::ChuteSettings s = glass_bead_chute(dimension == 2 ? 5 : 3, dimension);
+    const bc::ChuteResult direct = bc::run_chute(s, glass_beads(s));
+    s.solver.linear_solver = bc::LinearSolver::iterative;
+    const bc::ChuteResult iterative = bc::run_chute(s, glass_beads(s));
+    std::printf("%uD: %zu dofs, %u FGMRES iterations over %u linear solves, direct %.2f s, iterative %.2f s\n",
+                dimension, iterative.dofs, iterative.solver.linear_iterations,
+                iterative.solver.picard_iterations + iterative.solver.newton_iterations + 1, direct.solve_seconds,
+                iterative.solve_seconds);
+    EXPECT_NEAR(iterative.surface_velocity / direct.surface_velocity, 1.0, 1e-7);
+    EXPECT_GT(iterative.solver.linear_iterations, 0u);
+  }
 }
 
 // A closure fitted on 0.2 <= I <= 0.5 used at I_b = 0.13 is used outside its data everywhere: every quadrature

@@ -19,6 +19,7 @@
 #include <numbers>
 
 #include "bagnold/continuum/nonlinear_stokes.h"
+#include "bagnold/continuum/parallel_environment.h"
 
 namespace bc = bagnold::continuum;
 using namespace dealii;
@@ -100,14 +101,25 @@ class ManufacturedTraction : public TensorFunction<1, 2> {
   const bc::Rheology& rheology_;
 };
 
+// MPI for the whole test program (the iterative solver's Trilinos AMG needs it).
+class MpiEnvironment : public testing::Environment {
+ public:
+  void SetUp() override { mpi_ = std::make_unique<bc::ParallelEnvironment>(); }
+  void TearDown() override { mpi_.reset(); }
+
+ private:
+  std::unique_ptr<bc::ParallelEnvironment> mpi_;
+};
+testing::Environment* const mpi_environment = testing::AddGlobalTestEnvironment(new MpiEnvironment);
+
 struct Errors {
   double h, velocity_l2, velocity_h1, pressure_l2;
   unsigned int newton_iterations;
 };
 
-}  // namespace
-
-TEST(ManufacturedStokes, OptimalConvergenceOrdersForTheMuOfIOperator) {
+// Solves the manufactured problem on a 2^refinement square mesh and measures the errors.
+Errors solve_manufactured_problem(unsigned int refinement, const bc::NonlinearSolverSettings& settings,
+                                  bc::NonlinearSolverStatistics& statistics) {
   // Nondimensional grains chosen so that I = d gamma / sqrt(p / rho_s) ranges over about 0.01 ... 0.2, where
   // mu(I) is curved; gamma_r = 1 keeps the cellular flow's zero-strain lines smooth in eta.
   const bc::MuOfIRheology rheology(bagnold::fitting::jop_forterre_pouliquen_2006(), {0.05, 1.0}, {1.0, 1e-3});
@@ -118,25 +130,31 @@ TEST(ManufacturedStokes, OptimalConvergenceOrdersForTheMuOfIOperator) {
   for (types::boundary_id b : {0, 1, 2}) boundary_conditions.velocity[b] = &exact;  // left, right, bottom
   boundary_conditions.traction[3] = &traction;                                      // top
 
+  Triangulation<2> triangulation;
+  GridGenerator::hyper_rectangle(triangulation, Point<2>(0.13, 0.21), Point<2>(1.13, 1.21), true);
+  triangulation.refine_global(refinement);
+  bc::NonlinearStokesSolver<2> solver(triangulation, rheology, force, boundary_conditions, 0.3);
+  statistics = solver.solve(settings);
+
+  const QGauss<2> quadrature(5);
+  Vector<float> per_cell(triangulation.n_active_cells());
+  const auto error = [&](const ComponentSelectFunction<2>& mask, VectorTools::NormType norm) {
+    VectorTools::integrate_difference(solver.dof_handler(), solver.solution(), exact, per_cell, quadrature, norm,
+                                      &mask);
+    return VectorTools::compute_global_error(triangulation, per_cell, norm);
+  };
+  const ComponentSelectFunction<2> velocity(std::make_pair(0u, 2u), 3), pressure(2, 3);
+  return {1.0 / (1 << refinement), error(velocity, VectorTools::L2_norm), error(velocity, VectorTools::H1_seminorm),
+          error(pressure, VectorTools::L2_norm), statistics.newton_iterations};
+}
+
+}  // namespace
+
+TEST(ManufacturedStokes, OptimalConvergenceOrdersForTheMuOfIOperator) {
   std::vector<Errors> errors;
   for (unsigned int refinement = 2; refinement <= 6; ++refinement) {
-    Triangulation<2> triangulation;
-    GridGenerator::hyper_rectangle(triangulation, Point<2>(0.13, 0.21), Point<2>(1.13, 1.21), true);
-    triangulation.refine_global(refinement);
-    bc::NonlinearStokesSolver<2> solver(triangulation, rheology, force, boundary_conditions, 1.0);
-    const bc::NonlinearSolverStatistics statistics = solver.solve(bc::NonlinearSolverSettings{});
-
-    const QGauss<2> quadrature(5);
-    Vector<float> per_cell(triangulation.n_active_cells());
-    const auto error = [&](const ComponentSelectFunction<2>& mask, VectorTools::NormType norm) {
-      VectorTools::integrate_difference(solver.dof_handler(), solver.solution(), exact, per_cell, quadrature, norm,
-                                        &mask);
-      return VectorTools::compute_global_error(triangulation, per_cell, norm);
-    };
-    const ComponentSelectFunction<2> velocity(std::make_pair(0u, 2u), 3), pressure(2, 3);
-    errors.push_back({1.0 / (1 << refinement), error(velocity, VectorTools::L2_norm),
-                      error(velocity, VectorTools::H1_seminorm), error(pressure, VectorTools::L2_norm),
-                      statistics.newton_iterations});
+    bc::NonlinearSolverStatistics statistics;
+    errors.push_back(solve_manufactured_problem(refinement, bc::NonlinearSolverSettings{}, statistics));
     std::printf("h = 1/%-3d  Picard %u  Newton %u  |u-u_h| = %.3e  |grad(u-u_h)| = %.3e  |p-p_h| = %.3e\n",
                 1 << refinement, statistics.picard_iterations, statistics.newton_iterations, errors.back().velocity_l2,
                 errors.back().velocity_h1, errors.back().pressure_l2);
@@ -152,4 +170,20 @@ TEST(ManufacturedStokes, OptimalConvergenceOrdersForTheMuOfIOperator) {
     EXPECT_NEAR(order(&Errors::velocity_h1), 2.0, 0.2);
     EXPECT_GT(order(&Errors::pressure_l2), 1.8);
   }
+}
+
+// The block-preconditioned FGMRES solver reaches the direct solver's discrete solution (32 x 32 cells,
+// 9 539 unknowns, where the AMG has several levels).
+TEST(ManufacturedStokes, IterativeLinearSolverReachesTheDirectSolution) {
+  bc::NonlinearSolverStatistics direct_statistics, iterative_statistics;
+  const Errors direct = solve_manufactured_problem(5, bc::NonlinearSolverSettings{}, direct_statistics);
+  bc::NonlinearSolverSettings settings;
+  settings.linear_solver = bc::LinearSolver::iterative;
+  const Errors iterative = solve_manufactured_problem(5, settings, iterative_statistics);
+  const unsigned int solves = iterative_statistics.picard_iterations + iterative_statistics.newton_iterations + 1;
+  std::printf("iterative: %u FGMRES iterations over %u linear solves (%.1f per solve)\n",
+              iterative_statistics.linear_iterations, solves, double(iterative_statistics.linear_iterations) / solves);
+  EXPECT_NEAR(iterative.velocity_l2 / direct.velocity_l2, 1.0, 1e-4);
+  EXPECT_NEAR(iterative.pressure_l2 / direct.pressure_l2, 1.0, 1e-4);
+  EXPECT_GT(iterative_statistics.linear_iterations, solves);
 }
