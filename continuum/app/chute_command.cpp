@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "bagnold/continuum/chute_flow.h"
+#include "bagnold/continuum/parallel_environment.h"
 #include "bagnold/fitting/closure_file.h"
 #include "bagnold/version.h"
 #include "hdf5_file.h"
@@ -59,6 +60,10 @@ ChuteRun parse_chute_parameters(const cli::ParameterHandler& prm) {
   s.solver.newton_switch_tolerance = prm.get_double("Nonlinear solver/Newton switch tolerance");
   s.solver.spd_safety_factor = prm.get_double("Nonlinear solver/SPD safety factor");
   s.solver.max_line_search_steps = unsigned(prm.get_integer("Nonlinear solver/Max line search steps"));
+  s.solver.linear_solver = prm.get("Linear solver/Method") == "iterative" ? continuum::LinearSolver::iterative
+                                                                           : continuum::LinearSolver::direct;
+  s.solver.linear_tolerance = prm.get_double("Linear solver/Tolerance");
+  s.solver.max_linear_iterations = unsigned(prm.get_integer("Linear solver/Max iterations"));
 
   const continuum::Regularization regularization{
       prm.get_double("Rheology/Regularization strain rate") * std::sqrt(s.gravity / s.grains.diameter),
@@ -135,6 +140,7 @@ void write_summary(const std::string& path, const continuum::ChuteResult& r, con
     f.write("/solver/picard_iterations", r.solver.picard_iterations, "1");
     f.write("/solver/newton_iterations", r.solver.newton_iterations, "1");
     f.write("/solver/line_search_halvings", r.solver.line_search_halvings, "1");
+    f.write("/solver/linear_iterations", r.solver.linear_iterations, "1");
     f.write("/solver/relative_residual", r.solver.relative_residual(), "1");
     f.write("/solver/reference_residual", r.solver.reference_residual);
     f.write("/solver/residual_history", r.solver.residual_history, "1");
@@ -241,6 +247,16 @@ void declare_chute_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Max line search steps", "10", Pattern::integer(0, 60),
                     "Halvings of a Newton step before it is replaced by a Picard step.");
   prm.leave_subsection();
+
+  prm.enter_subsection("Linear solver");
+  prm.declare_entry("Method", "direct", Pattern::selection({"direct", "iterative"}),
+                    "direct: sparse LU of the whole block system (UMFPACK), for 2D and small 3D meshes. iterative: "
+                    "FGMRES with one AMG V-cycle on the velocity block and the 1/eta-weighted pressure mass matrix "
+                    "for the Schur complement, for large meshes.");
+  prm.declare_entry("Tolerance", "1e-8", Pattern::real(0, 1, true, true),
+                    "iterative: reduction of the residual norm in each linear solve.");
+  prm.declare_entry("Max iterations", "1000", Pattern::integer(1, 100000), "iterative: FGMRES iterations per solve.");
+  prm.leave_subsection();
 }
 
 int print_chute_parameters() {
@@ -290,6 +306,7 @@ int chute_command(const std::vector<std::string>& args, const std::string& comma
   std::fprintf(stderr, "bagnold chute: %uD, theta = %g deg, h = %g m, 2^%u cells across the depth; %s\n",
                run.settings.dimension, run.settings.inclination, run.settings.depth, run.settings.refinement,
                run.rheology->description().c_str());
+  const continuum::ParallelEnvironment mpi;  // the iterative solver's Trilinos AMG needs MPI
   continuum::ChuteResult result;
   try {
     result = continuum::run_chute(run.settings, *run.rheology);
