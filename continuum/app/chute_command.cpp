@@ -229,7 +229,7 @@ void declare_chute_parameters(cli::ParameterHandler& prm) {
 
   prm.enter_subsection("Mesh");
   prm.declare_entry("Refinement", "5", Pattern::integer(0, 12), "2^Refinement square cells across the depth.");
-  prm.declare_entry("Periodic cells", "2", Pattern::integer(2, 64),
+  prm.declare_entry("Periodic cells", "2", Pattern::integer(2, 4096),
                     "Cells along each periodic direction (the flow is uniform along the slope).");
   prm.leave_subsection();
 
