@@ -241,9 +241,11 @@ void declare_chute_parameters(cli::ParameterHandler& prm) {
                     "Stop when the residual norm falls below this fraction of the load (the residual at rest).");
   prm.declare_entry("Newton switch tolerance", "1e-2", Pattern::real(0, 1, true, false),
                     "Switch from Picard to Newton below this relative residual.");
-  prm.declare_entry("SPD safety factor", "0.9", Pattern::real(0, 1, true, false),
-                    "ASPECT's factor on the strain-rate derivative of the viscosity that keeps the Newton velocity "
-                    "block positive definite.");
+  prm.declare_entry("SPD safety factor", "1", Pattern::real(0, 1, true, false),
+                    "ASPECT's safety factor s: the strain-rate derivative of the viscosity in the Newton matrix is "
+                    "scaled down where the tangent viscosity would fall below (1 - s) eta. 1 keeps the exact "
+                    "Jacobian for an increasing mu(I) (its tangent eta nu is positive); ASPECT's 0.9 makes Newton "
+                    "converge only linearly at low I.");
   prm.declare_entry("Max line search steps", "10", Pattern::integer(0, 60),
                     "Halvings of a Newton step before it is replaced by a Picard step.");
   prm.leave_subsection();

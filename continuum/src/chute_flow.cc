@@ -41,6 +41,19 @@ class BagnoldSolution : public Function<dim> {
   BagnoldProfile profile_;
 };
 
+// Rest (u = 0) under the lithostatic pressure of the profile: the initial state of the start-up.
+template <int dim>
+class LithostaticRest : public Function<dim> {
+ public:
+  explicit LithostaticRest(const BagnoldProfile& profile) : Function<dim>(dim + 1), profile_(profile) {}
+  double value(const Point<dim>& x, const unsigned int component) const override {
+    return component == dim ? profile_.pressure(x[dim - 1]) : 0.0;
+  }
+
+ private:
+  BagnoldProfile profile_;
+};
+
 // Writes through a temporary file and a rename, so that a reader never sees half a file.
 template <typename Write>
 void write_atomically(const std::filesystem::path& path, Write&& write) {
@@ -97,9 +110,35 @@ ChuteResult solve_chute(const ChuteSettings& settings, const MuOfIRheology& rheo
                                    settings.grains.density) * settings.grains.diameter / I_0;
 
   // @sect4{Solve}
+  // Steady: one nonlinear solve. Start-up: backward-Euler steps from rest under the lithostatic pressure,
+  // each a nonlinear solve from the previous state, recording the surface velocity.
   NonlinearStokesSolver<dim> solver(triangulation, rheology, gravity, boundary_conditions, initial_viscosity);
+  Point<dim> surface_point;
+  for (unsigned int a = 0; a < dim - 1; ++a) surface_point[a] = 0.5 * top_corner[a];
+  surface_point[dim - 1] = h;
+  Vector<double> value(dim + 1);
   const auto start = std::chrono::steady_clock::now();
-  result.solver = solver.solve(settings.solver);
+  if (settings.startup.end_time > 0.0) {
+    solver.set_initial_state(LithostaticRest<dim>(result.exact));
+    const unsigned int steps =
+        static_cast<unsigned int>(std::ceil(settings.startup.end_time / settings.startup.time_step - 1e-9));
+    for (unsigned int step = 1; step <= steps; ++step) {
+      solver.start_time_step(bulk_density, settings.startup.time_step);
+      const NonlinearSolverStatistics s = solver.solve(settings.solver);
+      result.solver.picard_iterations += s.picard_iterations;
+      result.solver.newton_iterations += s.newton_iterations;
+      result.solver.line_search_halvings += s.line_search_halvings;
+      result.solver.linear_iterations += s.linear_iterations;
+      result.solver.reference_residual = s.reference_residual;
+      result.solver.residual_history = s.residual_history;
+      result.solver.converged = s.converged;
+      VectorTools::point_value(solver.dof_handler(), solver.solution(), surface_point, value);
+      result.times.push_back(step * settings.startup.time_step);
+      result.surface_velocity_history.push_back(value[0]);
+    }
+  } else {
+    result.solver = solver.solve(settings.solver);
+  }
   result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.cells = triangulation.n_active_cells();
   result.dofs = solver.dof_handler().n_dofs();
@@ -107,9 +146,7 @@ ChuteResult solve_chute(const ChuteSettings& settings, const MuOfIRheology& rheo
   // @sect4{Comparison with the Bagnold profile}
   // The profile is sampled on the vertical line through the middle of the period, at the heights of the Q2
   // nodes; the L2 errors are integrated over the whole domain with a higher-order Gauss rule.
-  Point<dim> sample;
-  for (unsigned int a = 0; a < dim - 1; ++a) sample[a] = 0.5 * top_corner[a];
-  Vector<double> value(dim + 1);
+  Point<dim> sample = surface_point;
   for (unsigned int k = 0; k <= 2 * depth_cells; ++k) {
     sample[dim - 1] = h * k / (2.0 * depth_cells);
     VectorTools::point_value(solver.dof_handler(), solver.solution(), sample, value);

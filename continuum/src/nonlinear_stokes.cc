@@ -16,6 +16,7 @@
 #include <deal.II/lac/sparse_ilu.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/numerics/vector_tools_boundary.h>
+#include <deal.II/numerics/vector_tools_interpolate.h>
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +91,7 @@ void NonlinearStokesSolver<dim>::setup_dofs() {
   sparsity_pattern_.copy_from(dsp);
   system_matrix_.reinit(sparsity_pattern_);
 
-  if (settings_.linear_solver == LinearSolver::iterative) {
+  {
     Table<2, DoFTools::Coupling> pressure_coupling(dim + 1, dim + 1);
     pressure_coupling.fill(DoFTools::none);
     pressure_coupling[dim][dim] = DoFTools::always;
@@ -102,6 +103,7 @@ void NonlinearStokesSolver<dim>::setup_dofs() {
   }
   solution_.reinit(dofs_per_block);
   residual_.reinit(dofs_per_block);
+  old_solution_.reinit(dofs_per_block);
 }
 
 // @sect3{Assembly}
@@ -145,6 +147,7 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
 
   std::vector<SymmetricTensor<2, dim>> strain_rates(n_q_points);
   std::vector<double> divergences(n_q_points), pressures(n_q_points);
+  std::vector<Tensor<1, dim>> velocities_now(n_q_points), velocities_old(n_q_points);
   RheologyInputs in;
   in.strain_rate.resize(n_q_points);
   in.pressure.resize(n_q_points);
@@ -162,6 +165,10 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
     fe_values[velocities].get_function_symmetric_gradients(state, strain_rates);
     fe_values[velocities].get_function_divergences(state, divergences);
     fe_values[pressure].get_function_values(state, pressures);
+    if (inertia_coefficient_ > 0.0) {
+      fe_values[velocities].get_function_values(state, velocities_now);
+      fe_values[velocities].get_function_values(old_solution_, velocities_old);
+    }
     for (unsigned int q = 0; q < n_q_points; ++q) {
       in.strain_rate[q] = std::sqrt(2.0 * (strain_rates[q] * strain_rates[q]));
       in.pressure[q] = pressures[q];
@@ -171,7 +178,10 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
     for (unsigned int q = 0; q < n_q_points; ++q) {
       const double eta = linearization == Linearization::newtonian_start ? initial_viscosity_ : out.viscosity[q];
       const SymmetricTensor<2, dim>& D = strain_rates[q];
-      const Tensor<1, dim> force = body_force_.value(fe_values.quadrature_point(q));
+      // Backward Euler adds rho (u - u_old) / dt to the momentum residual, and rho / dt times the velocity
+      // mass matrix to both linearisations.
+      Tensor<1, dim> force = body_force_.value(fe_values.quadrature_point(q));
+      if (inertia_coefficient_ > 0.0) force -= inertia_coefficient_ * (velocities_now[q] - velocities_old[q]);
       const double JxW = fe_values.JxW(q);
       for (unsigned int k = 0; k < dofs_per_cell; ++k) {
         sym_grad_phi_u[k] = fe_values[velocities].symmetric_gradient(k, q);
@@ -200,7 +210,8 @@ void NonlinearStokesSolver<dim>::assemble(const BlockVector<double>& state, Line
           cell_matrix(i, j) += (2.0 * eta * (sym_grad_phi_u[i] * sym_grad_phi_u[j]) - div_phi_u[i] * phi_p[j] -
                                 phi_p[i] * div_phi_u[j] +
                                 newton_strain_factor * strain_rate_times_phi[i] * strain_rate_times_phi[j] +
-                                newton_pressure_factor * phi_p[j] * strain_rate_times_phi[i]) *
+                                newton_pressure_factor * phi_p[j] * strain_rate_times_phi[i] +
+                                inertia_coefficient_ * (phi_u[i] * phi_u[j])) *
                                JxW;
         if (with_preconditioner && phi_p[i] != 0.0)
           for (unsigned int j = 0; j < dofs_per_cell; ++j)
@@ -328,19 +339,41 @@ unsigned int NonlinearStokesSolver<dim>::solve_linear_system(BlockVector<double>
 // The residual is measured relative to that of the zero state (the load). On failure nothing of the state is
 // returned; the exception carries the residual history.
 template <int dim>
+void NonlinearStokesSolver<dim>::set_initial_state(const Function<dim>& state) {
+  if (dof_handler_.n_dofs() == 0) setup_dofs();
+  VectorTools::interpolate(dof_handler_, state, solution_);
+  nonzero_constraints_.distribute(solution_);
+  has_state_ = true;
+}
+
+template <int dim>
+void NonlinearStokesSolver<dim>::start_time_step(double density, double time_step) {
+  if (dof_handler_.n_dofs() == 0) setup_dofs();
+  inertia_coefficient_ = density / time_step;
+  old_solution_ = solution_;
+}
+
+template <int dim>
 NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolverSettings& settings) {
   settings_ = settings;
-  setup_dofs();
+  if (dof_handler_.n_dofs() == 0) setup_dofs();
   NonlinearSolverStatistics statistics;
 
-  solution_ = 0;
-  nonzero_constraints_.distribute(solution_);
-  statistics.reference_residual = residual_norm(solution_);
-  if (statistics.reference_residual == 0.0) {  // no load and at rest: the zero state is the solution
+  if (load_norm_ == 0.0) {  // the residual of the steady problem at rest (with the boundary velocities)
+    BlockVector<double> rest(solution_);
+    rest = 0;
+    nonzero_constraints_.distribute(rest);
+    const double inertia = inertia_coefficient_;
+    inertia_coefficient_ = 0.0;
+    load_norm_ = residual_norm(rest);
+    inertia_coefficient_ = inertia;
+  }
+  if (load_norm_ == 0.0 && !has_state_) {  // no load and at rest: the zero state is the solution
     statistics.converged = true;
     statistics.residual_history = {0.0};
     return statistics;
   }
+  statistics.reference_residual = load_norm_ > 0.0 ? load_norm_ : 1.0;
 
   BlockVector<double> update(solution_), trial(solution_);
   const auto failure = [&](const std::string& why) {
@@ -361,9 +394,13 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolve
       throw failure(why.str());
     }
   };
-  assemble(solution_, Linearization::newtonian_start, true);
-  solve_linearised_system();
-  solution_ += update;
+  if (!has_state_) {
+    solution_ = 0;
+    nonzero_constraints_.distribute(solution_);
+    assemble(solution_, Linearization::newtonian_start, true);
+    solve_linearised_system();
+    solution_ += update;
+  }
 
   bool newton_rejected = false;
   for (unsigned int iteration = 0;; ++iteration) {
@@ -398,6 +435,7 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolve
     }
   }
   statistics.converged = true;
+  has_state_ = true;
   return statistics;
 }
 

@@ -128,6 +128,30 @@ TEST(Chute, IterativeLinearSolverAgreesWithTheDirectOne) {
   }
 }
 
+// Start-up from rest under the lithostatic pressure: at first the whole layer yields at mu ~ mu_s and
+// accelerates at g (sin(theta) - mu_s cos(theta)) (0.75 m/s^2 here), then the flow relaxes onto the steady
+// Bagnold profile.
+TEST(Chute, StartupFromRestApproachesTheBagnoldProfile) {
+  bc::ChuteSettings s = glass_bead_chute(4);
+  const bc::ChuteResult steady = bc::run_chute(s, glass_beads(s));
+  s.startup = {0.01, 4.0};
+  const bc::ChuteResult result = bc::run_chute(s, glass_beads(s));
+  for (std::size_t k = 0; k < result.times.size(); k += 50)
+    std::printf("t = %5.2f s  u_surface / u_steady = %.4f\n", result.times[k],
+                result.surface_velocity_history[k] / steady.surface_velocity);
+  std::printf("%u Picard + %u Newton iterations over %zu steps, %.2f s\n", result.solver.picard_iterations,
+              result.solver.newton_iterations, result.times.size(), result.solve_seconds);
+  ASSERT_EQ(result.times.size(), 400u);
+  EXPECT_NEAR(result.times.back(), 4.0, 1e-12);
+  EXPECT_GT(result.surface_velocity_history.front(), 0.0);
+  EXPECT_LT(result.surface_velocity_history.front(), 0.05 * steady.surface_velocity);
+  for (std::size_t k = 1; k < result.times.size(); ++k)
+    EXPECT_GT(result.surface_velocity_history[k], result.surface_velocity_history[k - 1]) << "t = " << result.times[k];
+  // Measured: 0.9991 of the steady value at t = 4 s, the gap shrinking by e about every 0.6 s.
+  EXPECT_NEAR(result.surface_velocity / steady.surface_velocity, 1.0, 2e-3);
+  EXPECT_LT(result.surface_velocity, steady.surface_velocity);
+}
+
 // A closure fitted on 0.2 <= I <= 0.5 used at I_b = 0.13 is used outside its data everywhere: every quadrature
 // point is counted.
 TEST(Chute, StatesOutsideTheClosureRangeAreCounted) {

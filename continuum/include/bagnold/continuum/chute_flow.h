@@ -28,6 +28,12 @@ struct ChuteSettings {
   unsigned int refinement = 4;     ///< 2^refinement cells across the depth
   unsigned int periodic_cells = 2; ///< cells along each periodic direction (square cells)
   NonlinearSolverSettings solver;
+  /// The start-up from rest under the lithostatic pressure, by backward-Euler steps, instead of the steady
+  /// solve: end_time > 0 switches it on.
+  struct Startup {
+    double time_step = 0.0;  ///< s
+    double end_time = 0.0;   ///< s
+  } startup;
   /// Where the VTU/PVD files go (written only after the solve converged); empty: no files.
   std::string output_directory;
 };
@@ -43,7 +49,10 @@ struct ChuteResult {
   double cell_size = 0.0;               ///< h / 2^refinement; m
   unsigned int cells = 0;
   std::size_t dofs = 0;
+  /// Iteration counts summed over all solves (the residual history is the last solve's).
   NonlinearSolverStatistics solver;
+  std::vector<double> times;                     ///< start-up: the end of each time step; s
+  std::vector<double> surface_velocity_history;  ///< start-up: the surface velocity at those times; m/s
   std::size_t quadrature_points = 0, points_outside_validity = 0, points_ill_posed = 0;
   double min_inertial_number = 0.0, max_inertial_number = 0.0;
   double solve_seconds = 0.0;

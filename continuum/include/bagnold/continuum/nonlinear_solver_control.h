@@ -27,7 +27,12 @@ struct NonlinearSolverSettings {
   unsigned int max_picard_iterations = 50;  ///< switch to Newton after this many Picard iterations at the latest
   double tolerance = 1e-9;                  ///< stop at this residual relative to the residual of the zero state
   double newton_switch_tolerance = 1e-2;    ///< switch to Newton once the relative residual is below this
-  double spd_safety_factor = 0.9;           ///< ASPECT's factor keeping the Newton velocity block positive definite
+  /// ASPECT's SPD safety factor s: the strain-rate part of the Newton term is scaled down wherever it would
+  /// bring the tangent viscosity along D below (1 - s) eta. For an increasing mu(I) the exact tangent is
+  /// eta nu > 0, so s = 1 keeps the exact Jacobian there and only cuts tangents that would turn negative
+  /// (a decreasing fitted curve); ASPECT's 0.9 also cuts tangents below 0.1 eta, i.e. every state with
+  /// nu < 0.1 (low I), and Newton then converges only linearly (rate ~0.8 in the chute start-up).
+  double spd_safety_factor = 1.0;
   unsigned int max_line_search_steps = 10;  ///< step halvings before a Newton step is given up for a Picard step
   LinearSolver linear_solver = LinearSolver::direct;
   double linear_tolerance = 1e-8;           ///< iterative: residual reduction of each linear solve

@@ -65,8 +65,18 @@ class NonlinearStokesSolver {
                         const dealii::TensorFunction<1, dim>& body_force,
                         const StokesBoundaryConditions<dim>& boundary_conditions, double initial_viscosity);
 
-  /// Solves; throws NonlinearSolverFailure if the iteration does not converge.
+  /// Solves, starting from the current state if there is one (set_initial_state or an earlier solve), else from
+  /// the Newtonian flow with `initial_viscosity`. Throws NonlinearSolverFailure if the iteration does not
+  /// converge.
   NonlinearSolverStatistics solve(const NonlinearSolverSettings& settings);
+
+  /// Sets the state (dim velocity components and the pressure) by interpolation, e.g. rest under a lithostatic
+  /// pressure as the start of a transient.
+  void set_initial_state(const dealii::Function<dim>& state);
+  /// Makes the next solve one backward-Euler step of length `time_step` from the current state: the momentum
+  /// equation gains rho (u - u_old) / dt. The convective term u . grad u is not included (it vanishes for the
+  /// uniform flows solved so far).
+  void start_time_step(double density, double time_step);
 
   const dealii::DoFHandler<dim>& dof_handler() const { return dof_handler_; }
   const dealii::FESystem<dim>& finite_element() const { return fe_; }
@@ -93,6 +103,9 @@ class NonlinearStokesSolver {
   const StokesBoundaryConditions<dim>& boundary_conditions_;
   const double initial_viscosity_;
   NonlinearSolverSettings settings_;
+  bool has_state_ = false;
+  double load_norm_ = 0.0;           // residual norm of the steady problem at rest: the reference residual
+  double inertia_coefficient_ = 0.0;  // rho / dt of the current time step; 0 for a steady solve
 
   const dealii::FESystem<dim> fe_;
   dealii::DoFHandler<dim> dof_handler_;
@@ -107,6 +120,7 @@ class NonlinearStokesSolver {
   std::vector<std::vector<bool>> velocity_constant_modes_;
   dealii::BlockVector<double> solution_;
   dealii::BlockVector<double> residual_;
+  dealii::BlockVector<double> old_solution_;  // the state at the start of the current time step
 };
 
 }  // namespace bagnold::continuum
