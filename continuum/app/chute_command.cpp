@@ -52,6 +52,10 @@ ChuteRun parse_chute_parameters(const cli::ParameterHandler& prm) {
   s.inclination = prm.get_double("Chute/Inclination");
   s.depth = prm.get_double("Chute/Depth");
   s.gravity = prm.get_double("Chute/Gravity");
+  s.startup.time_step = prm.get_double("Start-up/Time step");
+  s.startup.end_time = prm.get_double("Start-up/End time");
+  if (s.startup.end_time > 0.0 && s.startup.time_step > s.startup.end_time)
+    fail(prm, "Start-up/Time step", "must not exceed Start-up/End time");
   s.refinement = unsigned(prm.get_integer("Mesh/Refinement"));
   s.periodic_cells = unsigned(prm.get_integer("Mesh/Periodic cells"));
   s.solver.max_iterations = unsigned(prm.get_integer("Nonlinear solver/Max iterations"));
@@ -136,6 +140,11 @@ void write_summary(const std::string& path, const continuum::ChuteResult& r, con
             run.settings.dimension == 2 ? "kg/(m s)" : "kg/(m s) per unit width");
     f.write("/summary/relative_velocity_l2_error", r.relative_velocity_l2_error, "1");
     f.write("/summary/relative_pressure_l2_error", r.relative_pressure_l2_error, "1");
+    if (!r.times.empty()) {
+      f.write("/startup/time", r.times, "s");
+      f.write("/startup/surface_velocity", r.surface_velocity_history, "m/s");
+      f.attribute("/startup", "description", "start-up from rest; /profile and /summary hold the state at the end");
+    }
     f.write("/solver/converged", r.solver.converged ? 1.0 : 0.0, "1");
     f.write("/solver/picard_iterations", r.solver.picard_iterations, "1");
     f.write("/solver/newton_iterations", r.solver.newton_iterations, "1");
@@ -225,6 +234,14 @@ void declare_chute_parameters(cli::ParameterHandler& prm) {
                     "Slope angle theta; a steady flow needs mu_s < tan(theta) < mu_2 for the standard curve.", "degrees");
   prm.declare_entry("Depth", "0.01", Pattern::real(0, inf, true), "Thickness h of the flowing layer.", "m");
   prm.declare_entry("Gravity", "9.81", Pattern::real(0, inf, true), "Gravitational acceleration g.", "m/s^2");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Start-up");
+  prm.declare_entry("End time", "0", Pattern::real(0, inf),
+                    "0: solve the steady flow. > 0: start from rest under the lithostatic pressure and advance by "
+                    "backward-Euler steps to this time (inertia without convection, which vanishes for this "
+                    "uniform flow); /startup/{time, surface_velocity} in summary.h5.", "s");
+  prm.declare_entry("Time step", "0.01", Pattern::real(0, inf, true), "Backward-Euler time step of the start-up.", "s");
   prm.leave_subsection();
 
   prm.enter_subsection("Mesh");

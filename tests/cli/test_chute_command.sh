@@ -39,4 +39,7 @@ expect run 0 'surface velocity' -- chute run.prm $small --output good
 for f in summary.h5 chute.vtu chute.pvd; do
   [ -s "good/$f" ] || { echo "FAIL run: good/$f missing"; fails=$((fails+1)); }
 done
+expect startup 0 'surface velocity' -- chute run.prm $small --set "Start-up/End time=0.5" --set "Start-up/Time step=0.05" --output startup
+[ -s startup/summary.h5 ] || { echo "FAIL startup: no summary.h5"; fails=$((fails+1)); }
+expect startup-step 2 'Start-up/Time step' 'must not exceed' -- chute run.prm --set "Start-up/End time=0.5" --set "Start-up/Time step=1"
 [ $fails = 0 ] && echo "all chute command-line checks passed" || exit 1
