@@ -327,17 +327,10 @@ unsigned int NonlinearStokesSolver<dim>::solve_linear_system(BlockVector<double>
   return control.last_step();
 }
 
-// @sect3{The nonlinear iteration}
+// @sect3{Initial state and time steps}
 //
-// 1. Newtonian start: the Stokes flow with the constant viscosity `initial_viscosity_`, so that the first
-//    rheology evaluation sees a strain rate and a (lithostatic-like) pressure of the right size.
-// 2. Picard iterations (eta frozen) until the relative residual drops below the switch tolerance, or at most
-//    `max_picard_iterations` of them: the fixed point converges from far away, if only linearly.
-// 3. Newton iterations with a backtracking line search on the residual norm (step-57). If no step length
-//    down to 2^-max_line_search_steps reduces the residual, the step is rejected and one Picard step is taken
-//    instead.
-// The residual is measured relative to that of the zero state (the load). On failure nothing of the state is
-// returned; the exception carries the residual history.
+// A transient is a sequence of solves: each time step keeps the state it starts from as `old_solution_` and
+// adds rho (u - u_old) / dt to the momentum residual; the nonlinear iteration starts from that state.
 template <int dim>
 void NonlinearStokesSolver<dim>::set_initial_state(const Function<dim>& state) {
   if (dof_handler_.n_dofs() == 0) setup_dofs();
@@ -353,6 +346,18 @@ void NonlinearStokesSolver<dim>::start_time_step(double density, double time_ste
   old_solution_ = solution_;
 }
 
+// @sect3{The nonlinear iteration}
+//
+// 1. Newtonian start, when there is no state yet: the Stokes flow with the constant viscosity
+//    `initial_viscosity_`, so that the first rheology evaluation sees a strain rate and a (lithostatic-like)
+//    pressure of the right size.
+// 2. Picard iterations (eta frozen) until the relative residual drops below the switch tolerance, or at most
+//    `max_picard_iterations` of them: the fixed point converges from far away, if only linearly.
+// 3. Newton iterations with a backtracking line search on the residual norm (step-57). If no step length
+//    down to 2^-max_line_search_steps reduces the residual, the step is rejected and one Picard step is taken
+//    instead.
+// The residual is measured relative to that of the steady problem at rest (the load). On failure the
+// exception carries the residual history, and the caller must not use the state.
 template <int dim>
 NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(const NonlinearSolverSettings& settings) {
   settings_ = settings;

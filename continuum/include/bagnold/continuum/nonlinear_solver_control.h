@@ -25,7 +25,7 @@ enum class LinearSolver {
 struct NonlinearSolverSettings {
   unsigned int max_iterations = 100;        ///< Picard + Newton iterations together
   unsigned int max_picard_iterations = 50;  ///< switch to Newton after this many Picard iterations at the latest
-  double tolerance = 1e-9;                  ///< stop at this residual relative to the residual of the zero state
+  double tolerance = 1e-9;                  ///< stop at this residual relative to the load (the residual at rest)
   double newton_switch_tolerance = 1e-2;    ///< switch to Newton once the relative residual is below this
   /// ASPECT's SPD safety factor s: the strain-rate part of the Newton term is scaled down wherever it would
   /// bring the tangent viscosity along D below (1 - s) eta. For an increasing mu(I) the exact tangent is
@@ -39,14 +39,15 @@ struct NonlinearSolverSettings {
   unsigned int max_linear_iterations = 1000;  ///< iterative: FGMRES iterations per linear solve
 };
 
-/// What the iteration did: the relative residual before each iteration (entry 0 is the Newtonian start).
+/// What the iteration did: the relative residual before each iteration (entry 0: the state the iteration
+/// starts from, i.e. the Newtonian flow or the given or previous state).
 struct NonlinearSolverStatistics {
   bool converged = false;
   unsigned int picard_iterations = 0;
   unsigned int newton_iterations = 0;
   unsigned int line_search_halvings = 0;
   unsigned int linear_iterations = 0;  ///< FGMRES iterations of all linear solves (0 for the direct solver)
-  double reference_residual = 0.0;  ///< residual norm of the zero state, which relative residuals divide by
+  double reference_residual = 0.0;  ///< residual norm of the steady problem at rest (the load): the divisor
   std::vector<double> residual_history;
   double relative_residual() const { return residual_history.empty() ? 0.0 : residual_history.back(); }
   /// "0: 1, 1: 0.25, ..." for messages.

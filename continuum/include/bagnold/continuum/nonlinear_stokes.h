@@ -1,7 +1,8 @@
 /**
  * @file
- * @brief Steady incompressible Stokes flow of a fluid whose viscosity depends on strain rate and pressure,
- *        eta(gamma_dot, p) from a Rheology: Taylor-Hood Q2-Q1, Picard iterations then Newton's method.
+ * @brief Incompressible Stokes flow (steady, or backward-Euler steps) of a fluid whose viscosity depends on
+ *        strain rate and pressure, eta(gamma_dot, p) from a Rheology: Taylor-Hood Q2-Q1, Picard iterations
+ *        then Newton's method.
  *
  * The scenes (chute, later hopper) build a mesh, say which boundaries are walls, periodic or loaded, and
  * give the body force; this class does the rest. It follows the structure of deal.II's step-22 (Stokes with
