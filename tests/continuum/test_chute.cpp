@@ -80,7 +80,9 @@ TEST(Chute, BagnoldProfileConvergesAtTheOrderOfTheSurfaceSingularity) {
         std::log(surface_errors[k - 1] / surface_errors[k]) / std::log(sizes[k - 1] / sizes[k]);
     std::printf("observed order h = %9.3e: L2 %.3f  surface %.3f\n", sizes[k], l2_order, surface_order);
     EXPECT_NEAR(l2_order, 2.0, 0.1);
-    if (k >= 2) EXPECT_NEAR(surface_order, 1.5, 0.15);
+    if (k >= 2) {
+      EXPECT_NEAR(surface_order, 1.5, 0.15);
+    }
   }
   EXPECT_LT(l2_errors.back(), 1e-5);
   EXPECT_LT(surface_errors.back(), 1e-4);
