@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "bagnold/continuum/chute_flow.h"
+#include "bagnold/continuum/parallel_environment.h"
 #include "bagnold/fitting/closure_file.h"
 #include "bagnold/version.h"
 #include "hdf5_file.h"
@@ -51,6 +52,10 @@ ChuteRun parse_chute_parameters(const cli::ParameterHandler& prm) {
   s.inclination = prm.get_double("Chute/Inclination");
   s.depth = prm.get_double("Chute/Depth");
   s.gravity = prm.get_double("Chute/Gravity");
+  s.startup.time_step = prm.get_double("Start-up/Time step");
+  s.startup.end_time = prm.get_double("Start-up/End time");
+  if (s.startup.end_time > 0.0 && s.startup.time_step > s.startup.end_time)
+    fail(prm, "Start-up/Time step", "must not exceed Start-up/End time");
   s.refinement = unsigned(prm.get_integer("Mesh/Refinement"));
   s.periodic_cells = unsigned(prm.get_integer("Mesh/Periodic cells"));
   s.solver.max_iterations = unsigned(prm.get_integer("Nonlinear solver/Max iterations"));
@@ -59,6 +64,10 @@ ChuteRun parse_chute_parameters(const cli::ParameterHandler& prm) {
   s.solver.newton_switch_tolerance = prm.get_double("Nonlinear solver/Newton switch tolerance");
   s.solver.spd_safety_factor = prm.get_double("Nonlinear solver/SPD safety factor");
   s.solver.max_line_search_steps = unsigned(prm.get_integer("Nonlinear solver/Max line search steps"));
+  s.solver.linear_solver = prm.get("Linear solver/Method") == "iterative" ? continuum::LinearSolver::iterative
+                                                                           : continuum::LinearSolver::direct;
+  s.solver.linear_tolerance = prm.get_double("Linear solver/Tolerance");
+  s.solver.max_linear_iterations = unsigned(prm.get_integer("Linear solver/Max iterations"));
 
   const continuum::Regularization regularization{
       prm.get_double("Rheology/Regularization strain rate") * std::sqrt(s.gravity / s.grains.diameter),
@@ -131,10 +140,16 @@ void write_summary(const std::string& path, const continuum::ChuteResult& r, con
             run.settings.dimension == 2 ? "kg/(m s)" : "kg/(m s) per unit width");
     f.write("/summary/relative_velocity_l2_error", r.relative_velocity_l2_error, "1");
     f.write("/summary/relative_pressure_l2_error", r.relative_pressure_l2_error, "1");
+    if (!r.times.empty()) {
+      f.write("/startup/time", r.times, "s");
+      f.write("/startup/surface_velocity", r.surface_velocity_history, "m/s");
+      f.attribute("/startup", "description", "start-up from rest; /profile and /summary hold the state at the end");
+    }
     f.write("/solver/converged", r.solver.converged ? 1.0 : 0.0, "1");
     f.write("/solver/picard_iterations", r.solver.picard_iterations, "1");
     f.write("/solver/newton_iterations", r.solver.newton_iterations, "1");
     f.write("/solver/line_search_halvings", r.solver.line_search_halvings, "1");
+    f.write("/solver/linear_iterations", r.solver.linear_iterations, "1");
     f.write("/solver/relative_residual", r.solver.relative_residual(), "1");
     f.write("/solver/reference_residual", r.solver.reference_residual);
     f.write("/solver/residual_history", r.solver.residual_history, "1");
@@ -221,9 +236,17 @@ void declare_chute_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Gravity", "9.81", Pattern::real(0, inf, true), "Gravitational acceleration g.", "m/s^2");
   prm.leave_subsection();
 
+  prm.enter_subsection("Start-up");
+  prm.declare_entry("End time", "0", Pattern::real(0, inf),
+                    "0: solve the steady flow. > 0: start from rest under the lithostatic pressure and advance by "
+                    "backward-Euler steps to this time (inertia without convection, which vanishes for this "
+                    "uniform flow); /startup/{time, surface_velocity} in summary.h5.", "s");
+  prm.declare_entry("Time step", "0.01", Pattern::real(0, inf, true), "Backward-Euler time step of the start-up.", "s");
+  prm.leave_subsection();
+
   prm.enter_subsection("Mesh");
   prm.declare_entry("Refinement", "5", Pattern::integer(0, 12), "2^Refinement square cells across the depth.");
-  prm.declare_entry("Periodic cells", "2", Pattern::integer(2, 64),
+  prm.declare_entry("Periodic cells", "2", Pattern::integer(2, 4096),
                     "Cells along each periodic direction (the flow is uniform along the slope).");
   prm.leave_subsection();
 
@@ -235,11 +258,23 @@ void declare_chute_parameters(cli::ParameterHandler& prm) {
                     "Stop when the residual norm falls below this fraction of the load (the residual at rest).");
   prm.declare_entry("Newton switch tolerance", "1e-2", Pattern::real(0, 1, true, false),
                     "Switch from Picard to Newton below this relative residual.");
-  prm.declare_entry("SPD safety factor", "0.9", Pattern::real(0, 1, true, false),
-                    "ASPECT's factor on the strain-rate derivative of the viscosity that keeps the Newton velocity "
-                    "block positive definite.");
+  prm.declare_entry("SPD safety factor", "1", Pattern::real(0, 1, true, false),
+                    "ASPECT's safety factor s: the strain-rate derivative of the viscosity in the Newton matrix is "
+                    "scaled down where the tangent viscosity would fall below (1 - s) eta. 1 keeps the exact "
+                    "Jacobian for an increasing mu(I) (its tangent eta nu is positive); ASPECT's 0.9 makes Newton "
+                    "converge only linearly at low I.");
   prm.declare_entry("Max line search steps", "10", Pattern::integer(0, 60),
                     "Halvings of a Newton step before it is replaced by a Picard step.");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Linear solver");
+  prm.declare_entry("Method", "direct", Pattern::selection({"direct", "iterative"}),
+                    "direct: sparse LU of the whole block system (UMFPACK), for 2D and small 3D meshes. iterative: "
+                    "FGMRES with one AMG V-cycle on the velocity block and the 1/eta-weighted pressure mass matrix "
+                    "for the Schur complement, for large meshes.");
+  prm.declare_entry("Tolerance", "1e-8", Pattern::real(0, 1, true, true),
+                    "iterative: reduction of the residual norm in each linear solve.");
+  prm.declare_entry("Max iterations", "1000", Pattern::integer(1, 100000), "iterative: FGMRES iterations per solve.");
   prm.leave_subsection();
 }
 
@@ -290,6 +325,7 @@ int chute_command(const std::vector<std::string>& args, const std::string& comma
   std::fprintf(stderr, "bagnold chute: %uD, theta = %g deg, h = %g m, 2^%u cells across the depth; %s\n",
                run.settings.dimension, run.settings.inclination, run.settings.depth, run.settings.refinement,
                run.rheology->description().c_str());
+  const continuum::ParallelEnvironment mpi;  // the iterative solver's Trilinos AMG needs MPI
   continuum::ChuteResult result;
   try {
     result = continuum::run_chute(run.settings, *run.rheology);

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "bagnold/continuum/chute_flow.h"
+#include "bagnold/continuum/parallel_environment.h"
 
 namespace bc = bagnold::continuum;
 
@@ -42,6 +43,17 @@ double largest_relative_profile_error(const bc::ChuteResult& r) {
   return e;
 }
 
+// MPI for the whole test program (the iterative solver's Trilinos AMG needs it).
+class MpiEnvironment : public testing::Environment {
+ public:
+  void SetUp() override { mpi_ = std::make_unique<bc::ParallelEnvironment>(); }
+  void TearDown() override { mpi_.reset(); }
+
+ private:
+  std::unique_ptr<bc::ParallelEnvironment> mpi_;
+};
+testing::Environment* const mpi_environment = testing::AddGlobalTestEnvironment(new MpiEnvironment);
+
 }  // namespace
 
 // With the regularisation made negligible (gamma_r = 1e-7 sqrt(g/d), p_min = 1e-9 phi rho_s g h) the error is
@@ -68,7 +80,9 @@ TEST(Chute, BagnoldProfileConvergesAtTheOrderOfTheSurfaceSingularity) {
         std::log(surface_errors[k - 1] / surface_errors[k]) / std::log(sizes[k - 1] / sizes[k]);
     std::printf("observed order h = %9.3e: L2 %.3f  surface %.3f\n", sizes[k], l2_order, surface_order);
     EXPECT_NEAR(l2_order, 2.0, 0.1);
-    if (k >= 2) EXPECT_NEAR(surface_order, 1.5, 0.15);
+    if (k >= 2) {
+      EXPECT_NEAR(surface_order, 1.5, 0.15);
+    }
   }
   EXPECT_LT(l2_errors.back(), 1e-5);
   EXPECT_LT(surface_errors.back(), 1e-4);
@@ -97,6 +111,47 @@ TEST(Chute, ThreeDimensionalChuteEqualsTheTwoDimensionalOne) {
   EXPECT_NEAR(r3.relative_velocity_l2_error, r2.relative_velocity_l2_error, 1e-7);
   EXPECT_LT(largest_relative_profile_error(r3), 0.01);
   EXPECT_GT(r3.dofs, r2.dofs);
+}
+
+// FGMRES with AMG on the velocity block and the 1/eta pressure mass matrix reaches the same solution as the
+// direct solver (to the nonlinear tolerance), in 2D and 3D.
+TEST(Chute, IterativeLinearSolverAgreesWithTheDirectOne) {
+  for (unsigned int dimension : {2u, 3u}) {
+    bc::ChuteSettings s = glass_bead_chute(dimension == 2 ? 5 : 3, dimension);
+    const bc::ChuteResult direct = bc::run_chute(s, glass_beads(s));
+    s.solver.linear_solver = bc::LinearSolver::iterative;
+    const bc::ChuteResult iterative = bc::run_chute(s, glass_beads(s));
+    std::printf("%uD: %zu dofs, %u FGMRES iterations over %u linear solves, direct %.2f s, iterative %.2f s\n",
+                dimension, iterative.dofs, iterative.solver.linear_iterations,
+                iterative.solver.picard_iterations + iterative.solver.newton_iterations + 1, direct.solve_seconds,
+                iterative.solve_seconds);
+    EXPECT_NEAR(iterative.surface_velocity / direct.surface_velocity, 1.0, 1e-7);
+    EXPECT_GT(iterative.solver.linear_iterations, 0u);
+  }
+}
+
+// Start-up from rest under the lithostatic pressure: at first the whole layer yields at mu ~ mu_s and
+// accelerates at g (sin(theta) - mu_s cos(theta)) (0.75 m/s^2 here), then the flow relaxes onto the steady
+// Bagnold profile.
+TEST(Chute, StartupFromRestApproachesTheBagnoldProfile) {
+  bc::ChuteSettings s = glass_bead_chute(4);
+  const bc::ChuteResult steady = bc::run_chute(s, glass_beads(s));
+  s.startup = {0.01, 4.0};
+  const bc::ChuteResult result = bc::run_chute(s, glass_beads(s));
+  for (std::size_t k = 0; k < result.times.size(); k += 50)
+    std::printf("t = %5.2f s  u_surface / u_steady = %.4f\n", result.times[k],
+                result.surface_velocity_history[k] / steady.surface_velocity);
+  std::printf("%u Picard + %u Newton iterations over %zu steps, %.2f s\n", result.solver.picard_iterations,
+              result.solver.newton_iterations, result.times.size(), result.solve_seconds);
+  ASSERT_EQ(result.times.size(), 400u);
+  EXPECT_NEAR(result.times.back(), 4.0, 1e-12);
+  EXPECT_GT(result.surface_velocity_history.front(), 0.0);
+  EXPECT_LT(result.surface_velocity_history.front(), 0.05 * steady.surface_velocity);
+  for (std::size_t k = 1; k < result.times.size(); ++k)
+    EXPECT_GT(result.surface_velocity_history[k], result.surface_velocity_history[k - 1]) << "t = " << result.times[k];
+  // Measured: 0.9991 of the steady value at t = 4 s, the gap shrinking by e about every 0.6 s.
+  EXPECT_NEAR(result.surface_velocity / steady.surface_velocity, 1.0, 2e-3);
+  EXPECT_LT(result.surface_velocity, steady.surface_velocity);
 }
 
 // A closure fitted on 0.2 <= I <= 0.5 used at I_b = 0.13 is used outside its data everywhere: every quadrature

@@ -11,23 +11,43 @@
 
 namespace bagnold::continuum {
 
+/// How each linearised system is solved.
+enum class LinearSolver {
+  /// Sparse LU of the whole block system (UMFPACK): robust, for 2D and small 3D problems.
+  direct,
+  /// FGMRES with the block upper-triangular preconditioner: one AMG V-cycle (Trilinos ML) on the velocity
+  /// block and the 1/eta-weighted pressure mass matrix for the Schur complement (ASPECT, step-32). Needs MPI
+  /// (a ParallelEnvironment), also in serial.
+  iterative
+};
+
 /// How the nonlinear iteration proceeds and when it stops.
 struct NonlinearSolverSettings {
   unsigned int max_iterations = 100;        ///< Picard + Newton iterations together
   unsigned int max_picard_iterations = 50;  ///< switch to Newton after this many Picard iterations at the latest
-  double tolerance = 1e-9;                  ///< stop at this residual relative to the residual of the zero state
+  double tolerance = 1e-9;                  ///< stop at this residual relative to the load (the residual at rest)
   double newton_switch_tolerance = 1e-2;    ///< switch to Newton once the relative residual is below this
-  double spd_safety_factor = 0.9;           ///< ASPECT's factor keeping the Newton velocity block positive definite
+  /// ASPECT's SPD safety factor s: the strain-rate part of the Newton term is scaled down wherever it would
+  /// bring the tangent viscosity along D below (1 - s) eta. For an increasing mu(I) the exact tangent is
+  /// eta nu > 0, so s = 1 keeps the exact Jacobian there and only cuts tangents that would turn negative
+  /// (a decreasing fitted curve); ASPECT's 0.9 also cuts tangents below 0.1 eta, i.e. every state with
+  /// nu < 0.1 (low I), and Newton then converges only linearly (rate ~0.8 in the chute start-up).
+  double spd_safety_factor = 1.0;
   unsigned int max_line_search_steps = 10;  ///< step halvings before a Newton step is given up for a Picard step
+  LinearSolver linear_solver = LinearSolver::direct;
+  double linear_tolerance = 1e-8;           ///< iterative: residual reduction of each linear solve
+  unsigned int max_linear_iterations = 1000;  ///< iterative: FGMRES iterations per linear solve
 };
 
-/// What the iteration did: the relative residual before each iteration (entry 0 is the Newtonian start).
+/// What the iteration did: the relative residual before each iteration (entry 0: the state the iteration
+/// starts from, i.e. the Newtonian flow or the given or previous state).
 struct NonlinearSolverStatistics {
   bool converged = false;
   unsigned int picard_iterations = 0;
   unsigned int newton_iterations = 0;
   unsigned int line_search_halvings = 0;
-  double reference_residual = 0.0;  ///< residual norm of the zero state, which relative residuals divide by
+  unsigned int linear_iterations = 0;  ///< FGMRES iterations of all linear solves (0 for the direct solver)
+  double reference_residual = 0.0;  ///< residual norm of the steady problem at rest (the load): the divisor
   std::vector<double> residual_history;
   double relative_residual() const { return residual_history.empty() ? 0.0 : residual_history.back(); }
   /// "0: 1, 1: 0.25, ..." for messages.

@@ -1,7 +1,8 @@
 /**
  * @file
- * @brief Steady incompressible Stokes flow of a fluid whose viscosity depends on strain rate and pressure,
- *        eta(gamma_dot, p) from a Rheology: Taylor-Hood Q2-Q1, Picard iterations then Newton's method.
+ * @brief Incompressible Stokes flow (steady, or backward-Euler steps) of a fluid whose viscosity depends on
+ *        strain rate and pressure, eta(gamma_dot, p) from a Rheology: Taylor-Hood Q2-Q1, Picard iterations
+ *        then Newton's method.
  *
  * The scenes (chute, later hopper) build a mesh, say which boundaries are walls, periodic or loaded, and
  * give the body force; this class does the rest. It follows the structure of deal.II's step-22 (Stokes with
@@ -65,8 +66,18 @@ class NonlinearStokesSolver {
                         const dealii::TensorFunction<1, dim>& body_force,
                         const StokesBoundaryConditions<dim>& boundary_conditions, double initial_viscosity);
 
-  /// Solves; throws NonlinearSolverFailure if the iteration does not converge.
+  /// Solves, starting from the current state if there is one (set_initial_state or an earlier solve), else from
+  /// the Newtonian flow with `initial_viscosity`. Throws NonlinearSolverFailure if the iteration does not
+  /// converge.
   NonlinearSolverStatistics solve(const NonlinearSolverSettings& settings);
+
+  /// Sets the state (dim velocity components and the pressure) by interpolation, e.g. rest under a lithostatic
+  /// pressure as the start of a transient.
+  void set_initial_state(const dealii::Function<dim>& state);
+  /// Makes the next solve one backward-Euler step of length `time_step` from the current state: the momentum
+  /// equation gains rho (u - u_old) / dt. The convective term u . grad u is not included (it vanishes for the
+  /// uniform flows solved so far).
+  void start_time_step(double density, double time_step);
 
   const dealii::DoFHandler<dim>& dof_handler() const { return dof_handler_; }
   const dealii::FESystem<dim>& finite_element() const { return fe_; }
@@ -84,15 +95,18 @@ class NonlinearStokesSolver {
   /// wanted, the matrix of the given linearisation.
   void assemble(const dealii::BlockVector<double>& state, Linearization linearization, bool with_matrix);
   double residual_norm(const dealii::BlockVector<double>& state);
-  /// Solves matrix * update = -residual.
-  void solve_linear_system(dealii::BlockVector<double>& update);
+  /// Solves matrix * update = -residual; returns the number of Krylov iterations (0 for the direct solver).
+  unsigned int solve_linear_system(dealii::BlockVector<double>& update);
 
   const dealii::Triangulation<dim>& triangulation_;
   const Rheology& rheology_;
   const dealii::TensorFunction<1, dim>& body_force_;
   const StokesBoundaryConditions<dim>& boundary_conditions_;
   const double initial_viscosity_;
-  double spd_safety_factor_ = 0.9;
+  NonlinearSolverSettings settings_;
+  bool has_state_ = false;
+  double load_norm_ = 0.0;           // residual norm of the steady problem at rest: the reference residual
+  double inertia_coefficient_ = 0.0;  // rho / dt of the current time step; 0 for a steady solve
 
   const dealii::FESystem<dim> fe_;
   dealii::DoFHandler<dim> dof_handler_;
@@ -100,8 +114,14 @@ class NonlinearStokesSolver {
   dealii::AffineConstraints<double> zero_constraints_;     // the same with homogeneous values (updates)
   dealii::BlockSparsityPattern sparsity_pattern_;
   dealii::BlockSparseMatrix<double> system_matrix_;
+  // For the iterative solver: the 1/eta-weighted pressure mass matrix in block (1,1), and the constant modes
+  // (rigid translations) of the velocity block for the AMG.
+  dealii::BlockSparsityPattern preconditioner_sparsity_pattern_;
+  dealii::BlockSparseMatrix<double> preconditioner_matrix_;
+  std::vector<std::vector<bool>> velocity_constant_modes_;
   dealii::BlockVector<double> solution_;
   dealii::BlockVector<double> residual_;
+  dealii::BlockVector<double> old_solution_;  // the state at the start of the current time step
 };
 
 }  // namespace bagnold::continuum
