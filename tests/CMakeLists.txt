@@ -31,3 +31,8 @@ add_dependencies(cli_fit_command bagnold)
 add_test(NAME cli.chute COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_chute_command.sh $<TARGET_FILE:bagnold>
          ${CMAKE_SOURCE_DIR}/studies/continuum/chute.prm)
 set_tests_properties(cli.chute PROPERTIES LABELS invariants)
+
+# Smoke versions of the studies (seconds each), so every study stays runnable.
+add_test(NAME studies.kinetic_theory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_kinetic_theory.sh
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/studies/kinetic_theory)
+set_tests_properties(studies.kinetic_theory PROPERTIES LABELS studies)
