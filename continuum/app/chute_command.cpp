@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,6 +12,7 @@
 
 #include "bagnold/continuum/chute_flow.h"
 #include "bagnold/continuum/parallel_environment.h"
+#include "bagnold/cli/command_line.h"
 #include "bagnold/fitting/closure_file.h"
 #include "bagnold/version.h"
 #include "hdf5_file.h"
@@ -24,7 +24,7 @@ using cli::Pattern;
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-enum ExitCode { ok = 0, bad_input = 2, numerical_failure = 3, io_failure = 4 };
+using enum cli::ExitCode;
 
 const char* chute_usage =
     "usage: bagnold chute FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
@@ -115,13 +115,6 @@ double flow_rate_per_width(const continuum::ChuteResult& r, double bulk_density)
   return bulk_density * integral;
 }
 
-std::string now_iso() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
 void write_summary(const std::string& path, const continuum::ChuteResult& r, const ChuteRun& run,
                    const std::string& parameters, const std::string& command_line) {
   const std::string tmp = path + ".tmp";
@@ -167,7 +160,7 @@ void write_summary(const std::string& path, const continuum::ChuteResult& r, con
     f.attribute("/", "parameters", parameters);
     f.attribute("/", "command_line", command_line);
     f.attribute("/", "rheology", run.rheology->description());
-    f.attribute("/", "created", now_iso());
+    f.attribute("/", "created", cli::now_iso());
     f.close();
   }
   std::filesystem::rename(tmp, path);
@@ -286,17 +279,20 @@ int print_chute_parameters() {
 }
 
 int chute_command(const std::vector<std::string>& args, const std::string& command_line) {
-  std::string prm_file, output;
-  std::vector<std::string> overrides;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--set" && k + 1 < args.size()) overrides.push_back(args[++k]);
-    else if (args[k] == "--output" && k + 1 < args.size()) output = args[++k];
-    else if (args[k] == "--help" || args[k] == "-h") { std::cout << chute_usage; return ok; }
-    else if (args[k].rfind("--", 0) == 0) { std::cerr << "bagnold: unknown or incomplete option \"" << args[k] << "\"\n" << chute_usage; return bad_input; }
-    else if (prm_file.empty()) prm_file = args[k];
-    else { std::cerr << "bagnold: more than one parameter file given\n" << chute_usage; return bad_input; }
+  cli::CommandArguments a;
+  try {
+    a = cli::parse_command_arguments("chute", args);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "bagnold: " << e.what() << "\n" << chute_usage;
+    return bad_input;
   }
-  if (prm_file.empty()) { std::cerr << "bagnold: chute needs a parameter file\n" << chute_usage; return bad_input; }
+  if (a.help) {
+    std::cout << chute_usage;
+    return ok;
+  }
+  const std::string& prm_file = a.prm_file;
+  const std::vector<std::string>& overrides = a.overrides;
+  std::string output = a.output;
 
   // Everything is validated before anything is written.
   cli::ParameterHandler prm;

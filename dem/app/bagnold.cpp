@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bagnold/cli/command_line.h"
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
 #include "chute_command.h"
@@ -31,11 +32,8 @@ namespace {
 
 using namespace bagnold;
 
-enum ExitCode { ok = 0, bad_input = 2, numerical_failure = 3, io_failure = 4 };
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using enum cli::ExitCode;
+using cli::UsageError;
 
 const char* usage =
     "usage: bagnold COMMAND [ARGS]\n"
@@ -60,39 +58,16 @@ const char* usage =
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
 
-// Splits the options shared by the commands that take a parameter file.
-struct CommandArguments {
-  std::string prm_file, output;
-  std::vector<std::string> overrides;
-};
-
-CommandArguments parse_command_arguments(const std::string& command, const std::vector<std::string>& args) {
-  CommandArguments a;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--set" && k + 1 < args.size()) a.overrides.push_back(args[++k]);
-    else if (args[k] == "--output" && k + 1 < args.size()) a.output = args[++k];
-    else if (args[k].rfind("--", 0) == 0) throw UsageError("unknown or incomplete option \"" + args[k] + "\"");
-    else if (a.prm_file.empty()) a.prm_file = args[k];
-    else throw UsageError("more than one parameter file given (\"" + a.prm_file + "\", \"" + args[k] + "\")");
-  }
-  if (a.prm_file.empty()) throw UsageError(command + " needs a parameter file");
-  return a;
-}
-
-bool wants_help(const std::vector<std::string>& args) {
-  return std::any_of(args.begin(), args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
-}
-
 int shear_cell(const std::vector<std::string>& args, const std::string& command_line) {
-  if (wants_help(args)) { std::cout << usage; return ok; }
-  const CommandArguments a = parse_command_arguments("shear-cell", args);
+  const cli::CommandArguments a = cli::parse_command_arguments("shear-cell", args);
+  if (a.help) { std::cout << usage; return ok; }
   app::run_shear_cell_job({a.prm_file, a.overrides, a.output, command_line, /*show_progress=*/true});
   return ok;
 }
 
 int sweep(const std::vector<std::string>& args, const std::string& command_line, const char* argv0) {
-  if (wants_help(args)) { std::cout << usage; return ok; }
-  const CommandArguments a = parse_command_arguments("sweep", args);
+  const cli::CommandArguments a = cli::parse_command_arguments("sweep", args);
+  if (a.help) { std::cout << usage; return ok; }
   cli::ParameterHandler prm;
   app::declare_sweep_parameters(prm);
   prm.parse_file(a.prm_file);
@@ -124,8 +99,8 @@ int sweep(const std::vector<std::string>& args, const std::string& command_line,
 }
 
 int advise(const std::vector<std::string>& args) {
-  if (wants_help(args)) { std::cout << usage; return ok; }
-  const CommandArguments a = parse_command_arguments("advise", args);
+  const cli::CommandArguments a = cli::parse_command_arguments("advise", args);
+  if (a.help) { std::cout << usage; return ok; }
   cli::ParameterHandler prm;
   app::declare_shear_cell_parameters(prm);
   prm.parse_file(a.prm_file);

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bagnold/cli/command_line.h"
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
 #include "shear_cell_output.h"
@@ -19,19 +19,6 @@
 namespace bagnold::app {
 
 namespace {
-
-std::string now_iso() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-std::string hostname() {
-  char buf[256] = {};
-  gethostname(buf, sizeof buf - 1);
-  return buf;
-}
 
 // Progress on stderr: one line every few seconds (a terminal shows it in place).
 void report_progress(const ShearCellProgress& p, double stress_unit) {
@@ -134,8 +121,8 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   Provenance prov;
   prov.parameters = prm.print_parameters();
   prov.command_line = job.command_line;
-  prov.host = hostname();
-  prov.start_time = now_iso();
+  prov.host = cli::hostname();
+  prov.start_time = cli::now_iso();
   prov.threads = settings.threads;
   prov.seed = settings.seed;
   const double stress_unit = settings.material.density * settings.diameter * settings.diameter *
@@ -146,7 +133,7 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   std::function<void(const ShearCellProgress&)> progress;
   if (job.show_progress) progress = [&](const ShearCellProgress& p) { report_progress(p, stress_unit); };
   const ShearCellResult r = run_shear_cell(settings, progress);
-  prov.end_time = now_iso();
+  prov.end_time = cli::now_iso();
   if (job.show_progress && isatty(STDERR_FILENO)) std::cerr << "\n";
   write_shear_cell_results(results.string(), r, prov);
   write_summary(output / summary_file_name, settings, r);

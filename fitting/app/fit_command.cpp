@@ -1,12 +1,10 @@
 #include "fit_command.h"
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -18,6 +16,7 @@
 
 #include <gsl/gsl_cdf.h>
 
+#include "bagnold/cli/command_line.h"
 #include "bagnold/fitting/closure_file.h"
 #include "bagnold/fitting/fit.h"
 #include "bagnold/version.h"
@@ -34,7 +33,7 @@ namespace bf = bagnold::fitting;
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-enum ExitCode { ok = 0, bad_input = 2, numerical_failure = 3, io_failure = 4 };
+using enum cli::ExitCode;
 
 const char* fit_usage =
     "usage: bagnold fit FILE.prm [--set \"Fit/Key=value\"]... [--output DIR]\n"
@@ -52,13 +51,6 @@ std::vector<std::string> split_names(const std::string& text) {
     out.push_back(item.substr(b, item.find_last_not_of(" \t") - b + 1));
   }
   return out;
-}
-
-std::string now_iso() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
 }
 
 std::string fmt(double x, int precision = 6) {
@@ -164,7 +156,7 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
   if (s.table.attributes.count("code_version")) c.provenance["sweep_code_version"] = s.table.attributes.at("code_version");
   if (s.table.attributes.count("git_hash")) c.provenance["sweep_git_hash"] = s.table.attributes.at("git_hash");
   c.provenance["command_line"] = s.command_line;
-  c.provenance["created"] = now_iso();
+  c.provenance["created"] = cli::now_iso();
   c.provenance["fit_parameters"] = s.prm.print_parameters();
 
   // ---- write (the folder is created only now: a rejected or failed fit leaves nothing) ----
@@ -231,7 +223,7 @@ bf::FitResult fit_and_write(const FitSetup& s, const bf::SelectionOptions& selec
 
   // ---- report ----
   std::ostringstream rep;
-  rep << "bagnold fit report (" << bagnold::version << ", " << bagnold::git_hash << ", " << now_iso() << ")\n\n";
+  rep << "bagnold fit report (" << bagnold::version << ", " << bagnold::git_hash << ", " << cli::now_iso() << ")\n\n";
   rep << "law          " << law.name() << ": " << law.formula() << "\n";
   rep << "sweep        " << c.provenance["sweep_file"] << "\n             sha256 " << c.provenance["sweep_sha256"]
       << "\n";
@@ -490,25 +482,20 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
 }
 
 int run_fit_command(const std::vector<std::string>& args, const std::string& command_line) {
-  std::string prm_file, output;
-  std::vector<std::string> overrides;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--set" && k + 1 < args.size()) overrides.push_back(args[++k]);
-    else if (args[k] == "--output" && k + 1 < args.size()) output = args[++k];
-    else if (args[k] == "--help" || args[k] == "-h") { std::cout << fit_usage; return ok; }
-    else if (args[k].rfind("--", 0) == 0) {
-      std::cerr << "bagnold fit: unknown or incomplete option \"" << args[k] << "\"\n" << fit_usage;
-      return bad_input;
-    } else if (prm_file.empty()) prm_file = args[k];
-    else {
-      std::cerr << "bagnold fit: more than one parameter file given (\"" << prm_file << "\", \"" << args[k] << "\")\n";
-      return bad_input;
-    }
-  }
-  if (prm_file.empty()) {
-    std::cerr << "bagnold fit: needs a parameter file\n" << fit_usage;
+  cli::CommandArguments a;
+  try {
+    a = cli::parse_command_arguments("fit", args);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "bagnold fit: " << e.what() << "\n" << fit_usage;
     return bad_input;
   }
+  if (a.help) {
+    std::cout << fit_usage;
+    return ok;
+  }
+  const std::string& prm_file = a.prm_file;
+  const std::vector<std::string>& overrides = a.overrides;
+  std::string output = a.output;
 
   cli::ParameterHandler prm;
   declare_fit_parameters(prm);
