@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Bad input gets one clear message naming the parameter, its value and the allowed range, exit code 2,
 # and nothing written; an unstable run exits with 3, says what to change and leaves no partial result.
-source "$(dirname "$0")/scratch_folder.sh"
+source "$(dirname "$0")/command_test_setup.sh"
 base='subsection Particles
   set Number = 300
 end
@@ -10,19 +10,6 @@ subsection Run
   set Min steady strain = 0.1
 end'
 
-expect() {  # expect NAME CODE PATTERN... -- ARGS...
-  local name=$1 code=$2; shift 2
-  local patterns=()
-  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
-  shift
-  "$bagnold" "$@" > out.txt 2> err.txt
-  local rc=$?
-  if [ $rc != "$code" ]; then echo "FAIL $name: exit $rc, expected $code"; cat err.txt; fails=$((fails+1)); return; fi
-  for p in "${patterns[@]}"; do
-    grep -qF -- "$p" err.txt out.txt || { echo "FAIL $name: output lacks \"$p\""; cat err.txt; fails=$((fails+1)); return; }
-  done
-  echo "ok   $name"
-}
 
 echo "$base" > run.prm
 printf 'subsection Particles\n  set Densty = 2500\nend\n' > typo.prm

@@ -2,26 +2,8 @@
 # bagnold chute: bad input gets one message naming the parameter, its value and the allowed range (exit 2,
 # nothing written); a run that does not converge exits with 3, gives the residual history and leaves nothing;
 # a good run writes summary.h5, chute.vtu and chute.pvd.
-set -u
-bagnold=$1
-example=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0
-expect() {  # expect NAME CODE PATTERN... -- ARGS...
-  local name=$1 code=$2; shift 2
-  local patterns=()
-  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
-  shift
-  "$bagnold" "$@" > out.txt 2> err.txt
-  local rc=$?
-  if [ $rc != "$code" ]; then echo "FAIL $name: exit $rc, expected $code"; cat err.txt; fails=$((fails+1)); return; fi
-  for p in "${patterns[@]}"; do
-    grep -qF -- "$p" err.txt out.txt || { echo "FAIL $name: output lacks \"$p\""; cat err.txt; fails=$((fails+1)); return; }
-  done
-  echo "ok   $name"
-}
+example=$(realpath "$2")
+source "$(dirname "$0")/command_test_setup.sh"
 cp "$example" run.prm
 small='--set Mesh/Refinement=3'
 expect negative-depth 2 'Chute/Depth' '"-1"' '(0, inf)' 'm' -- chute run.prm --set "Chute/Depth=-1"

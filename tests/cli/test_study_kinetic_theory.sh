@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Smoke version of studies/kinetic_theory: two dense solid fractions (they reach a steady state within a few strain units), 300 spheres, 5 strain units; the sweep
 # and, where h5py and matplotlib are installed, the plot script must run and produce the figure.
-source "$(dirname "$0")/scratch_folder.sh"
+source "$(dirname "$0")/command_test_setup.sh"
 study=$2
 "$bagnold" sweep "$study/sweep.prm" --output kt \
   --set "Sweep/Axes=Shear cell/Solid fraction = 0.3, 0.4; Particles/Number = 300; Run/Max strain = 5; Run/Min steady strain = 1" \

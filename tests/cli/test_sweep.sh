@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `bagnold sweep`: grid and explicit points, the table, resuming, a failed point that does not stop
 # the sweep, refusal to mix two sweeps in one folder, and bad axis values caught before any run.
-source "$(dirname "$0")/scratch_folder.sh"
+source "$(dirname "$0")/command_test_setup.sh"
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
 
 cat > base.prm <<'PRM'
