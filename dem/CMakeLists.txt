@@ -4,6 +4,7 @@ add_library(bagnold_dem
   src/particles.cpp
   src/lees_edwards_box.cpp
   src/neighbor_list.cpp
+  src/spatial_order.cpp
   src/velocity_verlet.cpp
   src/restitution.cpp
   src/packing.cpp

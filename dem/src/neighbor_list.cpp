@@ -22,6 +22,55 @@ bool NeighborList::needs_rebuild(const LeesEdwardsBox& box) const {
   return 2.0 * std::sqrt(max_displacement2_) + affine + dilation > skin_;
 }
 
+void NeighborList::renumber(const std::vector<std::uint32_t>& new_index) {
+  if (row_begin_.size() != new_index.size() + 1)
+    throw std::invalid_argument("NeighborList::renumber: the map does not match the particles of the list");
+  std::size_t n = 0;
+  for (std::uint32_t k : new_index)
+    if (k != removed) n = std::max<std::size_t>(n, std::size_t(k) + 1);
+  const std::size_t h = std::size_t(history_size_);
+
+  // Each kept pair goes to the row of its smaller new index; counting sort by row, then sort each
+  // row by neighbour (carrying the pair's old slot to move its history).
+  struct Pair {
+    std::uint32_t j, old_slot;
+  };
+  std::vector<std::uint32_t> row_begin(n + 1, 0);
+  for (std::size_t i = 0; i < new_index.size(); ++i)
+    for (std::uint32_t k = row_begin_[i]; k < row_begin_[i + 1]; ++k) {
+      const std::uint32_t a = new_index[i], b = new_index[neighbor_[k]];
+      if (a != removed && b != removed) ++row_begin[std::min(a, b) + 1];
+    }
+  for (std::size_t r = 1; r <= n; ++r) row_begin[r] += row_begin[r - 1];
+  std::vector<Pair> pairs(row_begin[n]);
+  {
+    std::vector<std::uint32_t> fill(row_begin.begin(), row_begin.end() - 1);
+    for (std::size_t i = 0; i < new_index.size(); ++i)
+      for (std::uint32_t k = row_begin_[i]; k < row_begin_[i + 1]; ++k) {
+        const std::uint32_t a = new_index[i], b = new_index[neighbor_[k]];
+        if (a != removed && b != removed) pairs[fill[std::min(a, b)]++] = {std::max(a, b), k};
+      }
+  }
+  std::vector<std::uint32_t> neighbor(pairs.size());
+  std::vector<double> history(pairs.size() * h);
+  for (std::size_t r = 0; r < n; ++r) {
+    std::sort(pairs.begin() + row_begin[r], pairs.begin() + row_begin[r + 1],
+              [](const Pair& p, const Pair& q) { return p.j < q.j; });
+    for (std::uint32_t k = row_begin[r]; k < row_begin[r + 1]; ++k) {
+      neighbor[k] = pairs[k].j;
+      std::copy_n(&history_[std::size_t(pairs[k].old_slot) * h], h, &history[std::size_t(k) * h]);
+    }
+  }
+  std::vector<Vec3> displacement(n);
+  for (std::size_t i = 0; i < new_index.size(); ++i)
+    if (new_index[i] != removed) displacement[new_index[i]] = displacement_[i];
+
+  row_begin_ = std::move(row_begin);
+  neighbor_ = std::move(neighbor);
+  history_ = std::move(history);
+  displacement_ = std::move(displacement);
+}
+
 namespace {
 
 // Cells in one periodic direction: index range [lo, hi] folded into [0, n).

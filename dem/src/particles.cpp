@@ -18,4 +18,28 @@ void ParticleStore::add_sphere(const Vec3& x, double r, double density, std::uin
   type.push_back(type_id);
 }
 
+namespace {
+
+template <class T>
+void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
+  std::vector<T> b(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
+  a = std::move(b);
+}
+
+}  // namespace
+
+void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
+  permute(position, order);
+  permute(velocity, order);
+  permute(angular_velocity, order);
+  permute(force, order);
+  permute(torque, order);
+  permute(radius, order);
+  permute(mass, order);
+  permute(inertia, order);
+  permute(type, order);
+  permute(tag, order);
+}
+
 }  // namespace bagnold::dem

@@ -124,7 +124,11 @@ TEST(Determinism, SameSeedSameResultAndThreadCountWithinRoundOff) {
     SphereSimulation sim(std::move(gas.particles), LeesEdwardsBox(gas.box_lengths, 1000.0), l, time_step(m, 2.0),
                          0.2 * d, threads);
     for (int s = 0; s < 300; ++s) sim.step();
-    return sim.particles().velocity;
+    // Compared by tag: round-off can put two particles near a cell boundary in the other order.
+    const ParticleStore& p = sim.particles();
+    std::vector<Vec3> by_tag(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) by_tag[p.tag[i]] = p.velocity[i];
+    return by_tag;
   };
   const auto a = run(1), b = run(1), c = run(2);
   double diff_same = 0.0, diff_threads = 0.0, scale = 0.0;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-
+#include "bagnold/dem/velocity_verlet.h"
 
 namespace bagnold::dem {
 
@@ -20,13 +20,7 @@ void rigid_body_verlet_first_half(RigidBodyStore& s, const LeesEdwardsBox& box, 
     s.angular_momentum[i] += half * p.torque[i];
     rotate_freely(s.orientation[i], s.angular_momentum[i], s.inertia, dt);
     p.angular_velocity[i] = world_angular_velocity(s.orientation[i], s.angular_momentum[i], s.inertia);
-    // Drift, the displacement relative to the mean flow for the rebuild criterion, and the wrap.
-    const Vec3 dx = dt * v;
-    u[i] += dx;
-    u[i].x -= box.mean_velocity_x(p.position[i].y) * dt;
-    max_u2 = std::max(max_u2, norm2(u[i]));
-    p.position[i] += dx;
-    box.wrap(p.position[i], v);
+    max_u2 = std::max(max_u2, drift_and_wrap(p.position[i], v, u[i], box, dt));
   }
   list.set_max_displacement_squared(max_u2);
 }

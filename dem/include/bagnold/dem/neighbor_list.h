@@ -32,6 +32,13 @@ class NeighborList {
 
   bool needs_rebuild(const LeesEdwardsBox& box) const;
 
+  // Follows a renumbering of the particles: new_index[old] is the particle's new index, or
+  // `removed` for a particle that left the store. Pairs and their history move with the particles
+  // (pairs with a removed particle are dropped), so the list stays valid without a rebuild and the
+  // next build carries the history over as usual.
+  static constexpr std::uint32_t removed = ~std::uint32_t(0);
+  void renumber(const std::vector<std::uint32_t>& new_index);
+
   // Called by the integrator: adds the step's non-affine displacement of each particle and returns
   // the running maximum of |u|^2 since the last build.
   std::vector<Vec3>& nonaffine_displacement() { return displacement_; }

@@ -1,54 +1,133 @@
 #pragma once
-// The threading of a pair loop over a half neighbour list, shared by every particle kind: rows are
-// split into as many contiguous blocks as threads, balanced by pair count (ForceScratch); each
-// thread accumulates into its own force/torque arrays, summed in thread order afterwards. For a
-// given thread count every sum is carried out in the same order, so results are bitwise
-// reproducible; another thread count changes the order of additions only (round-off).
-#include <omp.h>
-
+// The threading of a pair loop over a half neighbour list, shared by every particle kind.
+//
+// The rows are split into contiguous blocks (ThreadBlocks), balanced by pair count, one per thread.
+// A block owns the force and torque entries of its own particles and writes them in place; a
+// contribution to a particle of another block (the j of a pair that straddles a block boundary)
+// goes to the block's private buffer instead. After a barrier each block adds the other blocks'
+// contributions to its own particles, in block order, and clears those buffer entries. With
+// particles in spatial order only the pairs near a block boundary take that path, so the threads
+// share almost no cache lines. For a given thread count every sum is carried out in the same order,
+// so results are bitwise reproducible; another thread count changes the order of additions only
+// (round-off).
 #include <algorithm>
 #include <vector>
 
-#include "bagnold/dem/contact_force_loop.h"
+#include "bagnold/dem/contact_sums.h"
 #include "bagnold/dem/neighbor_list.h"
 #include "bagnold/dem/particles.h"
+#include "bagnold/dem/thread_blocks.h"
 
 namespace bagnold::dem {
 
-// Runs row(i, F, T, local) for every row i of the neighbour list, where F and T are the force and
-// torque arrays of the calling thread (zeroed first) and `local` its ContactSums; then sums the
-// threads' arrays into p.force and p.torque in thread order, and the sums into *sums (gather only).
+// A force or torque array as one block's pair loop sees it: the block's own particles map to the
+// particle array, all others to the block's buffer.
+class BlockAccumulator {
+ public:
+  BlockAccumulator(Vec3* own, Vec3* other, std::uint32_t first, std::uint32_t last)
+      : own_(own), other_(other), first_(first), size_(last - first) {}
+  Vec3& operator[](std::uint32_t j) const { return j - first_ < size_ ? own_[j] : other_[j]; }
+
+ private:
+  Vec3* own_;
+  Vec3* other_;
+  std::uint32_t first_, size_;
+};
+
+// The partition and the per-block buffers, kept between steps and renewed when the list is rebuilt.
+class ForceScratch {
+ public:
+  // Re-partitions (rows balanced by pair count) when the list was rebuilt or the thread count or
+  // particle count changed; returns true when it did (the caller then renews the outside lists).
+  bool prepare(int threads, std::size_t particles, const NeighborList& list) {
+    if (builds_seen_ == list.builds() && blocks_.count() == threads && blocks_.particles() == particles) return false;
+    blocks_.begin.assign(std::size_t(threads) + 1, std::uint32_t(particles));
+    blocks_.begin[0] = 0;
+    const std::uint32_t* rb = list.row_begin_data();
+    std::size_t row = 0;
+    for (int t = 1; t < threads; ++t) {
+      const std::size_t target = list.pairs() * std::size_t(t) / std::size_t(threads);
+      while (row < particles && rb[row] < target) ++row;
+      blocks_.begin[std::size_t(t)] = std::uint32_t(row);
+    }
+    if (force_.size() != std::size_t(threads) || (threads > 0 && force_[0].size() != particles)) {
+      force_.assign(std::size_t(threads), std::vector<Vec3>(particles));
+      torque_.assign(std::size_t(threads), std::vector<Vec3>(particles));
+    }
+    outside_.resize(std::size_t(threads));
+    builds_seen_ = list.builds();
+    return true;
+  }
+
+  // The particles outside block b that b's rows touch, sorted (renewed after each rebuild).
+  void find_outside(int b, const NeighborList& list) {
+    std::vector<std::uint32_t>& out = outside_[std::size_t(b)];
+    out.clear();
+    const std::uint32_t first = blocks_.first(b), last = blocks_.last(b);
+    const std::uint32_t* nb = list.neighbor_data();
+    for (std::uint32_t k = list.row_begin_data()[first]; k < list.row_begin_data()[last]; ++k)
+      if (nb[k] < first || nb[k] >= last) out.push_back(nb[k]);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+
+  BlockAccumulator force(int b, Vec3* own) { return {own, force_[std::size_t(b)].data(), blocks_.first(b), blocks_.last(b)}; }
+  BlockAccumulator torque(int b, Vec3* own) { return {own, torque_[std::size_t(b)].data(), blocks_.first(b), blocks_.last(b)}; }
+
+  // Adds every other block's buffered contributions to block b's own particles, in block order,
+  // and clears them (the buffers are all zero again once every block has gathered).
+  void gather_into(int b, Vec3* force, Vec3* torque) {
+    const std::uint32_t first = blocks_.first(b), last = blocks_.last(b);
+    for (int s = 0; s < blocks_.count(); ++s) {
+      if (s == b) continue;
+      const std::vector<std::uint32_t>& out = outside_[std::size_t(s)];
+      Vec3* fs = force_[std::size_t(s)].data();
+      Vec3* ts = torque_[std::size_t(s)].data();
+      for (auto it = std::lower_bound(out.begin(), out.end(), first); it != out.end() && *it < last; ++it) {
+        force[*it] += fs[*it];
+        torque[*it] += ts[*it];
+        fs[*it] = Vec3{};
+        ts[*it] = Vec3{};
+      }
+    }
+  }
+
+  const ThreadBlocks& blocks() const { return blocks_; }
+
+ private:
+  ThreadBlocks blocks_;
+  std::vector<std::vector<Vec3>> force_, torque_;  // per block, indexed by particle, zero between steps
+  std::vector<std::vector<std::uint32_t>> outside_;
+  std::size_t builds_seen_ = ~std::size_t(0);
+};
+
+// Runs row(i, F, T, local) for every row i of the neighbour list, where F and T are the calling
+// block's BlockAccumulators over p.force and p.torque (zeroed first) and `local` its ContactSums;
+// then gathers the blocks' buffered contributions, and the sums into *sums (gather only).
 template <bool gather, class Row>
 void for_each_row_in_parallel(ParticleStore& p, const NeighborList& list, int threads, ForceScratch& scratch,
                               ContactSums* sums, Row&& row) {
-  const std::size_t n = p.size();
-  scratch.prepare(threads, n, list);
-  std::vector<ContactSums> thread_sums(gather ? threads : 0);
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
-    Vec3* F = t == 0 ? p.force.data() : scratch.force_[t - 1].data();
-    Vec3* T = t == 0 ? p.torque.data() : scratch.torque_[t - 1].data();
-    std::fill_n(F, n, Vec3{});
-    std::fill_n(T, n, Vec3{});
-#pragma omp barrier
-    ContactSums local;
-    for (std::uint32_t i = scratch.block_begin_[t]; i < scratch.block_begin_[t + 1]; ++i) row(i, F, T, local);
-    if constexpr (gather) thread_sums[t] = local;
-#pragma omp barrier
-    // Sum the other threads' buffers into the particle arrays, in thread order.
-    if (threads > 1) {
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i)
-        for (int s = 0; s < threads - 1; ++s) {
-          p.force[i] += scratch.force_[s][i];
-          p.torque[i] += scratch.torque_[s][i];
-        }
-    }
-  }
+  const bool renewed = scratch.prepare(threads, p.size(), list);
+  const ThreadBlocks& blocks = scratch.blocks();
+  std::vector<ContactSums> block_sums(gather ? std::size_t(threads) : 0);
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
+  for_each_block_phases(
+      blocks,
+      [&](int b) {
+        if (renewed) scratch.find_outside(b, list);
+        const std::uint32_t first = blocks.first(b), last = blocks.last(b);
+        std::fill(force + first, force + last, Vec3{});
+        std::fill(torque + first, torque + last, Vec3{});
+        const BlockAccumulator F = scratch.force(b, force), T = scratch.torque(b, torque);
+        ContactSums local;
+        for (std::uint32_t i = first; i < last; ++i) row(i, F, T, local);
+        if constexpr (gather) block_sums[std::size_t(b)] = local;
+      },
+      [&](int b) { scratch.gather_into(b, force, torque); });
   if constexpr (gather) {
     *sums = ContactSums{};
-    for (const auto& s : thread_sums) sums->merge(s);
+    for (const auto& s : block_sums) sums->merge(s);
   }
 }
 

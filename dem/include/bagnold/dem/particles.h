@@ -24,6 +24,11 @@ struct ParticleStore {
 
   // Appends a solid sphere of the given radius and density at rest.
   void add_sphere(const Vec3& x, double r, double density, std::uint32_t type_id = 0);
+
+  // Puts particle order[k] at position k in every array. `order` is a permutation of 0..size()-1,
+  // or a subset of it, which keeps just those particles. Every attribute above must be listed in
+  // the implementation.
+  void reorder(const std::vector<std::uint32_t>& order);
 };
 
 }  // namespace bagnold::dem

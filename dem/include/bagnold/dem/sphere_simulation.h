@@ -3,9 +3,15 @@
 //   box offset advance -> first half-kick + drift + wrap -> neighbour rebuild if needed
 //   -> contact forces (+ body forces) -> second half-kick.
 // Templated on the contact law so that the pair loop is compiled for exactly the physics in use.
+//
+// At every neighbour-list rebuild the particles are put in spatial order (spatial_order.h), so
+// particle indices change then; ParticleStore::tag is the identity that survives it. Order::keep
+// keeps the caller's order instead (for tests that follow particle 0 and particle 1).
+#include <algorithm>
 #include <functional>
 
 #include "bagnold/dem/contact_force_loop.h"
+#include "bagnold/dem/spatial_order.h"
 #include "bagnold/dem/velocity_verlet.h"
 
 namespace bagnold::dem {
@@ -13,10 +19,13 @@ namespace bagnold::dem {
 template <class Law>
 class SphereSimulation {
  public:
-  SphereSimulation(ParticleStore particles, LeesEdwardsBox box, Law law, double dt, double skin, int threads)
+  enum class Order { spatial, keep };
+
+  SphereSimulation(ParticleStore particles, LeesEdwardsBox box, Law law, double dt, double skin, int threads,
+                   Order order = Order::spatial)
       : particles_(std::move(particles)), box_(box), law_(law), list_(Law::history_size, skin, threads), dt_(dt),
-        threads_(threads) {
-    list_.build(particles_, box_);
+        threads_(threads), order_(order) {
+    rebuild();
     compute_forces(false);
   }
 
@@ -24,10 +33,10 @@ class SphereSimulation {
   // collected (virial, contact count, largest overlap).
   void step(bool gather = false) {
     box_.advance(dt_);
-    velocity_verlet_first_half(particles_, box_, list_, dt_, threads_);
-    if (list_.needs_rebuild(box_)) list_.build(particles_, box_);
+    velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.blocks());
+    if (list_.needs_rebuild(box_)) rebuild();
     compute_forces(gather);
-    velocity_verlet_second_half(particles_, dt_, threads_);
+    velocity_verlet_second_half(particles_, dt_, scratch_.blocks());
     ++steps_;
   }
 
@@ -53,6 +62,17 @@ class SphereSimulation {
   int threads() const { return threads_; }
 
  private:
+  // Spatial re-sort (the list and its history follow the particles), then a fresh list.
+  void rebuild() {
+    if (order_ == Order::spatial && !particles_.radius.empty()) {
+      const double r_max = *std::max_element(particles_.radius.begin(), particles_.radius.end());
+      const std::vector<std::uint32_t> order = cell_order(particles_, box_.lengths(), 2.0 * r_max + list_.skin());
+      particles_.reorder(order);
+      if (list_.rows() == particles_.size() && list_.builds() > 0) list_.renumber(inverse_permutation(order));
+    }
+    list_.build(particles_, box_);
+  }
+
   void compute_forces(bool gather) {
     if (gather)
       compute_contact_forces<Law, true>(particles_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
@@ -70,6 +90,7 @@ class SphereSimulation {
   std::function<void(ParticleStore&)> body_force_;
   double dt_;
   int threads_;
+  Order order_;
   std::uint64_t steps_ = 0;
 };
 

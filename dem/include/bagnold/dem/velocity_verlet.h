@@ -8,15 +8,29 @@
 #include "bagnold/dem/lees_edwards_box.h"
 #include "bagnold/dem/neighbor_list.h"
 #include "bagnold/dem/particles.h"
+#include "bagnold/dem/thread_blocks.h"
 
 namespace bagnold::dem {
 
+// The drift of one particle by v dt, shared by every particle kind: adds its displacement relative
+// to the mean shear flow to u (the rebuild criterion's non-affine displacement), wraps it into the
+// box and returns |u|^2.
+inline double drift_and_wrap(Vec3& x, Vec3& v, Vec3& u, const LeesEdwardsBox& box, double dt) {
+  const Vec3 dx = dt * v;
+  u += dx;
+  u.x -= box.mean_velocity_x(x.y) * dt;
+  x += dx;
+  box.wrap(x, v);
+  return norm2(u);
+}
+
 // First half-kick and drift; also accumulates each particle's displacement relative to the mean
 // shear flow into the neighbour list's rebuild bookkeeping, and wraps particles into the box.
+// Each block of `blocks` is one thread's share (the pair loop's partition).
 void velocity_verlet_first_half(ParticleStore& p, const LeesEdwardsBox& box, NeighborList& list, double dt,
-                                int threads);
+                                const ThreadBlocks& blocks);
 
 // Second half-kick with the new forces.
-void velocity_verlet_second_half(ParticleStore& p, double dt, int threads);
+void velocity_verlet_second_half(ParticleStore& p, double dt, const ThreadBlocks& blocks);
 
 }  // namespace bagnold::dem

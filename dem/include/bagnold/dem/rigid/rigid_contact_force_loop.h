@@ -22,6 +22,8 @@
 // line contact. See RigidBodySimulation for the time step.
 #include <algorithm>
 
+#include "bagnold/dem/contact/law.h"
+#include "bagnold/dem/lees_edwards_box.h"
 #include "bagnold/dem/pair_loop_threads.h"
 #include "bagnold/dem/rigid/body_shape.h"
 #include "bagnold/dem/rigid/rigid_bodies.h"
@@ -41,7 +43,8 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const L
   const double smallest = shape.smallest_dimension();
   const double reach = 2.0 * shape.bounding_radius();
 
-  for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, [&](std::uint32_t i, Vec3* F, Vec3* T,
+  for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, [&](std::uint32_t i, const BlockAccumulator& F,
+                                                                          const BlockAccumulator& T,
                                                                           ContactSums& local) {
     const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.angular_velocity[i];
     const Quaternion qi = s.orientation[i];

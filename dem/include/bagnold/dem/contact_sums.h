@@ -1,0 +1,24 @@
+#pragma once
+// Observables gathered by a pair loop on sampling steps only, so that other steps pay nothing.
+#include <algorithm>
+#include <cstddef>
+
+#include "bagnold/dem/vec3.h"
+
+namespace bagnold::dem {
+
+struct ContactSums {
+  Tensor3 virial;                 // sum over contacts of F_ij (x) r_ij, r_ij = x_i - x_j (nearest image), N m
+  std::size_t contacts = 0;       // pairs in contact
+  double max_overlap_ratio = 0;   // largest delta / (smaller diameter of the pair)
+  double max_approach_speed = 0;  // largest -(v_i - v_j).n among contacts, m/s
+
+  void merge(const ContactSums& o) {
+    virial += o.virial;
+    contacts += o.contacts;
+    max_overlap_ratio = std::max(max_overlap_ratio, o.max_overlap_ratio);
+    max_approach_speed = std::max(max_approach_speed, o.max_approach_speed);
+  }
+};
+
+}  // namespace bagnold::dem
