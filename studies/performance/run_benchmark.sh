@@ -2,6 +2,9 @@
 # Side-by-side benchmark of the sheared Hertz-Mindlin sphere cell: bagnold against LAMMPS (Debian's
 # `lammps`), same material, time step and skin, measured in one run on this machine.
 #   studies/performance/run_benchmark.sh [N] [NU] [STEPS]     defaults: 10000 0.5 10000
+# THREADS="1" (or "2") runs only that thread/rank count (default "1 2"). For the physics comparison
+# over a long steady window, MAX_STRAIN and MIN_STEADY_STRAIN set bagnold's Run/Max strain and
+# Run/Min steady strain (defaults: the LAMMPS strain, at least 2, and 1).
 # Prints particle-steps/s, peak memory, the ratio to LAMMPS, and the normalized stresses each code
 # measured over the timed window, for 1 and 2 threads (LAMMPS: 1 and 2 MPI ranks).
 # Needs: apt-get install lammps; a build of bagnold in ./build. LAMMPS starts from the peers' prepared
@@ -20,7 +23,7 @@ cd "$work"
 
 strain=$(/usr/bin/python3 -c "print($STEPS * 1.25e-7 * 1000)")
 printf "%-22s %12s %10s %10s %8s %8s\n" code "p-steps/s" "peak MiB" "vs LAMMPS" "p*" "tau*"
-for np in 1 2; do
+for np in ${THREADS:-1 2}; do
   (cd lammps
    if [ $np = 1 ]; then runner=(); else runner=(mpirun --allow-run-as-root -np 2); fi
    /usr/bin/time -f "%M" -o ../logs/lmp.np$np.rss "${runner[@]}" lmp -in in.shear -var N "$N" -var nu "$NU" \
@@ -44,7 +47,8 @@ PY
   /usr/bin/time -f "%M" -o logs/bagnold.np$np.rss "$root/build/bagnold" shear-cell \
     "$root/studies/performance/shear_N10000_nu0.5.prm" --output "logs/bagnold.np$np" \
     --set "Particles/Number=$N" --set "Shear cell/Solid fraction=$NU" --set "Run/Threads=$np" \
-    --set "Run/Max strain=$(/usr/bin/python3 -c "print(max($strain, 2.0))")" --set "Run/Min steady strain=1" \
+    --set "Run/Max strain=${MAX_STRAIN:-$(/usr/bin/python3 -c "print(max($strain, 2.0))")}" \
+    --set "Run/Min steady strain=${MIN_STEADY_STRAIN:-1}" \
     > logs/bagnold.np$np.out 2> logs/bagnold.np$np.err
   read -r rate bp bt < <(/usr/bin/python3 - "logs/bagnold.np$np/results.h5" <<'PY'
 import sys, h5py

@@ -38,9 +38,9 @@ class BlockAccumulator {
 class ForceScratch {
  public:
   // Re-partitions (rows balanced by pair count) when the list was rebuilt or the thread count or
-  // particle count changed; returns true when it did (the caller then renews the outside lists).
-  bool prepare(int threads, std::size_t particles, const NeighborList& list) {
-    if (builds_seen_ == list.builds() && blocks_.count() == threads && blocks_.particles() == particles) return false;
+  // particle count changed. Cheap when nothing changed: callers may call it before every loop.
+  void prepare(int threads, std::size_t particles, const NeighborList& list) {
+    if (builds_seen_ == list.builds() && blocks_.count() == threads && blocks_.particles() == particles) return;
     blocks_.begin.assign(std::size_t(threads) + 1, std::uint32_t(particles));
     blocks_.begin[0] = 0;
     const std::uint32_t* rb = list.row_begin_data();
@@ -55,11 +55,15 @@ class ForceScratch {
       torque_.assign(std::size_t(threads), std::vector<Vec3>(particles));
     }
     outside_.resize(std::size_t(threads));
+    outside_current_ = false;
     builds_seen_ = list.builds();
-    return true;
   }
 
-  // The particles outside block b that b's rows touch, sorted (renewed after each rebuild).
+  // Whether the outside lists belong to the current partition; the pair loop renews them if not.
+  bool outside_current() const { return outside_current_; }
+  void mark_outside_current() { outside_current_ = true; }
+
+  // The particles outside block b that b's rows touch, sorted.
   void find_outside(int b, const NeighborList& list) {
     std::vector<std::uint32_t>& out = outside_[std::size_t(b)];
     out.clear();
@@ -98,6 +102,7 @@ class ForceScratch {
   ThreadBlocks blocks_;
   std::vector<std::vector<Vec3>> force_, torque_;  // per block, indexed by particle, zero between steps
   std::vector<std::vector<std::uint32_t>> outside_;
+  bool outside_current_ = false;
   std::size_t builds_seen_ = ~std::size_t(0);
 };
 
@@ -107,7 +112,8 @@ class ForceScratch {
 template <bool gather, class Row>
 void for_each_row_in_parallel(ParticleStore& p, const NeighborList& list, int threads, ForceScratch& scratch,
                               ContactSums* sums, Row&& row) {
-  const bool renewed = scratch.prepare(threads, p.size(), list);
+  scratch.prepare(threads, p.size(), list);
+  const bool renew = !scratch.outside_current();
   const ThreadBlocks& blocks = scratch.blocks();
   std::vector<ContactSums> block_sums(gather ? std::size_t(threads) : 0);
   Vec3* force = p.force.data();
@@ -115,7 +121,7 @@ void for_each_row_in_parallel(ParticleStore& p, const NeighborList& list, int th
   for_each_block_phases(
       blocks,
       [&](int b) {
-        if (renewed) scratch.find_outside(b, list);
+        if (renew) scratch.find_outside(b, list);
         const std::uint32_t first = blocks.first(b), last = blocks.last(b);
         std::fill(force + first, force + last, Vec3{});
         std::fill(torque + first, torque + last, Vec3{});
@@ -125,6 +131,7 @@ void for_each_row_in_parallel(ParticleStore& p, const NeighborList& list, int th
         if constexpr (gather) block_sums[std::size_t(b)] = local;
       },
       [&](int b) { scratch.gather_into(b, force, torque); });
+  scratch.mark_outside_current();
   if constexpr (gather) {
     *sums = ContactSums{};
     for (const auto& s : block_sums) sums->merge(s);

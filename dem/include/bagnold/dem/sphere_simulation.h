@@ -33,6 +33,7 @@ class SphereSimulation {
   // collected (virial, contact count, largest overlap).
   void step(bool gather = false) {
     box_.advance(dt_);
+    scratch_.prepare(threads_, particles_.size(), list_);  // no-op unless the list or particles changed
     velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.blocks());
     if (list_.needs_rebuild(box_)) rebuild();
     compute_forces(gather);
