@@ -4,6 +4,7 @@ add_library(bagnold_dem
   src/particles.cpp
   src/lees_edwards_box.cpp
   src/neighbor_list.cpp
+  src/neighbor_list_state.cpp
   src/velocity_verlet.cpp
   src/restitution.cpp
   src/packing.cpp

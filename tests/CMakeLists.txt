@@ -23,6 +23,11 @@ set_tests_properties(cli.bad_input PROPERTIES LABELS unit)
 add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.sweep PROPERTIES LABELS unit)
 
+# Checkpoint, kill -9 and --resume of a shear-cell run: bitwise the uninterrupted results.
+add_test(NAME cli.checkpoint_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoint_resume.sh
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.checkpoint_resume PROPERTIES LABELS invariants)
+
 # `bagnold fit` end to end on synthetic sweep tables written by the test (HDF5 and CSV).
 bagnold_add_test(cli_fit_command LABEL unit SOURCES cli/test_fit_command.cpp LIBS bagnold_fit_app bagnold_app_io)
 target_compile_definitions(cli_fit_command PRIVATE BAGNOLD_EXE="$<TARGET_FILE:bagnold>")

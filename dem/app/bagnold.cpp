@@ -1,6 +1,6 @@
 // bagnold: the command-line front end of the toolkit.
 //
-//   bagnold shear-cell FILE.prm [--set "Section/Key=value"]... [--output DIR]
+//   bagnold shear-cell FILE.prm [--set "Section/Key=value"]... [--output DIR] [--resume]
 //   bagnold sweep FILE.prm [--set "Section/Key=value"]... [--output DIR]   (also under mpirun)
 //   bagnold advise FILE.prm [--set "Section/Key=value"]...
 //   bagnold params shear-cell|sweep
@@ -38,9 +38,11 @@ using cli::UsageError;
 const char* usage =
     "usage: bagnold COMMAND [ARGS]\n"
     "commands:\n"
-    "  shear-cell FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
+    "  shear-cell FILE.prm [--set \"Section/Key=value\"]... [--output DIR] [--resume]\n"
     "                      simple shear in a Lees-Edwards cell; writes DIR/results.h5 (DIR defaults to\n"
-    "                      the parameter file's name without .prm)\n"
+    "                      the parameter file's name without .prm), periodic DIR/checkpoint.h5 (Run/Checkpoint\n"
+    "                      interval ...) and particle snapshots (Output/Snapshot interval); --resume\n"
+    "                      continues a killed run from its checkpoint, bitwise as if uninterrupted\n"
     "  sweep FILE.prm [--set ...]... [--output DIR]\n"
     "                      shear-cell runs over a grid or list of parameter values, resumable; runs\n"
     "                      points as local processes, or as an MPI task farm under mpirun; writes\n"
@@ -59,9 +61,9 @@ const char* usage =
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
 
 int shear_cell(const std::vector<std::string>& args, const std::string& command_line) {
-  const cli::CommandArguments a = cli::parse_command_arguments("shear-cell", args);
+  const cli::CommandArguments a = cli::parse_command_arguments("shear-cell", args, /*resumable=*/true);
   if (a.help) { std::cout << usage; return ok; }
-  app::run_shear_cell_job({a.prm_file, a.overrides, a.output, command_line, /*show_progress=*/true});
+  app::run_shear_cell_job({a.prm_file, a.overrides, a.output, command_line, /*show_progress=*/true, a.resume});
   return ok;
 }
 

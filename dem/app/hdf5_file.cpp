@@ -32,8 +32,8 @@ void Hdf5File::close() {
   file_ = -1;
 }
 
-hid_t Hdf5File::dataset(const std::string& path, hid_t space) {
-  const hid_t set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, link_properties_, H5P_DEFAULT, H5P_DEFAULT);
+hid_t Hdf5File::dataset(const std::string& path, hid_t space, hid_t type) {
+  const hid_t set = H5Dcreate2(file_, path.c_str(), type, space, link_properties_, H5P_DEFAULT, H5P_DEFAULT);
   if (set < 0) throw std::runtime_error("HDF5: cannot create dataset " + path + " in " + path_);
   return set;
 }
@@ -60,6 +60,28 @@ void Hdf5File::write_matrix(const std::string& path, const double* data, std::si
   H5Dclose(set);
   H5Sclose(space);
   if (!unit.empty()) attribute(path, "unit", unit);
+}
+
+void Hdf5File::write_column(const std::string& path, const void* data, std::size_t size, hid_t type) {
+  const hsize_t dims[1] = {size};
+  const hid_t space = H5Screate_simple(1, dims, nullptr);
+  const hid_t set = dataset(path, space, type);
+  if (size > 0) check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "writing " + path);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+void Hdf5File::write(const std::string& path, const std::vector<std::uint64_t>& values) {
+  write_column(path, values.data(), values.size(), H5T_NATIVE_UINT64);
+}
+
+void Hdf5File::write(const std::string& path, const std::vector<std::uint32_t>& values) {
+  write_column(path, values.data(), values.size(), H5T_NATIVE_UINT32);
+}
+
+void Hdf5File::external_link(const std::string& path, const std::string& file, const std::string& object) {
+  check(H5Lcreate_external(file.c_str(), object.c_str(), file_, path.c_str(), link_properties_, H5P_DEFAULT),
+        "linking " + path + " to " + file + ":" + object);
 }
 
 void Hdf5File::attribute(const std::string& object_path, const std::string& name, const std::string& value) {

@@ -3,6 +3,7 @@
 // (intermediate groups created on the way) and string/number attributes.
 #include <hdf5.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,13 +20,19 @@ class Hdf5File {
   void write(const std::string& path, const std::vector<double>& values, const std::string& unit = "");
   void write_matrix(const std::string& path, const double* row_major, std::size_t rows, std::size_t cols,
                     const std::string& unit = "");
+  // Integer columns (indices, counters, tags), kept exact.
+  void write(const std::string& path, const std::vector<std::uint64_t>& values);
+  void write(const std::string& path, const std::vector<std::uint32_t>& values);
+  // A link at `path` to the object `object` in another file (a path relative to this file's folder).
+  void external_link(const std::string& path, const std::string& file, const std::string& object);
   // Attribute on the object at object_path ("/" for the file).
   void attribute(const std::string& object_path, const std::string& name, const std::string& value);
   void attribute(const std::string& object_path, const std::string& name, double value);
   void close();
 
  private:
-  hid_t dataset(const std::string& path, hid_t space);
+  hid_t dataset(const std::string& path, hid_t space, hid_t type = H5T_NATIVE_DOUBLE);
+  void write_column(const std::string& path, const void* data, std::size_t size, hid_t type);
   hid_t file_ = -1;
   hid_t link_properties_ = -1;
   std::string path_;

@@ -19,6 +19,7 @@
 #include "bagnold/homogenization/projected_area.h"
 #include "bagnold/homogenization/stress.h"
 #include "bagnold/homogenization/time_series_statistics.h"
+#include "shear_cell_state.h"
 
 namespace bagnold::app {
 
@@ -42,11 +43,6 @@ double impact_speed_scale(const ShearCellSettings& s, double box_height) {
   }
   return std::min(v, s.shear_rate * box_height);  // no impact is faster than the box's velocity difference
 }
-
-struct Sample {
-  Tensor3 kinetic, collisional;
-  double temperature, coordination, solid_fraction, box_height, max_overlap;
-};
 
 // Orientation statistics of rigid bodies from their symmetry axes (the rod axis, or a disk's normal:
 // the axis the review's S and A_eff refer to). Spheres have none.
@@ -77,11 +73,53 @@ double sum_volume(const dem::ParticleStore& p) {
   return v;
 }
 
-// Shears `sim` (a SphereSimulation or a RigidBodySimulation) to a steady state and averages.
+// The simulation's part of the run's state (shear_cell_state.h), taken out for checkpoints and
+// snapshots (these need no neighbour list) and put back on resuming.
+template <class Simulation>
+void capture_simulation(const Simulation& sim, bool with_neighbors, ShearCellState& st) {
+  st.particles = sim.particles();
+  if constexpr (requires { sim.state().orientation; }) {
+    st.orientation = sim.state().orientation;
+    st.angular_momentum = sim.state().angular_momentum;
+    st.principal_moments = sim.state().inertia.moments;
+  }
+  st.box_lengths = sim.box().lengths();
+  st.box_offset = sim.box().offset();
+  st.box_strain = sim.box().strain();
+  if (with_neighbors) st.neighbors = sim.neighbors().state();
+  st.steps = sim.steps();
+}
+
+// Frees the copies again: the runner's own part of the state is all it keeps between calls.
+void release_simulation(ShearCellState& st) {
+  st.particles = {};
+  st.orientation = {};
+  st.angular_momentum = {};
+  st.neighbors = {};
+}
+
+template <class Simulation>
+void restore_simulation(const ShearCellState& st, Simulation& sim) {
+  dem::LeesEdwardsBox box(st.box_lengths, sim.box().shear_rate());
+  box.set_offset_and_strain(st.box_offset, st.box_strain);
+  if constexpr (requires { sim.state().orientation; }) {
+    sim.state().bodies = st.particles;
+    sim.state().orientation = st.orientation;
+    sim.state().angular_momentum = st.angular_momentum;
+  } else {
+    sim.particles() = st.particles;
+  }
+  sim.restore(box, st.neighbors, st.steps);
+}
+
+// Shears `sim` (a SphereSimulation or a RigidBodySimulation) to a steady state and averages. `run`
+// holds the runner's state: empty for a fresh run, a checkpoint's for a resumed one.
 template <class Simulation>
 ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, double solid_volume,
-                                 ShearCellResult result, const std::function<void(const ShearCellProgress&)>& progress,
-                                 Clock::time_point start) {
+                                 ShearCellResult result, ShearCellState& run, const ShearCellHooks& hooks) {
+  const Clock::time_point start = Clock::now();
+  const double wall_time_before = run.wall_time;
+  const auto wall_time = [&] { return wall_time_before + std::chrono::duration<double>(Clock::now() - start).count(); };
   const double dt = result.time_step;
   const std::uint64_t steps_per_sample =
       std::max<std::uint64_t>(1, std::llround(s.sample_strain / (s.shear_rate * dt)));
@@ -89,23 +127,22 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   const std::uint64_t servo_interval = std::min<std::uint64_t>(steps_per_sample, 10);
   const std::size_t samples_per_check = std::max<std::size_t>(1, std::llround(1.0 / s.sample_strain));
 
-  std::vector<Sample> samples;
-  ShearCellTimeSeries& ts = result.series;
-  Clock::time_point last_report = start;
+  ShearCellTimeSeries& ts = run.series;
+  Clock::time_point last_report = start, last_checkpoint = start;
+  std::uint64_t last_checkpoint_step = sim.steps();
   std::string stop_reason;
   hom::SteadyStateAverage p_avg{}, tau_avg{};
 
   const auto sample_now = [&]() {
     const auto& box = sim.box();
     const dem::ContactSums& c = sim.contact_sums();
-    Sample smp{hom::kinetic_stress(sim.particles(), box), hom::collisional_stress(c.virial, box.volume()),
-               hom::granular_temperature(sim.particles(), box), 2.0 * double(c.contacts) / double(sim.particles().size()),
-               solid_volume / box.volume(), box.lengths().y, c.max_overlap_ratio};
-    Tensor3 total = smp.kinetic;
-    total += smp.collisional;
+    const Tensor3 kinetic = hom::kinetic_stress(sim.particles(), box);
+    const Tensor3 collisional = hom::collisional_stress(c.virial, box.volume());
+    Tensor3 total = kinetic;
+    total += collisional;
     const double p = hom::pressure(total), tau = hom::shear_stress(total);
-    result.max_overlap = std::max(result.max_overlap, c.max_overlap_ratio);
-    result.max_approach_speed = std::max(result.max_approach_speed, c.max_approach_speed);
+    run.max_overlap = std::max(run.max_overlap, c.max_overlap_ratio);
+    run.max_approach_speed = std::max(run.max_approach_speed, c.max_approach_speed);
     if (!std::isfinite(p) || !std::isfinite(tau) || c.max_overlap_ratio > 0.05) {
       std::ostringstream m;
       m << "the run became unstable at step " << sim.steps() << " (strain " << box.strain() << "): ";
@@ -122,20 +159,45 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
       m << ".";
       throw NumericalInstability(m.str());
     }
-    samples.push_back(smp);
+    run.stress_kinetic.push_back(kinetic);
+    run.stress_collisional.push_back(collisional);
     ts.strain.push_back(box.strain());
     ts.pressure.push_back(p);
     ts.shear_stress.push_back(tau);
-    ts.pressure_kinetic.push_back(hom::pressure(smp.kinetic));
-    ts.shear_stress_kinetic.push_back(hom::shear_stress(smp.kinetic));
-    ts.granular_temperature.push_back(smp.temperature);
-    ts.coordination_number.push_back(smp.coordination);
-    ts.solid_fraction.push_back(smp.solid_fraction);
-    ts.box_height.push_back(smp.box_height);
-    ts.max_overlap.push_back(smp.max_overlap);
+    ts.pressure_kinetic.push_back(hom::pressure(kinetic));
+    ts.shear_stress_kinetic.push_back(hom::shear_stress(kinetic));
+    ts.granular_temperature.push_back(hom::granular_temperature(sim.particles(), box));
+    ts.coordination_number.push_back(2.0 * double(c.contacts) / double(sim.particles().size()));
+    ts.solid_fraction.push_back(solid_volume / box.volume());
+    ts.box_height.push_back(box.lengths().y);
+    ts.max_overlap.push_back(c.max_overlap_ratio);
     sample_orientations(sim, ts);
   };
 
+  // Snapshots at the first step past each multiple of the strain interval and every so many steps.
+  const auto snapshot = [&]() {
+    run.snapshots.push_back({sim.steps(), sim.box().strain(), sim.box().strain() / s.shear_rate});
+    run.wall_time = wall_time();
+    capture_simulation(sim, false, run);
+    hooks.snapshot(run);
+    release_simulation(run);
+  };
+  const auto snapshot_due = [&]() {
+    if (!hooks.snapshot) return false;
+    if (run.snapshots.empty()) return true;
+    const SnapshotRecord& last = run.snapshots.back();
+    const double w = s.snapshot_interval_strain;
+    return (s.snapshot_interval_steps > 0 && sim.steps() - last.step >= s.snapshot_interval_steps) ||
+           (w > 0 && std::floor(sim.box().strain() / w) > std::floor(last.strain / w));
+  };
+  const auto checkpoint_due = [&]() {
+    if (!hooks.checkpoint) return false;
+    return (s.checkpoint_interval_steps > 0 && sim.steps() - last_checkpoint_step >= s.checkpoint_interval_steps) ||
+           (s.checkpoint_interval_minutes > 0 &&
+            Clock::now() - last_checkpoint > std::chrono::duration<double>(60.0 * s.checkpoint_interval_minutes));
+  };
+
+  if (snapshot_due()) snapshot();
   while (true) {
     for (std::uint64_t k = 1; k <= steps_per_sample; ++k) {
       const bool servo_step = servo && k % servo_interval == 0;
@@ -149,11 +211,12 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
         const double rate = s.servo_gain * s.shear_rate * (syy - s.pressure) / s.pressure;
         sim.scale_height(1.0 + std::clamp(rate * dt * double(servo_interval), -1e-3, 1e-3));
       }
+      if (snapshot_due()) snapshot();
     }
     sample_now();
     const double strain = sim.box().strain();
 
-    if (samples.size() % samples_per_check == 0) {
+    if (ts.strain.size() % samples_per_check == 0) {
       p_avg = hom::steady_state_average(ts.pressure);
       tau_avg = hom::steady_state_average(ts.shear_stress);
       const bool steady = p_avg.detection.steady && tau_avg.detection.steady;
@@ -165,15 +228,24 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
         stop_reason = "target relative error reached";
       }
     }
-    if (progress && (Clock::now() - last_report > std::chrono::seconds(2) || !stop_reason.empty())) {
+    if (hooks.progress && (Clock::now() - last_report > std::chrono::seconds(2) || !stop_reason.empty())) {
       last_report = Clock::now();
-      progress({sim.steps(), strain, strain / s.shear_rate, s.max_strain, ts.pressure.back(), ts.shear_stress.back(),
-                std::chrono::duration<double>(last_report - start).count()});
+      hooks.progress({sim.steps(), strain, strain / s.shear_rate, s.max_strain, ts.pressure.back(),
+                      ts.shear_stress.back(), wall_time()});
     }
     if (!stop_reason.empty()) break;
     if (strain >= s.max_strain) { stop_reason = "maximum strain reached"; break; }
     if (sim.steps() >= s.max_steps) { stop_reason = "maximum number of steps reached"; break; }
+    if (checkpoint_due()) {
+      run.wall_time = wall_time();
+      capture_simulation(sim, true, run);
+      hooks.checkpoint(run);
+      release_simulation(run);
+      last_checkpoint = Clock::now();
+      last_checkpoint_step = sim.steps();
+    }
   }
+  if (hooks.snapshot && run.snapshots.back().step != sim.steps()) snapshot();
 
   // ---- steady-state averages ----
   p_avg = hom::steady_state_average(ts.pressure);
@@ -204,11 +276,11 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   result.inertial_number = {inertial, 0.5 * inertial * result.pressure.standard_error / result.pressure.mean};
   const hom::BlockAverage tau_block = steady(ts.shear_stress);
   result.correlation_strain = tau_block.correlation_time_samples * s.sample_strain;
-  for (std::size_t k = first; k < samples.size(); ++k) {
-    result.stress_kinetic += samples[k].kinetic;
-    result.stress_collisional += samples[k].collisional;
+  for (std::size_t k = first; k < ts.strain.size(); ++k) {
+    result.stress_kinetic += run.stress_kinetic[k];
+    result.stress_collisional += run.stress_collisional[k];
   }
-  const double n_steady = double(samples.size() - first);
+  const double n_steady = double(ts.strain.size() - first);
   result.stress_kinetic *= 1.0 / n_steady;
   result.stress_collisional *= 1.0 / n_steady;
   result.stress = result.stress_kinetic;
@@ -219,7 +291,10 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   result.steps = sim.steps();
   result.neighbor_builds = sim.neighbors().builds();
   result.box_lengths = sim.box().lengths();
-  result.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
+  result.max_overlap = run.max_overlap;
+  result.max_approach_speed = run.max_approach_speed;
+  result.series = ts;
+  result.wall_time = wall_time();
   result.particle_steps_per_second = double(result.steps) * double(s.number) / result.wall_time;
   return result;
 }
@@ -265,31 +340,46 @@ void set_initial_velocities(const ShearCellSettings& s, double box_height, dem::
   }
 }
 
-ShearCellResult run_spheres(const ShearCellSettings& s, const std::function<void(const ShearCellProgress&)>& progress) {
-  dem::PackingRequest request;
-  request.number = s.number;
-  request.diameter = s.diameter;
-  request.size_spread = s.size_spread;
-  request.density = s.material.density;
-  request.solid_fraction = s.solid_fraction;
-  request.box_aspect = s.box_aspect;
-  request.seed = s.seed;
-  request.threads = s.threads;
-  dem::Packing packing = dem::generate_packing(request);
+// A fresh run starts from a packing; a resumed one from the checkpoint's particles (the packing
+// is not redone), which the simulation is then rewound to.
+ShearCellResult run_spheres(const ShearCellSettings& s, const ShearCellHooks& hooks, const ShearCellState* resume) {
+  ShearCellState run;
+  dem::ParticleStore particles;
+  Vec3 box_lengths;
+  if (resume) {
+    run = *resume;
+    particles = resume->particles;
+    box_lengths = resume->box_lengths;
+  } else {
+    dem::PackingRequest request;
+    request.number = s.number;
+    request.diameter = s.diameter;
+    request.size_spread = s.size_spread;
+    request.density = s.material.density;
+    request.solid_fraction = s.solid_fraction;
+    request.box_aspect = s.box_aspect;
+    request.seed = s.seed;
+    request.threads = s.threads;
+    dem::Packing packing = dem::generate_packing(request);
+    particles = std::move(packing.particles);
+    box_lengths = packing.box_lengths;
+    run.initial_box_height = box_lengths.y;
+    set_initial_velocities(s, box_lengths.y, particles);
+  }
 
   ShearCellResult result;
   result.shear_rate = s.shear_rate;
   const double m = s.material.density * std::numbers::pi / 6.0 * s.diameter * s.diameter * s.diameter;
   const dem::contact::PresetLaw law =
-      choose_time_step_and_law(s, 0.5 * m, 0.25 * s.diameter, packing.box_lengths.y, result);
-  set_initial_velocities(s, packing.box_lengths.y, packing.particles);
+      choose_time_step_and_law(s, 0.5 * m, 0.25 * s.diameter, run.initial_box_height, result);
   return std::visit(
       [&](const auto& l) {
-        const Clock::time_point start = Clock::now();
-        dem::SphereSimulation sim(std::move(packing.particles), dem::LeesEdwardsBox(packing.box_lengths, s.shear_rate),
-                                  l, result.time_step, s.neighbor_skin * s.diameter, s.threads);
+        dem::SphereSimulation sim(std::move(particles), dem::LeesEdwardsBox(box_lengths, s.shear_rate), l,
+                                  result.time_step, s.neighbor_skin * s.diameter, s.threads);
+        if (resume) restore_simulation(*resume, sim);
         const double solid_volume = sum_volume(sim.particles());
-        return run_steady_shear(s, sim, solid_volume, std::move(result), progress, start);
+        release_simulation(run);
+        return run_steady_shear(s, sim, solid_volume, std::move(result), run, hooks);
       },
       law);
 }
@@ -300,47 +390,68 @@ ShearCellResult run_spheres(const ShearCellSettings& s, const std::function<void
 // the normal, 1/m* = 2/m + 2 b^2/I_perp. Initial orientations are isotropic (the packing's), spins
 // those of the mean flow.
 template <class Shape>
-ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
-                                 const std::function<void(const ShearCellProgress&)>& progress) {
-  dem::RigidPackingRequest request;
-  request.number = s.number;
-  request.density = s.material.density;
-  request.solid_fraction = s.solid_fraction;
-  request.box_aspect = s.box_aspect;
-  request.seed = s.seed;
-  request.threads = s.threads;
-  dem::RigidPacking packing = dem::generate_rigid_packing(shape, request);
+ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape, const ShearCellHooks& hooks,
+                                 const ShearCellState* resume) {
+  ShearCellState run;
+  dem::RigidBodyStore bodies;
+  Vec3 box_lengths;
+  if (resume) {
+    run = *resume;
+    bodies = {resume->particles, resume->orientation, resume->angular_momentum, {resume->principal_moments}};
+    box_lengths = resume->box_lengths;
+  } else {
+    dem::RigidPackingRequest request;
+    request.number = s.number;
+    request.density = s.material.density;
+    request.solid_fraction = s.solid_fraction;
+    request.box_aspect = s.box_aspect;
+    request.seed = s.seed;
+    request.threads = s.threads;
+    dem::RigidPacking packing = dem::generate_rigid_packing(shape, request);
+    bodies = std::move(packing.bodies);
+    box_lengths = packing.box_lengths;
+    run.initial_box_height = box_lengths.y;
+    set_initial_velocities(s, box_lengths.y, bodies.bodies);
+    for (std::size_t k = 0; k < bodies.size(); ++k) bodies.set_angular_velocity(k, bodies.bodies.angular_velocity[k]);
+  }
 
   ShearCellResult result;
   result.shear_rate = s.shear_rate;
   const double m = s.material.density * shape.volume(), b = shape.bounding_radius();
-  const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / packing.bodies.inertia.moments.x);
-  const dem::contact::PresetLaw law = choose_time_step_and_law(s, m_eff, shape.radius, packing.box_lengths.y, result);
+  const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / bodies.inertia.moments.x);
+  const dem::contact::PresetLaw law = choose_time_step_and_law(s, m_eff, shape.radius, run.initial_box_height, result);
   result.contact_law += std::string(" on ") + Shape::name + "s";
-  dem::RigidBodyStore& bodies = packing.bodies;
-  set_initial_velocities(s, packing.box_lengths.y, bodies.bodies);
-  for (std::size_t k = 0; k < bodies.size(); ++k) bodies.set_angular_velocity(k, bodies.bodies.angular_velocity[k]);
   return std::visit(
       [&](const auto& l) {
-        const Clock::time_point start = Clock::now();
-        dem::RigidBodySimulation sim(std::move(bodies), shape, dem::LeesEdwardsBox(packing.box_lengths, s.shear_rate), l,
+        dem::RigidBodySimulation sim(std::move(bodies), shape, dem::LeesEdwardsBox(box_lengths, s.shear_rate), l,
                                      result.time_step, s.neighbor_skin * s.diameter, s.threads);
-        return run_steady_shear(s, sim, double(s.number) * shape.volume(), std::move(result), progress, start);
+        if (resume) restore_simulation(*resume, sim);
+        release_simulation(run);
+        return run_steady_shear(s, sim, double(s.number) * shape.volume(), std::move(result), run, hooks);
       },
       law);
 }
 
 }  // namespace
 
-ShearCellResult run_shear_cell(const ShearCellSettings& s, const std::function<void(const ShearCellProgress&)>& progress) {
+ShearCellResult run_shear_cell(const ShearCellSettings& s, const ShearCellHooks& hooks, const ShearCellState* resume) {
+  if (resume && resume->rigid() != (s.shape != ParticleShape::sphere))
+    throw std::invalid_argument("the checkpoint holds " + std::string(resume->rigid() ? "rigid bodies" : "spheres") +
+                                ", the settings ask for the other");
   switch (s.shape) {
     case ParticleShape::spherocylinder:
-      return run_rigid_bodies(s, dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio), progress);
+      return run_rigid_bodies(s, dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio), hooks,
+                              resume);
     case ParticleShape::cylinder:
-      return run_rigid_bodies(s, dem::CylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio), progress);
+      return run_rigid_bodies(s, dem::CylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio), hooks,
+                              resume);
     default:
-      return run_spheres(s, progress);
+      return run_spheres(s, hooks, resume);
   }
+}
+
+ShearCellResult run_shear_cell(const ShearCellSettings& s, const std::function<void(const ShearCellProgress&)>& progress) {
+  return run_shear_cell(s, ShearCellHooks{progress, {}, {}});
 }
 
 }  // namespace bagnold::app

@@ -50,6 +50,12 @@ struct ShearCellSettings {
   double sample_strain = 0.01;     // strain between samples of the time series
   std::uint64_t seed = 1;
   int threads = 1;
+  // Checkpoints and particle snapshots (0 switches an interval off). Both are taken between steps
+  // and change nothing in the run; checkpoints only at the end of a sample.
+  std::uint64_t checkpoint_interval_steps = 0;
+  double checkpoint_interval_minutes = 0.0;   // of wall time
+  double snapshot_interval_strain = 0.0;
+  std::uint64_t snapshot_interval_steps = 0;
 };
 
 struct Estimate {
@@ -101,5 +107,21 @@ struct NumericalInstability : std::runtime_error {
 
 ShearCellResult run_shear_cell(const ShearCellSettings& settings,
                                const std::function<void(const ShearCellProgress&)>& progress = {});
+
+struct ShearCellState;  // shear_cell_state.h
+
+// What the runner hands out while it runs. `checkpoint` is called when one is due (settings'
+// intervals), `snapshot` at the start, when one is due and at the end, with the state's
+// `snapshots` ending in the one to write.
+struct ShearCellHooks {
+  std::function<void(const ShearCellProgress&)> progress;
+  std::function<void(const ShearCellState&)> checkpoint;
+  std::function<void(const ShearCellState&)> snapshot;
+};
+
+// As above; with `resume`, continues from that state (a checkpoint of a run with these settings)
+// instead of starting from a fresh packing.
+ShearCellResult run_shear_cell(const ShearCellSettings& settings, const ShearCellHooks& hooks,
+                               const ShearCellState* resume = nullptr);
 
 }  // namespace bagnold::app

@@ -9,11 +9,16 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "bagnold/cli/command_line.h"
 #include "bagnold/cli/parameter_handler.h"
+#include "bagnold/dem/rigid/body_shape.h"
 #include "bagnold/version.h"
+#include "checkpoint.h"
+#include "particle_snapshots.h"
 #include "shear_cell_output.h"
+#include "shear_cell_state.h"
 #include "shear_cell_parameters.h"
 
 namespace bagnold::app {
@@ -93,6 +98,22 @@ void write_summary(const std::filesystem::path& path, const ShearCellSettings& s
   std::filesystem::rename(tmp, path);
 }
 
+// What the snapshot files say about the bodies' shape.
+SnapshotShape snapshot_shape(const ShearCellSettings& s) {
+  switch (s.shape) {
+    case ParticleShape::spherocylinder: {
+      const auto b = dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio);
+      return {"spherocylinder", 2.0 * b.radius, 2.0 * (b.half_length + b.radius)};
+    }
+    case ParticleShape::cylinder: {
+      const auto b = dem::CylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio);
+      return {"cylinder", 2.0 * b.radius, 2.0 * b.half_length};
+    }
+    default:
+      return {"sphere", s.diameter, s.diameter};
+  }
+}
+
 }  // namespace
 
 ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
@@ -103,6 +124,26 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   const ShearCellSettings settings = parse_shear_cell_parameters(prm);
   const std::filesystem::path output =
       job.output.empty() ? std::filesystem::path(job.parameter_file).stem() : std::filesystem::path(job.output);
+
+  Provenance prov;
+  prov.parameters = prm.print_parameters();
+  prov.command_line = job.command_line;
+  prov.host = cli::hostname();
+  prov.start_time = cli::now_iso();
+  prov.threads = settings.threads;
+  prov.seed = settings.seed;
+
+  // A checkpoint is a run's only copy of hours of work: continue it, or make the user remove it.
+  const std::filesystem::path checkpoint = output / checkpoint_file_name;
+  std::optional<Checkpoint> resumed;
+  if (std::filesystem::exists(checkpoint)) {
+    if (!job.resume)
+      throw cli::UsageError("output folder \"" + output.string() + "\" holds a checkpoint of an unfinished run: pass "
+                            "--resume to continue it, or remove " + checkpoint.string() + " to start afresh");
+    resumed = read_checkpoint(checkpoint);
+    check_resume_parameters(resumed->parameters, prov.parameters);
+    prov.start_time = resumed->start_time;
+  }
 
   // Fail on an unwritable output folder now, not after the run.
   const std::filesystem::path results = output / "results.h5";
@@ -118,25 +159,32 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   // A rerun into the same folder must not leave the old marker beside new results.
   std::filesystem::remove(output / summary_file_name);
 
-  Provenance prov;
-  prov.parameters = prm.print_parameters();
-  prov.command_line = job.command_line;
-  prov.host = cli::hostname();
-  prov.start_time = cli::now_iso();
-  prov.threads = settings.threads;
-  prov.seed = settings.seed;
   const double stress_unit = settings.material.density * settings.diameter * settings.diameter *
                              settings.shear_rate * settings.shear_rate;
-  if (job.show_progress)
+  if (job.show_progress) {
     std::cerr << "bagnold shear-cell: " << settings.number << " spheres, solid fraction " << settings.solid_fraction
               << ", shear rate " << settings.shear_rate << " 1/s, " << settings.threads << " thread(s)\n";
-  std::function<void(const ShearCellProgress&)> progress;
-  if (job.show_progress) progress = [&](const ShearCellProgress& p) { report_progress(p, stress_unit); };
-  const ShearCellResult r = run_shear_cell(settings, progress);
+    if (resumed)
+      std::cerr << "resuming from " << checkpoint.string() << " at step " << resumed->state.steps << ", strain "
+                << resumed->state.box_strain << "\n";
+    else if (job.resume)
+      std::cerr << "no checkpoint in " << output.string() << ": starting from the beginning\n";
+  }
+  ShearCellHooks hooks;
+  if (job.show_progress) hooks.progress = [&](const ShearCellProgress& p) { report_progress(p, stress_unit); };
+  if (settings.checkpoint_interval_steps > 0 || settings.checkpoint_interval_minutes > 0)
+    hooks.checkpoint = [&](const ShearCellState& state) { write_checkpoint(checkpoint, state, prov); };
+  std::optional<ParticleSnapshotWriter> snapshots;
+  if (settings.snapshot_interval_strain > 0 || settings.snapshot_interval_steps > 0) {
+    snapshots.emplace(output, snapshot_shape(settings), prov);
+    hooks.snapshot = [&](const ShearCellState& state) { snapshots->write(state); };
+  }
+  const ShearCellResult r = run_shear_cell(settings, hooks, resumed ? &resumed->state : nullptr);
   prov.end_time = cli::now_iso();
   if (job.show_progress && isatty(STDERR_FILENO)) std::cerr << "\n";
   write_shear_cell_results(results.string(), r, prov);
   write_summary(output / summary_file_name, settings, r);
+  std::filesystem::remove(checkpoint);
   if (job.show_progress) print_report(r, results.string());
   return r;
 }

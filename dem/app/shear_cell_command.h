@@ -15,11 +15,14 @@ struct ShearCellJob {
   std::string output;                  // folder; empty: the parameter file's name without .prm
   std::string command_line;            // for provenance
   bool show_progress = true;           // progress lines on stderr and the report on stdout
+  bool resume = false;                 // continue from DIR/checkpoint.h5 when there is one
 };
 
 /// Everything is validated before anything is written: a bad parameter throws cli::ParameterError,
 /// an unwritable folder std::filesystem::filesystem_error, an unstable run NumericalInstability
-/// (and leaves no result files).
+/// (and leaves no result files). A folder holding a checkpoint is refused without `resume`
+/// (cli::UsageError), a checkpoint of other parameters with it (cli::ParameterError). The
+/// checkpoint is removed once the results are written.
 ShearCellResult run_shear_cell_job(const ShearCellJob& job);
 
 /// Name of the file that marks a finished run and holds its scalar results.

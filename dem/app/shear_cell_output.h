@@ -3,6 +3,7 @@
 // crash never leaves a half-written results file).
 #include <string>
 
+#include "hdf5_file.h"
 #include "shear_cell.h"
 
 namespace bagnold::app {
@@ -13,6 +14,9 @@ struct Provenance {
   int threads = 1;
   unsigned long long seed = 0;
 };
+
+// The provenance attributes of every file a run writes, on its root group.
+void write_provenance(Hdf5File& file, const std::string& program, const Provenance& provenance);
 
 void write_shear_cell_results(const std::string& path, const ShearCellResult& result, const Provenance& provenance);
 

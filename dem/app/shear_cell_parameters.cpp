@@ -89,6 +89,21 @@ void declare_shear_cell_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Seed", "1", Pattern::integer(0, std::numeric_limits<long long>::max()),
                     "Seed of the packing and initial velocities: the same seed gives the same run.");
   prm.declare_entry("Threads", "1", Pattern::integer(1, 1024), "OpenMP threads.");
+  prm.declare_entry("Checkpoint interval steps", "0", Pattern::integer(0, std::numeric_limits<long long>::max()),
+                    "Write DIR/checkpoint.h5 (the whole state, replaced atomically) once this many steps have passed "
+                    "since the last one, at the end of a sample; 0: not by steps. `--resume` continues from it.");
+  prm.declare_entry("Checkpoint interval minutes", "30", Pattern::real(0, inf),
+                    "Write DIR/checkpoint.h5 once this much wall time has passed since the last one (checked at the "
+                    "end of each sample); 0: not by time.",
+                    "min");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Output");
+  prm.declare_entry("Snapshot interval", "0", Pattern::real(0, inf),
+                    "Write a particle snapshot (DIR/particles.h5 and DIR/particles.xmf for ParaView) at the start, at "
+                    "the first step past every multiple of this strain, and at the end; 0: not by strain.");
+  prm.declare_entry("Snapshot interval steps", "0", Pattern::integer(0, std::numeric_limits<long long>::max()),
+                    "Write a particle snapshot every this many steps (and at the start and the end); 0: not by steps.");
   prm.leave_subsection();
 }
 
@@ -148,6 +163,10 @@ ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) 
   s.sample_strain = prm.get_double("Run/Sample strain");
   s.seed = std::uint64_t(prm.get_integer("Run/Seed"));
   s.threads = int(prm.get_integer("Run/Threads"));
+  s.checkpoint_interval_steps = std::uint64_t(prm.get_integer("Run/Checkpoint interval steps"));
+  s.checkpoint_interval_minutes = prm.get_double("Run/Checkpoint interval minutes");
+  s.snapshot_interval_strain = prm.get_double("Output/Snapshot interval");
+  s.snapshot_interval_steps = std::uint64_t(prm.get_integer("Output/Snapshot interval steps"));
 
   // The periodic box must exceed twice the pair range 2 d_max + skin in every direction, so that
   // each pair has one nearest image.

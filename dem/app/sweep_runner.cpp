@@ -143,7 +143,8 @@ pid_t spawn_point(const SweepDefinition& sweep, const SweepRunOptions& options, 
   const fs::path folder = point_folder(options.output, p);
   std::vector<std::string> args = {options.executable, "shear-cell", sweep.base_file};
   for (const std::string& o : point_overrides(sweep, p)) args.insert(args.end(), {"--set", o});
-  args.insert(args.end(), {"--output", folder.string()});
+  // A point killed with the sweep continues from its checkpoint (or starts afresh if it had none).
+  args.insert(args.end(), {"--output", folder.string(), "--resume"});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -238,7 +239,7 @@ void run_mpi_worker(const SweepDefinition& sweep, const SweepRunOptions& options
     bool failed = false;
     try {
       run_shear_cell_job({sweep.base_file, point_overrides(sweep, p), folder.string(),
-                          "bagnold sweep (MPI worker)", /*show_progress=*/false});
+                          "bagnold sweep (MPI worker)", /*show_progress=*/false, /*resume=*/true});
     } catch (const std::exception& e) {
       record_failure(folder, e.what());
       failed = true;

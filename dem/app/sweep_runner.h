@@ -4,7 +4,8 @@
 // Folder layout: DIR/points/NNNN/ per point, holding point.json (the point's overrides; a rerun with
 // a different sweep into the same DIR is refused), log.txt, results.h5 and summary.json (written
 // last and atomically: its presence means finished) or failed.json (the error). A rerun skips
-// finished points, redoes interrupted ones and, with Sweep/Retry failed, failed ones.
+// finished points, resumes interrupted ones from their checkpoint.h5 (bitwise as if never
+// interrupted; from the start if they had none yet) and, with Sweep/Retry failed, reruns failed ones.
 //
 // Two ways to run points in parallel, with the same files:
 //  - local processes: each point is a child `bagnold shear-cell` process (a crash or a numerical

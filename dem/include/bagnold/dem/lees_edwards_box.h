@@ -38,6 +38,9 @@ class LeesEdwardsBox {
   // the caller. The image velocity shear_rate*L_y follows L_y.
   void scale_height(double scale);
 
+  // Resumes the sliding motion at a checkpoint's offset and strain.
+  void set_offset_and_strain(double offset, double strain) { offset_ = offset; strain_ = strain; }
+
   // Nearest-image displacement between positions inside the primary box (requires every box
   // length > 2 * interaction range, checked when the neighbour list is built).
   MinimumImage minimum_image(const Vec3& xi, const Vec3& xj) const {

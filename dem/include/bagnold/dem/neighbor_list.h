@@ -54,6 +54,17 @@ class NeighborList {
   const std::vector<std::uint32_t>& neighbor() const { return neighbor_; }
   const std::vector<double>& history() const { return history_; }
 
+  // Everything the list holds, for checkpoints: restore(state()) gives back this very list.
+  struct State {
+    std::vector<std::uint32_t> row_begin, neighbor;
+    std::vector<double> history;
+    std::vector<Vec3> displacement;
+    double max_displacement2 = 0, strain_at_build = 0, height_at_build = 0, pair_range = 0;
+    std::size_t builds = 0;
+  };
+  State state() const;
+  void restore(State state);  // throws std::invalid_argument on inconsistent sizes
+
  private:
   int history_size_;
   double skin_;

@@ -37,6 +37,14 @@ class SphereSimulation {
     box_.scale_height(scale);
   }
 
+  // Resumes from a checkpoint (the particles, forces included, are restored through particles()).
+  void restore(const LeesEdwardsBox& box, NeighborList::State list, std::uint64_t steps) {
+    box_ = box;
+    list_.restore(std::move(list));
+    scratch_ = ForceScratch{};  // its row blocks belong to the list it saw last
+    steps_ = steps;
+  }
+
   // Optional external force per particle, added after the contact forces (gravity, fields).
   void set_body_force(std::function<void(ParticleStore&)> f) { body_force_ = std::move(f); }
 

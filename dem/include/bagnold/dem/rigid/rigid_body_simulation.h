@@ -36,6 +36,14 @@ class RigidBodySimulation {
     box_.scale_height(scale);
   }
 
+  // Resumes from a checkpoint (the bodies, forces included, are restored through state()).
+  void restore(const LeesEdwardsBox& box, NeighborList::State list, std::uint64_t steps) {
+    box_ = box;
+    list_.restore(std::move(list));
+    scratch_ = ForceScratch{};  // its row blocks belong to the list it saw last
+    steps_ = steps;
+  }
+
   const RigidBodyStore& state() const { return state_; }
   RigidBodyStore& state() { return state_; }
   // The centre-of-mass columns, as the sphere path's particles() (stresses, temperature).

@@ -1,0 +1,159 @@
+#include "particle_snapshots.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "bagnold/dem/rigid/body_shape.h"
+#include "durable_file.h"
+#include "hdf5_file.h"
+
+namespace bagnold::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<double> flatten(const std::vector<Vec3>& v) {
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const Vec3& x : v) out.insert(out.end(), {x.x, x.y, x.z});
+  return out;
+}
+
+// The per-particle datasets of a snapshot file, in the order the XDMF lists them.
+struct Column {
+  const char* name;
+  int components;            // 1 scalar, 3 vector, 4 quaternion
+  const char* number_type;   // XDMF NumberType
+  int precision;             // bytes
+  bool rigid_only;
+};
+const Column columns[] = {
+    {"velocity", 3, "Float", 8, false},        {"angular_velocity", 3, "Float", 8, false},
+    {"force", 3, "Float", 8, false},           {"torque", 3, "Float", 8, false},
+    {"radius", 1, "Float", 8, false},          {"diameter", 1, "Float", 8, false},
+    {"tag", 1, "Int", 8, false},               {"type", 1, "UInt", 4, false},
+    {"orientation", 4, "Float", 8, true},      {"axis", 3, "Float", 8, true},
+    {"length", 1, "Float", 8, true}};
+
+}  // namespace
+
+std::string snapshot_file_name(std::size_t index) {
+  char name[48];
+  std::snprintf(name, sizeof name, "particles/%06zu.h5", index);
+  return name;
+}
+
+ParticleSnapshotWriter::ParticleSnapshotWriter(fs::path folder, SnapshotShape shape, Provenance provenance)
+    : folder_(std::move(folder)), shape_(std::move(shape)), provenance_(std::move(provenance)) {
+  fs::create_directories(folder_ / "particles");
+}
+
+void ParticleSnapshotWriter::write(const ShearCellState& state) {
+  write_snapshot_file(state, state.snapshots.size() - 1);
+  write_index(state);
+  write_xdmf(state);
+}
+
+void ParticleSnapshotWriter::write_snapshot_file(const ShearCellState& st, std::size_t index) const {
+  const fs::path path = folder_ / snapshot_file_name(index);
+  const dem::ParticleStore& p = st.particles;
+  const std::size_t n = p.size();
+  write_hdf5_durably(path, [&](Hdf5File& f) {
+    f.write_matrix("/position", flatten(p.position).data(), n, 3, "m");
+    f.write_matrix("/velocity", flatten(p.velocity).data(), n, 3, "m/s");
+    f.write_matrix("/angular_velocity", flatten(p.angular_velocity).data(), n, 3, "rad/s");
+    f.write_matrix("/force", flatten(p.force).data(), n, 3, "N");
+    f.write_matrix("/torque", flatten(p.torque).data(), n, 3, "N m");
+    f.write("/radius", p.radius, "m");
+    f.attribute("/radius", "definition", st.rigid() ? "bounding-sphere radius" : "sphere radius");
+    std::vector<double> diameter(n, shape_.diameter);
+    if (!st.rigid())
+      for (std::size_t i = 0; i < n; ++i) diameter[i] = 2.0 * p.radius[i];
+    f.write("/diameter", diameter, "m");
+    f.write("/tag", p.tag);
+    f.write("/type", p.type);
+    if (st.rigid()) {
+      std::vector<double> q;
+      std::vector<Vec3> axis;
+      for (const dem::Quaternion& o : st.orientation) {
+        q.insert(q.end(), {o.w, o.x, o.y, o.z});
+        axis.push_back(dem::body_axis(o));
+      }
+      f.write_matrix("/orientation", q.data(), n, 4, "1");
+      f.attribute("/orientation", "definition", "unit quaternion w, x, y, z rotating the body frame to the world");
+      f.write_matrix("/axis", flatten(axis).data(), n, 3, "1");
+      f.attribute("/axis", "definition", "symmetry axis (body e_z) in the world frame: rod axis or disk normal");
+      f.write("/length", std::vector<double>(n, shape_.length), "m");
+    }
+    const SnapshotRecord& r = st.snapshots[index];
+    f.attribute("/", "step", double(r.step));
+    f.attribute("/", "strain", r.strain);
+    f.attribute("/", "time", r.time);
+    f.write_matrix("/box_lengths", &st.box_lengths.x, 3, 1, "m");
+    f.write("/box_offset", st.box_offset, "m");
+    f.attribute("/", "shape", shape_.name);
+    write_provenance(f, "bagnold shear-cell (particle snapshot)", provenance_);
+  });
+}
+
+void ParticleSnapshotWriter::write_index(const ShearCellState& st) const {
+  const fs::path path = folder_ / "particles.h5";
+  write_hdf5_durably(path, [&](Hdf5File& f) {
+    std::vector<std::uint64_t> steps;
+    std::vector<double> strains, times;
+    for (std::size_t k = 0; k < st.snapshots.size(); ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/snapshot_%06zu", k);
+      f.external_link(name, snapshot_file_name(k), "/");
+      steps.push_back(st.snapshots[k].step);
+      strains.push_back(st.snapshots[k].strain);
+      times.push_back(st.snapshots[k].time);
+    }
+    f.write("/step", steps);
+    f.write("/strain", strains, "1");
+    f.write("/time", times, "s");
+    f.attribute("/", "shape", shape_.name);
+    write_provenance(f, "bagnold shear-cell (particle snapshots)", provenance_);
+  });
+}
+
+void ParticleSnapshotWriter::write_xdmf(const ShearCellState& st) const {
+  const fs::path path = folder_ / "particles.xmf";
+  const fs::path tmp = temporary_path_for(path);
+  const std::size_t n = st.particles.size();
+  {
+    std::ofstream x(tmp);
+    x.precision(17);
+    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n <Domain>\n"
+      << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < st.snapshots.size(); ++k) {
+      const std::string file = snapshot_file_name(k);
+      const auto item = [&](int components, const char* type, int precision, const char* dataset) {
+        std::ostringstream s;
+        s << "<DataItem Dimensions=\"" << n;
+        if (components > 1) s << " " << components;
+        s << "\" NumberType=\"" << type << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << file << ":/"
+          << dataset << "</DataItem>";
+        return s.str();
+      };
+      x << "   <Grid Name=\"step " << st.snapshots[k].step << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << st.snapshots[k].time << "\"/>\n"
+        << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
+        << "    <Geometry GeometryType=\"XYZ\">" << item(3, "Float", 8, "position") << "</Geometry>\n";
+      for (const Column& c : columns) {
+        if (c.rigid_only && !st.rigid()) continue;
+        const char* kind = c.components == 1 ? "Scalar" : (c.components == 3 ? "Vector" : "Matrix");
+        x << "    <Attribute Name=\"" << c.name << "\" AttributeType=\"" << kind << "\" Center=\"Node\">"
+          << item(c.components, c.number_type, c.precision, c.name) << "</Attribute>\n";
+      }
+      x << "   </Grid>\n";
+    }
+    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    if (!x.flush()) throw fs::filesystem_error("cannot write", tmp, std::make_error_code(std::errc::io_error));
+  }
+  commit_durably(tmp, path);
+}
+
+}  // namespace bagnold::app

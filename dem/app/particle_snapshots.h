@@ -1,0 +1,50 @@
+#pragma once
+// Particle snapshots for ParaView and h5py:
+//   DIR/particles/NNNNNN.h5  one snapshot: position, velocity, angular_velocity, force, torque (N x 3),
+//                            radius, diameter, tag, type (N); for rigid bodies also orientation (N x 4,
+//                            the quaternion w x y z, body -> world), axis (N x 3, the symmetry axis: the
+//                            rod axis or the disk normal) and length (N); attributes step, strain, time,
+//                            box_lengths, box_offset, shape and provenance.
+//   DIR/particles.h5         the index: /snapshot_NNNNNN links to each file's root (h5py follows it),
+//                            /step, /strain, /time, provenance.
+//   DIR/particles.xmf        XDMF 2 temporal collection of Polyvertex grids on those datasets, which
+//                            ParaView opens directly; rods and disks show as oriented glyphs (Glyph
+//                            filter: Cylinder, orientation `axis`, scale `length`).
+// Each snapshot file is written once and replaced atomically, then the index and the XDMF (both
+// small), so a kill -9 leaves every earlier snapshot readable. A snapshot per file is what makes
+// that cheap: appending to one big HDF5 file is not crash-safe.
+#include <filesystem>
+#include <string>
+
+#include "shear_cell_output.h"
+#include "shear_cell_state.h"
+
+namespace bagnold::app {
+
+struct SnapshotShape {
+  std::string name = "sphere";    // sphere, spherocylinder or cylinder
+  double diameter = 0, length = 0;  // m; non-spherical shapes: cross-section diameter and total length
+};
+
+class ParticleSnapshotWriter {
+ public:
+  ParticleSnapshotWriter(std::filesystem::path folder, SnapshotShape shape, Provenance provenance);
+
+  // Writes the last entry of state.snapshots from the state's particles, then the index and the
+  // XDMF of every entry (those before were written by this or an earlier session).
+  void write(const ShearCellState& state);
+
+ private:
+  void write_snapshot_file(const ShearCellState& state, std::size_t index) const;
+  void write_index(const ShearCellState& state) const;
+  void write_xdmf(const ShearCellState& state) const;
+
+  std::filesystem::path folder_;
+  SnapshotShape shape_;
+  Provenance provenance_;
+};
+
+// "particles/000012.h5": the snapshot file of entry `index`, relative to DIR.
+std::string snapshot_file_name(std::size_t index);
+
+}  // namespace bagnold::app
