@@ -28,6 +28,16 @@ add_test(NAME cli.checkpoint_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
          $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.checkpoint_resume PROPERTIES LABELS invariants)
 
+# A sweep killed with kill -9 and rerun: finished points skipped, the interrupted one resumed, the
+# same sweep.h5.
+add_test(NAME cli.sweep_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep_resume.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.sweep_resume PROPERTIES LABELS invariants)
+
+# Particle snapshots: the XDMF sidecar parses and points at datasets of the declared shapes.
+add_test(NAME cli.particle_snapshots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_particle_snapshots.sh
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.particle_snapshots PROPERTIES LABELS invariants)
+
 # `bagnold fit` end to end on synthetic sweep tables written by the test (HDF5 and CSV).
 bagnold_add_test(cli_fit_command LABEL unit SOURCES cli/test_fit_command.cpp LIBS bagnold_fit_app bagnold_app_io)
 target_compile_definitions(cli_fit_command PRIVATE BAGNOLD_EXE="$<TARGET_FILE:bagnold>")
