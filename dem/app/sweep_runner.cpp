@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "bagnold/cli/parameter_handler.h"
+#include "checkpoint.h"
 #include "shear_cell.h"
 #include "shear_cell_command.h"
 
@@ -284,6 +285,8 @@ SweepOutcome run_sweep(const SweepDefinition& sweep, const SweepRunOptions& opti
       if (row.status == PointStatus::finished) ++finished;
       else if (row.status == PointStatus::failed && !sweep.retry_failed) ++failed_before;
       else if (row.status == PointStatus::not_run || sweep.retry_failed) {
+        // An interrupted point resumes from its checkpoint; a failed one retried starts afresh.
+        if (row.status == PointStatus::failed) fs::remove(point_folder(options.output, p) / checkpoint_file_name);
         fs::remove(point_folder(options.output, p) / "failed.json");
         todo.push_back(p);
       }
