@@ -156,8 +156,11 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
                                               ec ? ec : std::make_error_code(std::errc::permission_denied));
     std::filesystem::remove(probe);
   }
-  // A rerun into the same folder must not leave the old marker beside new results.
+  // A rerun into the same folder must not leave the old marker beside new results, nor a fresh
+  // run old snapshots beside its own (a resumed run keeps those its checkpoint lists).
   std::filesystem::remove(output / summary_file_name);
+  if (!resumed)
+    for (const char* old : {"particles", "particles.h5", "particles.xmf"}) std::filesystem::remove_all(output / old);
 
   const double stress_unit = settings.material.density * settings.diameter * settings.diameter *
                              settings.shear_rate * settings.shear_rate;
