@@ -6,6 +6,7 @@
 #include <numbers>
 #include <variant>
 
+#include "../support/glass.h"
 #include "../support/two_spheres.h"
 #include "bagnold/dem/contact/restitution.h"
 
@@ -19,15 +20,7 @@ constexpr double r = 0.5e-3, rho = 2500.0;
 const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
 const double m_eff = 0.5 * m, r_eff = 0.5 * r;
 
-Material glass(double e, double mu) {
-  Material mat;
-  mat.young_modulus = 8.7e9;
-  mat.poisson_ratio = 0.3;
-  mat.restitution = e;
-  mat.friction = mu;
-  mat.density = rho;
-  return mat;
-}
+Material glass(double e, double mu) { return bagnold::test::glass(e, mu, rho); }
 
 // Elastic Hertz contact time 2.868 (m*^2 / (R* E*^2 v))^(1/5) (e.g. Johnson, Contact Mechanics, 11.2).
 double hertz_contact_time(double e_star, double v) {

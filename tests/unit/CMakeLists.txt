@@ -19,3 +19,4 @@ bagnold_add_test(unit_fit_laws LABEL unit SOURCES test_fit_laws.cpp LIBS bagnold
 bagnold_add_test(unit_fit_errors LABEL unit SOURCES test_fit_errors.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_cylinder_contact_tracking LABEL unit SOURCES test_cylinder_contact_tracking.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_spatial_order LABEL unit SOURCES test_spatial_order.cpp LIBS bagnold_dem)
+bagnold_add_test(unit_wall_geometry LABEL unit SOURCES test_wall_geometry.cpp LIBS bagnold_dem)

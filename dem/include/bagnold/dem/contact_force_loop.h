@@ -2,6 +2,7 @@
 // The pair loop of spheres: geometry of every sphere-sphere pair in the neighbour list, the contact
 // law, and the scatter of forces and torques (Newton's third law applied once per pair), threaded
 // as every pair loop is (pair_loop_threads.h).
+#include "bagnold/dem/contact/effective_mass.h"
 #include "bagnold/dem/contact/law.h"
 #include "bagnold/dem/lees_edwards_box.h"
 #include "bagnold/dem/pair_loop_threads.h"
@@ -44,7 +45,7 @@ void compute_contact_forces(ParticleStore& p, const LeesEdwardsBox& box, Neighbo
       g.overlap = rsum - r;
       g.r_eff = ri * rj / rsum;
       const double mj = mass[j];
-      g.m_eff = mi * mj / (mi + mj);
+      g.m_eff = contact::effective_mass(mi, mj);  // a fixed particle has infinite mass
       const double ai = ri - 0.5 * g.overlap, aj = rj - 0.5 * g.overlap;  // lever arms to the contact point
       Vec3 dv = vi - v[j];
       dv.x += mim.velocity_shift;

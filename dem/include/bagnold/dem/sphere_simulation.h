@@ -9,6 +9,7 @@
 // keeps the caller's order instead (for tests that follow particle 0 and particle 1).
 #include <algorithm>
 #include <functional>
+#include <vector>
 
 #include "bagnold/dem/contact_force_loop.h"
 #include "bagnold/dem/spatial_order.h"
@@ -26,7 +27,7 @@ class SphereSimulation {
       : particles_(std::move(particles)), box_(box), law_(law), list_(Law::history_size, skin, threads), dt_(dt),
         threads_(threads), order_(order) {
     rebuild();
-    compute_forces(false);
+    compute_forces(false, 0.0);
   }
 
   // Advances by one step; with gather = true the contact sums of the new configuration are
@@ -35,7 +36,7 @@ class SphereSimulation {
     box_.advance(dt_);
     velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.blocks());
     if (list_.needs_rebuild(box_)) rebuild();
-    compute_forces(gather);
+    compute_forces(gather, double(steps_ + 1) * dt_);
     velocity_verlet_second_half(particles_, dt_, scratch_.blocks());
     ++steps_;
   }
@@ -48,6 +49,14 @@ class SphereSimulation {
 
   // Optional external force per particle, added after the contact forces (gravity, fields).
   void set_body_force(std::function<void(ParticleStore&)> f) { body_force_ = std::move(f); }
+
+  // External forces (walls, gravity), added after the contact forces in the order added; each gets
+  // the particles and the time t = steps * dt its forces belong to. Applied at once to the current
+  // forces, so that the first half-kick already feels them.
+  void add_external_force(std::function<void(ParticleStore&, double)> f) {
+    f(particles_, double(steps_) * dt_);
+    external_forces_.push_back(std::move(f));
+  }
 
   const ParticleStore& particles() const { return particles_; }
   ParticleStore& particles() { return particles_; }
@@ -73,12 +82,13 @@ class SphereSimulation {
     list_.build(particles_, box_);
   }
 
-  void compute_forces(bool gather) {
+  void compute_forces(bool gather, double time) {
     if (gather)
       compute_contact_forces<Law, true>(particles_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
     else
       compute_contact_forces<Law, false>(particles_, box_, list_, law_, dt_, threads_, scratch_, nullptr);
     if (body_force_) body_force_(particles_);
+    for (auto& f : external_forces_) f(particles_, time);
   }
 
   ParticleStore particles_;
@@ -88,6 +98,7 @@ class SphereSimulation {
   ForceScratch scratch_;
   ContactSums sums_;
   std::function<void(ParticleStore&)> body_force_;
+  std::vector<std::function<void(ParticleStore&, double)>> external_forces_;
   double dt_;
   int threads_;
   Order order_;

@@ -1,0 +1,238 @@
+// One sphere against walls, gravity and fixed particles, checked against closed-form mechanics:
+// resting on a plane and on a rectangle (Hertz's static overlap, force = weight, no drift), rolling
+// and sliding down an incline (5/7 g sin(theta) below tan(theta) = 7 mu / 2, g (sin - mu cos) above),
+// restitution of a wall impact and of an impact on a fixed sphere equal to the pair law's, and a belt
+// (a wall sliding in its own plane) dragging a sphere up to 2/7 of its speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <variant>
+
+#include "../support/glass.h"
+#include "../support/two_spheres.h"
+#include "bagnold/dem/contact/presets.h"
+#include "bagnold/dem/fixed_particles.h"
+#include "bagnold/dem/gravity.h"
+#include "bagnold/dem/sphere_simulation.h"
+#include "bagnold/dem/walls/wall_contacts.h"
+
+namespace {
+
+using namespace bagnold::dem;
+using namespace bagnold::dem::contact;
+
+constexpr double r = 0.5e-3, rho = 2500.0, g = 9.81;
+const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+constexpr double L = 20.0 * r;  // periodic box; the walls sit in its middle, far from the images
+
+Material glass(double e, double mu) { return bagnold::test::glass(e, mu, rho); }
+
+// Static overlap of a sphere pressed on a flat by the force F (Hertz with R* = r):
+// F = (4/3) E* sqrt(r) delta^(3/2).
+double hertz_static_overlap(double e_star, double force) {
+  return std::pow(3.0 * force / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+}
+
+// Period of small normal oscillations about that overlap, 2 pi sqrt(m / S_n), S_n = 2 E* sqrt(r delta).
+double normal_period(double e_star, double delta) {
+  return 2.0 * std::numbers::pi * std::sqrt(m / (2.0 * e_star * std::sqrt(r * delta)));
+}
+
+const Vec3 floor_point{0.5 * L, 0.5 * L, 0.5 * L};
+
+// One sphere of radius r above the floor y = L/2 at overlap `delta`, with walls and gravity g_vec.
+template <class Law>
+struct SphereOnWalls {
+  SphereSimulation<Law> sim;
+  std::shared_ptr<WallContacts<Law>> walls;  // shared with the force callback
+
+  SphereOnWalls(const Law& law, std::vector<Wall> w, const Vec3& g_vec, double delta, double dt, const Vec3& v0 = {})
+      : sim(one_sphere(delta, v0), LeesEdwardsBox({L, L, L}, 0.0), law, dt, 0.2 * r, 1),
+        walls(std::make_shared<WallContacts<Law>>(std::move(w), law)) {
+    const Gravity gravity{g_vec};
+    sim.add_external_force([walls = walls, gravity, dt](ParticleStore& p, double t) {
+      walls->apply(p, dt, t);
+      gravity.apply(p);
+    });
+  }
+  static ParticleStore one_sphere(double delta, const Vec3& v0) {
+    ParticleStore p;
+    p.add_sphere(floor_point + Vec3{0, r - delta, 0}, r, rho);
+    p.velocity[0] = v0;
+    return p;
+  }
+  double overlap() const { return r - (sim.particles().position[0].y - floor_point.y); }
+};
+
+std::vector<Wall> floor_plane() { return {Wall{PlaneWall{floor_point, {0, 1, 0}}}}; }
+std::vector<Wall> floor_rectangle() {
+  return {Wall{RectangleWall{floor_point, {3 * r, 0, 0}, {0, 0, 2 * r}}}};
+}
+
+// Released touching the floor with no overlap, the sphere sinks in, oscillates and comes to rest
+// at Hertz's static overlap under its weight (e = 0.3 damps the oscillation in a few periods).
+void check_rest(std::vector<Wall> walls) {
+  const Material mat = glass(0.3, 0.5);
+  const HertzMindlin law = std::get<HertzMindlin>(make_contact_law(NormalModel::hertz, mat, 0));
+  const double e_star = effective_modulus(mat);
+  const double delta = hertz_static_overlap(e_star, m * g);
+  const double period = normal_period(e_star, delta);
+  SphereOnWalls<HertzMindlin> s(law, std::move(walls), {0, -g, 0}, 0.0, period / 100.0);
+  const Vec3 x0 = s.sim.particles().position[0];
+  for (int k = 0; k < 100 * 60; ++k) s.sim.step();
+  const ParticleStore& p = s.sim.particles();
+  // The transient decays as e^(t ln e / t_c) ~ 1e-30 by now; what is left is rounding.
+  EXPECT_NEAR(s.overlap(), delta, 1e-6 * delta);
+  EXPECT_NEAR(s.walls->loads().force[0].y, -m * g, 1e-6 * m * g);
+  EXPECT_EQ(s.walls->loads().contacts, 1u);
+  EXPECT_EQ(p.position[0].x, x0.x);  // no tangential force arises: no drift at all
+  EXPECT_EQ(p.position[0].z, x0.z);
+  EXPECT_LT(norm(p.velocity[0]), 1e-9 * std::sqrt(g * r));
+  EXPECT_EQ(norm(p.angular_velocity[0]), 0.0);
+}
+
+TEST(Walls, SphereRestsOnPlaneAtHertzOverlap) { check_rest(floor_plane()); }
+TEST(Walls, SphereRestsOnRectangleAtHertzOverlap) { check_rest(floor_rectangle()); }
+
+struct InclineMotion {
+  double acceleration;          // of the centre down the slope, m/s^2
+  double angular_acceleration;  // about -z (rolling down +x), rad/s^2
+  double max_slip_speed;        // |v + w_z a| at the contact over the measuring window, m/s
+  double final_speed;           // m/s
+};
+
+// On the floor with gravity tilted by theta: started at the static overlap and at rest, the
+// sphere's accelerations are measured between t1 and t2 (after the tangential spring has loaded).
+InclineMotion roll_down(double theta, double mu) {
+  const Material mat = glass(0.5, mu);
+  const HertzMindlin law = std::get<HertzMindlin>(make_contact_law(NormalModel::hertz, mat, 0));
+  const double e_star = effective_modulus(mat);
+  const double delta = hertz_static_overlap(e_star, m * g * std::cos(theta));
+  const double dt = normal_period(e_star, delta) / 50.0;
+  SphereOnWalls<HertzMindlin> s(law, floor_plane(), inclined_gravity(g, theta).acceleration, delta, dt);
+  const int n1 = 2000, n2 = 6000;
+  double v1 = 0, w1 = 0, max_slip = 0;
+  for (int k = 1; k <= n2; ++k) {
+    s.sim.step();
+    const ParticleStore& p = s.sim.particles();
+    if (k == n1) v1 = p.velocity[0].x, w1 = -p.angular_velocity[0].z;
+    if (k >= n1) max_slip = std::max(max_slip, std::abs(p.velocity[0].x + p.angular_velocity[0].z * (r - 0.5 * delta)));
+  }
+  const ParticleStore& p = s.sim.particles();
+  const double t = (n2 - n1) * dt;
+  return {(p.velocity[0].x - v1) / t, (-p.angular_velocity[0].z - w1) / t, max_slip, p.velocity[0].x};
+}
+
+// tan(theta) <= 7 mu / 2: the friction needed to roll, (2/7) m g sin(theta), is within the Coulomb
+// limit, so the sphere rolls without slipping at a = (5/7) g sin(theta). The lever arm r - delta/2
+// and the tangential spring's elastic creep change a by less than 1e-4 relative.
+TEST(Walls, SphereRollsWithoutSlippingBelowSevenHalvesMu) {
+  const double mu = 0.2, theta = 30.0 * std::numbers::pi / 180.0;  // tan = 0.577 < 0.7
+  const InclineMotion s = roll_down(theta, mu);
+  const double expected = 5.0 / 7.0 * g * std::sin(theta);
+  EXPECT_NEAR(s.acceleration, expected, 1e-3 * expected);
+  EXPECT_NEAR(s.angular_acceleration * r, expected, 1e-3 * expected);
+  EXPECT_LT(s.max_slip_speed, 1e-3 * s.final_speed);  // sticking: the contact point does not slide
+}
+
+// tan(theta) > 7 mu / 2: the contact slides with |F_t| = mu m g cos(theta), so
+// a = g (sin - mu cos) and r dw/dt = (5/2) mu g cos(theta).
+TEST(Walls, SphereSlidesAboveSevenHalvesMu) {
+  const double mu = 0.2, theta = 45.0 * std::numbers::pi / 180.0;  // tan = 1 > 0.7
+  const InclineMotion s = roll_down(theta, mu);
+  const double a = g * (std::sin(theta) - mu * std::cos(theta));
+  const double alpha_r = 2.5 * mu * g * std::cos(theta);
+  EXPECT_NEAR(s.acceleration, a, 1e-3 * a);
+  EXPECT_NEAR(s.angular_acceleration * r, alpha_r, 1e-3 * alpha_r);
+}
+
+// A normal impact on a wall (m* = m, R* = r) and on a fixed sphere (m* = m, R* = r/2) rebound with
+// the coefficient of the pair law: e(alpha) is scale-free (restitution.h). With 200 steps per
+// contact each meets e within the 1% of the pair-law test (test_two_body_impact.cpp).
+double wall_restitution(double e) {
+  const Material mat = glass(e, 0.0);
+  const auto law = std::get<Frictionless<HertzNormal>>(make_contact_law(NormalModel::hertz, mat, 0));
+  const double v = 0.5;
+  const double tc = 2.8683 * std::pow(m * m / (r * effective_modulus(mat) * effective_modulus(mat) * v), 0.2);
+  SphereOnWalls<Frictionless<HertzNormal>> s(law, floor_plane(), {}, -1e-6 * r, tc / 200.0, {0, -v, 0});
+  bool touched = false;
+  for (int k = 0; k < 100000; ++k) {
+    s.sim.step();
+    if (s.overlap() > 0) touched = true;
+    else if (touched) break;
+  }
+  return s.sim.particles().velocity[0].y / v;
+}
+
+double fixed_sphere_restitution(double e) {
+  const Material mat = glass(e, 0.0);
+  const auto law = std::get<Frictionless<HertzNormal>>(make_contact_law(NormalModel::hertz, mat, 0));
+  const double v = 0.5, e_star = effective_modulus(mat);
+  const double tc = 2.8683 * std::pow(m * m / (0.5 * r * e_star * e_star * v), 0.2);
+  ParticleStore p;
+  p.add_sphere(floor_point, r, rho);
+  p.add_sphere(floor_point + Vec3{0, 2 * r + 1e-6 * r, 0}, r, rho);
+  fix_particle(p, 0);
+  p.velocity[1] = {0, -v, 0};
+  using Simulation = SphereSimulation<Frictionless<HertzNormal>>;
+  Simulation sim(std::move(p), LeesEdwardsBox({L, L, L}, 0.0), law, tc / 200.0, 0.2 * r, 1,
+                 Simulation::Order::keep);  // particle 0 stays the fixed one
+  bool touched = false;
+  for (int k = 0; k < 100000; ++k) {
+    sim.step();
+    const double gap = norm(sim.particles().position[1] - sim.particles().position[0]) - 2 * r;
+    if (gap < 0) touched = true;
+    else if (touched) break;
+  }
+  EXPECT_EQ(norm(sim.particles().position[0] - floor_point), 0.0);  // the fixed sphere did not move
+  return sim.particles().velocity[1].y / v;
+}
+
+TEST(Walls, WallImpactRestitutionEqualsPairLaw) {
+  for (double e : {0.5, 0.88, 0.95}) {
+    const Material mat = glass(e, 0.0);
+    const auto law = std::get<Frictionless<HertzNormal>>(make_contact_law(NormalModel::hertz, mat, 0));
+    const double v = 0.5, e_star = effective_modulus(mat);
+    const double tc = 2.8683 * std::pow(0.25 * m * m / (0.5 * r * e_star * e_star * v), 0.2);
+    const auto pair = bagnold::test::collide(law, r, rho, {v, 0, 0}, tc / 200.0);
+    const double e_pair = (pair.v2.x - pair.v1.x) / v;
+    const double e_wall = wall_restitution(e), e_fixed = fixed_sphere_restitution(e);
+    EXPECT_NEAR(e_wall, e, 1e-2 * e);
+    EXPECT_NEAR(e_fixed, e, 1e-2 * e);
+    // Same scaled equation, same steps per contact: the discretisations agree far better than 1%.
+    EXPECT_NEAR(e_wall, e_pair, 1e-3 * e);
+    EXPECT_NEAR(e_fixed, e_pair, 1e-3 * e);
+  }
+}
+
+// A belt: the floor slides in its own plane at U. The sphere at rest slides on it, friction
+// mu m g accelerating it and spinning it up until the contact point moves with the belt; angular
+// momentum about the contact point, conserved since the friction acts there, gives then
+// v = (2/7) U, after t = 2 U / (7 mu g). It then rolls on at that speed.
+TEST(Walls, MovingWallDragsSphereToTwoSeventhsOfItsSpeed) {
+  const double mu = 0.3, U = 0.05;
+  const Material mat = glass(0.5, mu);
+  const HertzMindlin law = std::get<HertzMindlin>(make_contact_law(NormalModel::hertz, mat, 0));
+  const double e_star = effective_modulus(mat);
+  const double delta = hertz_static_overlap(e_star, m * g);
+  const double dt = normal_period(e_star, delta) / 50.0;
+  std::vector<Wall> belt = floor_plane();
+  belt[0].motion.velocity = {U, 0, 0};
+  SphereOnWalls<HertzMindlin> s(law, std::move(belt), {0, -g, 0}, delta, dt);
+  const double t_roll = 2.0 * U / (7.0 * mu * g);
+  const int steps = int(2.0 * t_roll / dt);
+  double v_half = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    s.sim.step();
+    if (k == steps / 4) v_half = s.sim.particles().velocity[0].x;
+  }
+  // While sliding (t = t_roll / 2): v = mu g t.
+  EXPECT_NEAR(v_half, mu * g * (steps / 4) * dt, 2e-3 * U);
+  const ParticleStore& p = s.sim.particles();
+  EXPECT_NEAR(p.velocity[0].x, 2.0 / 7.0 * U, 2e-3 * U);
+  EXPECT_NEAR(p.velocity[0].x + p.angular_velocity[0].z * (r - 0.5 * delta), U, 2e-3 * U);  // no slip on the belt
+}
+
+}  // namespace
