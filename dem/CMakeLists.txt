@@ -9,6 +9,7 @@ add_library(bagnold_dem
   src/restitution.cpp
   src/packing.cpp
   src/contact_presets.cpp
+  src/rough_base.cpp
 )
 target_include_directories(bagnold_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bagnold_dem PUBLIC OpenMP::OpenMP_CXX)
