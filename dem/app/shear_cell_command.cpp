@@ -13,6 +13,7 @@
 #include "bagnold/cli/command_line.h"
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
+#include "output_folder.h"
 #include "shear_cell_output.h"
 #include "shear_cell_parameters.h"
 
@@ -104,17 +105,7 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   const std::filesystem::path output =
       job.output.empty() ? std::filesystem::path(job.parameter_file).stem() : std::filesystem::path(job.output);
 
-  // Fail on an unwritable output folder now, not after the run.
-  const std::filesystem::path results = output / "results.h5";
-  {
-    std::error_code ec;
-    std::filesystem::create_directories(output, ec);
-    const std::filesystem::path probe = results.string() + ".tmp";
-    if (ec || !std::ofstream(probe))
-      throw std::filesystem::filesystem_error("cannot write to output folder", output,
-                                              ec ? ec : std::make_error_code(std::errc::permission_denied));
-    std::filesystem::remove(probe);
-  }
+  const std::filesystem::path results = prepare_output_folder(output);
   // A rerun into the same folder must not leave the old marker beside new results.
   std::filesystem::remove(output / summary_file_name);
 

@@ -21,6 +21,19 @@ void write_tensor(Hdf5File& f, const std::string& path, const Tensor3& t) {
 
 }  // namespace
 
+void write_provenance(Hdf5File& f, const std::string& program, const Provenance& prov) {
+  f.attribute("/", "program", program);
+  f.attribute("/", "version", bagnold::version);
+  f.attribute("/", "git_hash", bagnold::git_hash);
+  f.attribute("/", "parameters", prov.parameters);
+  f.attribute("/", "command_line", prov.command_line);
+  f.attribute("/", "host", prov.host);
+  f.attribute("/", "start_time", prov.start_time);
+  f.attribute("/", "end_time", prov.end_time);
+  f.attribute("/", "threads", double(prov.threads));
+  f.attribute("/", "seed", std::to_string(prov.seed));
+}
+
 void write_shear_cell_results(const std::string& path, const ShearCellResult& r, const Provenance& prov) {
   const std::string tmp = path + ".tmp";
   {
@@ -88,16 +101,7 @@ void write_shear_cell_results(const std::string& path, const ShearCellResult& r,
       f.write("/timeseries/a_eff", s.a_eff, "1");
     }
 
-    f.attribute("/", "program", "bagnold shear-cell");
-    f.attribute("/", "version", bagnold::version);
-    f.attribute("/", "git_hash", bagnold::git_hash);
-    f.attribute("/", "parameters", prov.parameters);
-    f.attribute("/", "command_line", prov.command_line);
-    f.attribute("/", "host", prov.host);
-    f.attribute("/", "start_time", prov.start_time);
-    f.attribute("/", "end_time", prov.end_time);
-    f.attribute("/", "threads", double(prov.threads));
-    f.attribute("/", "seed", std::to_string(prov.seed));
+    write_provenance(f, "bagnold shear-cell", prov);
     f.close();
   }
   std::filesystem::rename(tmp, path);

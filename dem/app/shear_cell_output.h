@@ -14,6 +14,12 @@ struct Provenance {
   unsigned long long seed = 0;
 };
 
+class Hdf5File;
+
+// The provenance as attributes of the file's root: program, version, git hash, parameters, command
+// line, host, start and end times, threads, seed.
+void write_provenance(Hdf5File& file, const std::string& program, const Provenance& provenance);
+
 void write_shear_cell_results(const std::string& path, const ShearCellResult& result, const Provenance& provenance);
 
 }  // namespace bagnold::app
