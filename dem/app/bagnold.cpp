@@ -3,6 +3,7 @@
 //   bagnold shear-cell FILE.prm [--set "Section/Key=value"]... [--output DIR]
 //   bagnold sweep FILE.prm [--set "Section/Key=value"]... [--output DIR]   (also under mpirun)
 //   bagnold advise FILE.prm [--set "Section/Key=value"]...
+//   bagnold dem FILE.prm [--set "Section/Key=value"]... [--output DIR]   (Scene/Preset = chute)
 //   bagnold params shear-cell|sweep
 //   bagnold version
 //
@@ -20,6 +21,8 @@
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
 #include "chute_command.h"
+#include "dem_command.h"
+#include "dem_chute_parameters.h"
 #include "fit_command.h"
 #include "shear_cell.h"
 #include "shear_cell_command.h"
@@ -53,7 +56,11 @@ const char* usage =
     "  chute FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
     "                      steady mu(I) chute flow (deal.II) against the Bagnold profile; writes\n"
     "                      DIR/summary.h5 and VTU\n"
-    "  params shear-cell|sweep|fit|chute\n"
+    "  dem FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
+    "                      a DEM scene with walls and gravity (Scene/Preset = chute: spheres down a rough\n"
+    "                      incline, depth profiles of velocity, solid fraction and stress); writes\n"
+    "                      DIR/results.h5\n"
+    "  params shear-cell|sweep|fit|chute|dem\n"
     "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
@@ -115,12 +122,13 @@ int advise(const std::vector<std::string>& args) {
 
 int params(const std::vector<std::string>& args) {
   if (args.size() == 1 && args[0] == "chute") return app::print_chute_parameters();
-  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute");
+  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute, dem");
   cli::ParameterHandler prm;
   if (args[0] == "shear-cell") app::declare_shear_cell_parameters(prm);
   else if (args[0] == "sweep") app::declare_sweep_parameters(prm);
   else if (args[0] == "fit") app::declare_fit_parameters(prm);
-  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit, chute)");
+  else if (args[0] == "dem") app::declare_dem_parameters(prm);
+  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit, chute, dem)");
   std::cout << prm.print_declarations();
   return ok;
 }
@@ -143,6 +151,7 @@ int main(int argc, char** argv) {
     if (command == "advise") return advise(args);
     if (command == "fit") return app::run_fit_command(args, command_line);
     if (command == "chute") return app::chute_command(args, command_line);
+    if (command == "dem") return app::run_dem_command(args, command_line);
     if (command == "params") return params(args);
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";

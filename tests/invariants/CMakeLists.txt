@@ -9,3 +9,4 @@ bagnold_add_test(invariants_rigid_impacts LABEL invariants SOURCES test_rigid_im
 bagnold_add_test(invariants_rigid_gas LABEL invariants SOURCES test_rigid_gas.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_rigid_shear_cell LABEL invariants SOURCES test_rigid_shear_cell.cpp LIBS bagnold_shear_cell)
 bagnold_add_test(invariants_walls LABEL invariants SOURCES test_walls.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_dem_chute LABEL invariants SOURCES test_dem_chute.cpp LIBS bagnold_shear_cell)
