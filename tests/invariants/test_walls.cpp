@@ -127,25 +127,26 @@ InclineMotion roll_down(double theta, double mu) {
 
 // tan(theta) <= 7 mu / 2: the friction needed to roll, (2/7) m g sin(theta), is within the Coulomb
 // limit, so the sphere rolls without slipping at a = (5/7) g sin(theta). The lever arm r - delta/2
-// and the tangential spring's elastic creep change a by less than 1e-4 relative.
+// changes a by about delta / r = 4e-6 relative (measured 1e-6).
 TEST(Walls, SphereRollsWithoutSlippingBelowSevenHalvesMu) {
   const double mu = 0.2, theta = 30.0 * std::numbers::pi / 180.0;  // tan = 0.577 < 0.7
   const InclineMotion s = roll_down(theta, mu);
   const double expected = 5.0 / 7.0 * g * std::sin(theta);
-  EXPECT_NEAR(s.acceleration, expected, 1e-3 * expected);
-  EXPECT_NEAR(s.angular_acceleration * r, expected, 1e-3 * expected);
+  EXPECT_NEAR(s.acceleration, expected, 1e-5 * expected);
+  EXPECT_NEAR(s.angular_acceleration * r, expected, 1e-5 * expected);
   EXPECT_LT(s.max_slip_speed, 1e-3 * s.final_speed);  // sticking: the contact point does not slide
 }
 
 // tan(theta) > 7 mu / 2: the contact slides with |F_t| = mu m g cos(theta), so
-// a = g (sin - mu cos) and r dw/dt = (5/2) mu g cos(theta).
+// a = g (sin - mu cos) exactly, and r dw/dt = (5/2) mu g cos(theta) up to the lever arm r - delta/2
+// (delta / 2r = 2e-6).
 TEST(Walls, SphereSlidesAboveSevenHalvesMu) {
   const double mu = 0.2, theta = 45.0 * std::numbers::pi / 180.0;  // tan = 1 > 0.7
   const InclineMotion s = roll_down(theta, mu);
   const double a = g * (std::sin(theta) - mu * std::cos(theta));
   const double alpha_r = 2.5 * mu * g * std::cos(theta);
-  EXPECT_NEAR(s.acceleration, a, 1e-3 * a);
-  EXPECT_NEAR(s.angular_acceleration * r, alpha_r, 1e-3 * alpha_r);
+  EXPECT_NEAR(s.acceleration, a, 1e-9 * a);
+  EXPECT_NEAR(s.angular_acceleration * r, alpha_r, 1e-5 * alpha_r);
 }
 
 // A normal impact on a wall (m* = m, R* = r) and on a fixed sphere (m* = m, R* = r/2) rebound with
@@ -201,16 +202,18 @@ TEST(Walls, WallImpactRestitutionEqualsPairLaw) {
     const double e_wall = wall_restitution(e), e_fixed = fixed_sphere_restitution(e);
     EXPECT_NEAR(e_wall, e, 1e-2 * e);
     EXPECT_NEAR(e_fixed, e, 1e-2 * e);
-    // Same scaled equation, same steps per contact: the discretisations agree far better than 1%.
-    EXPECT_NEAR(e_wall, e_pair, 1e-3 * e);
-    EXPECT_NEAR(e_fixed, e_pair, 1e-3 * e);
+    // Same scaled equation, same steps per contact: the discretisations agree far better than 1%
+    // (measured within 2e-5).
+    EXPECT_NEAR(e_wall, e_pair, 1e-4);
+    EXPECT_NEAR(e_fixed, e_pair, 1e-4);
   }
 }
 
 // A belt: the floor slides in its own plane at U. The sphere at rest slides on it, friction
 // mu m g accelerating it and spinning it up until the contact point moves with the belt; angular
 // momentum about the contact point, conserved since the friction acts there, gives then
-// v = (2/7) U, after t = 2 U / (7 mu g). It then rolls on at that speed.
+// v = (2/7) U, after t = 2 U / (7 mu g). It then rolls on at that speed. The tangential spring's
+// loading at the start and its settling at the stick transition leave errors near 1e-5 U.
 TEST(Walls, MovingWallDragsSphereToTwoSeventhsOfItsSpeed) {
   const double mu = 0.3, U = 0.05;
   const Material mat = glass(0.5, mu);
@@ -229,10 +232,10 @@ TEST(Walls, MovingWallDragsSphereToTwoSeventhsOfItsSpeed) {
     if (k == steps / 4) v_half = s.sim.particles().velocity[0].x;
   }
   // While sliding (t = t_roll / 2): v = mu g t.
-  EXPECT_NEAR(v_half, mu * g * (steps / 4) * dt, 2e-3 * U);
+  EXPECT_NEAR(v_half, mu * g * (steps / 4) * dt, 1e-4 * U);
   const ParticleStore& p = s.sim.particles();
-  EXPECT_NEAR(p.velocity[0].x, 2.0 / 7.0 * U, 2e-3 * U);
-  EXPECT_NEAR(p.velocity[0].x + p.angular_velocity[0].z * (r - 0.5 * delta), U, 2e-3 * U);  // no slip on the belt
+  EXPECT_NEAR(p.velocity[0].x, 2.0 / 7.0 * U, 1e-4 * U);
+  EXPECT_NEAR(p.velocity[0].x + p.angular_velocity[0].z * (r - 0.5 * delta), U, 1e-4 * U);  // no slip on the belt
 }
 
 }  // namespace
