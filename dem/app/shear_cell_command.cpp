@@ -16,6 +16,7 @@
 #include "bagnold/dem/rigid/body_shape.h"
 #include "bagnold/version.h"
 #include "checkpoint.h"
+#include "output_folder.h"
 #include "particle_snapshots.h"
 #include "shear_cell_output.h"
 #include "shear_cell_state.h"
@@ -146,16 +147,7 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   }
 
   // Fail on an unwritable output folder now, not after the run.
-  const std::filesystem::path results = output / "results.h5";
-  {
-    std::error_code ec;
-    std::filesystem::create_directories(output, ec);
-    const std::filesystem::path probe = results.string() + ".tmp";
-    if (ec || !std::ofstream(probe))
-      throw std::filesystem::filesystem_error("cannot write to output folder", output,
-                                              ec ? ec : std::make_error_code(std::errc::permission_denied));
-    std::filesystem::remove(probe);
-  }
+  const std::filesystem::path results = prepare_output_folder(output);
   // A rerun into the same folder must not leave the old marker beside new results, nor a fresh
   // run old snapshots beside its own (a resumed run keeps those its checkpoint lists).
   std::filesystem::remove(output / summary_file_name);

@@ -15,7 +15,8 @@ struct Provenance {
   unsigned long long seed = 0;
 };
 
-// The provenance attributes of every file a run writes, on its root group.
+// The provenance attributes of every file a run writes, on its root group: program, version, git
+// hash, parameters, command line, host, start and end times, threads, seed.
 void write_provenance(Hdf5File& file, const std::string& program, const Provenance& provenance);
 
 void write_shear_cell_results(const std::string& path, const ShearCellResult& result, const Provenance& provenance);
