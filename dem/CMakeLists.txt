@@ -19,6 +19,7 @@ target_sources(bagnold_dem PRIVATE
   src/shapes/sphere_spherocylinder.cpp
   src/shapes/sphere_cylinder.cpp
   src/shapes/cylinder_cylinder.cpp
+  src/shapes/cylinder_contact_tracking.cpp
   src/rigid/body_shape.cpp
   src/rigid/rigid_bodies.cpp
   src/rigid/rigid_body_verlet.cpp

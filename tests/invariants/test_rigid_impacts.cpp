@@ -171,7 +171,7 @@ void expect_momentum_conserved(const Shape& shape) {
   // Start a hair's breadth apart (b moved along the normal of the exact narrow phase), so that the
   // run is the impact itself: every drift step rounds the absolute positions (~L) by ~1e-16 L,
   // which changes sum x x m v by that much times the momentum.
-  double state[3] = {0, 0, 0};
+  double state[shapes::cylinder_tracking_state_size] = {};
   const auto closest = Shape::contact(shape.posed(a.centre, body_axis(qa)), shape.posed(b.centre, body_axis(qb)), state);
   b.centre += (-closest.overlap - 1e-6 * d_eq) * closest.normal;
   const RigidImpact impact = rigid_impact(shape, material(0.8, 0.5), a, b, L, tc / 100.0);

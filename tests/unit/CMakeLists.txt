@@ -18,3 +18,4 @@ bagnold_add_test(unit_scene_advice LABEL unit SOURCES test_scene_advice.cpp LIBS
 bagnold_add_test(unit_fit_laws LABEL unit SOURCES test_fit_laws.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_fit_errors LABEL unit SOURCES test_fit_errors.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_cylinder_contact_tracking LABEL unit SOURCES test_cylinder_contact_tracking.cpp LIBS bagnold_dem)
+bagnold_add_test(unit_cylinder_tracked_contacts LABEL unit SOURCES test_cylinder_tracked_contacts.cpp LIBS bagnold_dem)

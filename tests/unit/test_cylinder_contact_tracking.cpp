@@ -2,6 +2,7 @@
 // approaching, touching and separating rods and disks, and its cost per pair against a sphere pair.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -32,10 +33,11 @@ Vec3 random_direction(Random& rng) {
 }
 
 // Rods and disks of aspect ratio 0.25 to 6, j starting a small gap from i and moving through it:
-// per step j moves by `approach` (default 2e-4) of the size towards i and both turn by up to 2e-3 rad, so within 200
+// per step j moves by `approach` (default 2e-4) of the size towards i and both turn by up to `spin`
+// (default 2e-3) rad, so within 200
 // steps the pair approaches, overlaps by up to ~2% of the size and (for some) turns through
 // several contact types.
-Trajectory random_trajectory(Random& rng, double gap = 0.01, double approach = 2e-4) {
+Trajectory random_trajectory(Random& rng, double gap = 0.01, double approach = 2e-4, double spin = 2e-3) {
   const auto cylinder = [&](const Vec3& centre) {
     const double d = 1.0, ar = std::exp(std::log(0.25) + rng.uniform() * std::log(24.0));
     return Cylinder{centre, random_direction(rng), 0.5 * ar * d * std::cbrt(2.0 / (3.0 * ar)),
@@ -47,8 +49,8 @@ Trajectory random_trajectory(Random& rng, double gap = 0.01, double approach = 2
   const double size = t.i.half_length + t.i.radius + t.j.half_length + t.j.radius;
   t.j.centre += (-start.overlap - gap * size) * start.normal;
   t.velocity = (approach * size) * unit(start.normal + 0.3 * random_direction(rng));
-  t.spin_i = 2e-3 * rng.uniform() * random_direction(rng);
-  t.spin_j = 2e-3 * rng.uniform() * random_direction(rng);
+  t.spin_i = spin * rng.uniform() * random_direction(rng);
+  t.spin_j = spin * rng.uniform() * random_direction(rng);
   return t;
 }
 
@@ -63,7 +65,7 @@ TEST(CylinderContactTracking, WarmStartAgreesWithTheGlobalSearchAlongTrajectorie
   for (int trial = 0; trial < 100; ++trial) {
     Trajectory t = random_trajectory(rng);
     const double size = t.i.half_length + t.i.radius + t.j.half_length + t.j.radius;
-    double state[3] = {0, 0, 0};
+    double state[cylinder_tracking_state_size] = {};
     for (int step = 0; step < 200; ++step) {
       t.j.centre += t.velocity;
       t.i.axis = turned(t.i.axis, t.spin_i);
@@ -96,17 +98,17 @@ TEST(CylinderContactTracking, WarmStartAgreesWithTheGlobalSearchAlongTrajectorie
   EXPECT_EQ(normal_mismatch, 0);
 }
 
-// Cost per pair on the poses of trajectories at DEM-like overlaps (start 0.1% of the size apart,
-// approach 2e-5 of the size per step, so overlaps stay below 0.1% of the size),
+// Cost per pair on the poses of trajectories at DEM-like overlaps and motions (start 0.1% of the size
+// apart, approach 2e-5 of the size and turn by up to 2e-5 rad per step, so overlaps stay below 0.1%
+// of the size),
 // against the geometry of a sphere pair as the sphere pair loop computes it (distance, normal,
 // overlap) for spheres at the same centres. The times are recorded; the test asserts only that the
-// warm start is cheaper than the global search (measured 2.4e4 x a sphere pair warm, 9e4 x global:
-// the failed last Newton steps, 40 halvings each from nine starts, dominate; see cylinder_cylinder.h).
+// tracked search is much cheaper than the global search.
 TEST(NarrowPhaseCost, PerPairAgainstSpheres) {
   Random rng(5);
   std::vector<std::vector<std::pair<Cylinder, Cylinder>>> paths;
   for (int trial = 0; trial < 40; ++trial) {
-    Trajectory t = random_trajectory(rng, 1e-3, 2e-5);
+    Trajectory t = random_trajectory(rng, 1e-3, 2e-5, 2e-5);
     std::vector<std::pair<Cylinder, Cylinder>> path;
     for (int step = 0; step < 100; ++step) {
       t.j.centre += t.velocity;
@@ -141,10 +143,15 @@ TEST(NarrowPhaseCost, PerPairAgainstSpheres) {
                                                     {j.centre, j.axis, j.half_length, j.radius}).overlap;
     return path.size();
   });
-  const double warm = nanoseconds_per_pair(2, [&](const auto& path) {
-    double state[3] = {0, 0, 0};
-    for (const auto& [i, j] : path) sink += track_cylinder_contact(i, j, state).overlap;
-    return path.size();
+  // Each path's tracking state after its first pose, so that the timed calls are the steady
+  // tracking of a pair (its one global search, at the first pose, is timed as `global`).
+  std::vector<std::array<double, cylinder_tracking_state_size>> started(paths.size());
+  for (std::size_t k = 0; k < paths.size(); ++k)
+    track_cylinder_contact(paths[k].front().first, paths[k].front().second, started[k].data());
+  const double warm = nanoseconds_per_pair(20, [&](const auto& path) {
+    std::array<double, cylinder_tracking_state_size> state = started[std::size_t(&path - paths.data())];
+    for (std::size_t k = 1; k < path.size(); ++k) sink += track_cylinder_contact(path[k].first, path[k].second, state.data()).overlap;
+    return path.size() - 1;
   });
   const double global = nanoseconds_per_pair(1, [&](const auto& path) {
     for (std::size_t k = 0; k < path.size(); k += 10) sink += cylinder_cylinder_contact(path[k].first, path[k].second).overlap;
@@ -157,7 +164,7 @@ TEST(NarrowPhaseCost, PerPairAgainstSpheres) {
   RecordProperty("spherocylinder_over_sphere", std::to_string(spherocylinder / sphere));
   RecordProperty("cylinder_tracked_over_sphere", std::to_string(warm / sphere));
   EXPECT_TRUE(std::isfinite(sink));
-  EXPECT_LT(warm, 0.5 * global);
+  EXPECT_LT(warm, 0.05 * global);
 }
 
 }  // namespace

@@ -37,7 +37,6 @@ RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number
   RigidBodyStore s;
   s.inertia = shape.principal_inertia(density);
   const double mass = density * shape.volume();
-  std::vector<double> state(std::max(1, Shape::history_size));
   for (std::size_t k = 0; k < number; ++k) {
     bool placed = false;
     for (int attempt = 0; attempt < 200'000 && !placed; ++attempt) {
@@ -53,8 +52,7 @@ RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number
             for (std::uint32_t j : cell(cx + dx, cy + dy, cz + dz)) {
               const Vec3 d = box.minimum_image(x, s.bodies.position[j]).dx;
               if (norm2(d) >= reach * reach) continue;
-              std::fill(state.begin(), state.end(), 0.0);  // exact test: no warm start
-              if (Shape::contact(body, shape.posed(x - d, body_axis(s.orientation[j])), state.data()).touching) {
+              if (Shape::intersect(body, shape.posed(x - d, body_axis(s.orientation[j])))) {
                 free = false;
                 break;
               }

@@ -35,14 +35,17 @@ struct SpherocylinderBody {
   static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* /*state*/) {
     return shapes::spherocylinder_spherocylinder_contact(i, j);
   }
+  static bool intersect(const Posed& i, const Posed& j) {
+    return shapes::spherocylinder_spherocylinder_contact(i, j).touching;
+  }
 };
 
 // Flat-ended circular cylinder |z| <= half_length, x^2 + y^2 <= radius^2: a rod or a disk.
 struct CylinderBody {
   static constexpr const char* name = "cylinder";
-  // The narrow phase is warm-started from the previous step's minimising direction, kept per pair
-  // in the contact history (cylinder_cylinder.h, track_cylinder_contact).
-  static constexpr int history_size = 3;
+  // The narrow phase is warm-started from the previous step's minimising direction and its stratum,
+  // kept per pair in the contact history (cylinder_cylinder.h, track_cylinder_contact).
+  static constexpr int history_size = shapes::cylinder_tracking_state_size;
   using Posed = shapes::Cylinder;
 
   double half_length;
@@ -60,6 +63,7 @@ struct CylinderBody {
   static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* state) {
     return shapes::track_cylinder_contact(i, j, state);
   }
+  static bool intersect(const Posed& i, const Posed& j) { return shapes::cylinders_intersect(i, j); }
 };
 
 // World-frame symmetry axis of a body with orientation q.

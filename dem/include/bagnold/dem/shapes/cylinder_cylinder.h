@@ -28,11 +28,9 @@
 // extreme along the normal, seen along the normal, at mid-depth: the lens centroid for face-face, the
 // middle of the chord for side-face, the middle of the common part for parallel sides.
 //
-// Cost (unit_cylinder_contact_tracking, 2-core machine): the global search about 0.13-0.19 ms per
-// pair, so a simulation uses it only to start tracking a pair; from then on the warm-started local
-// search below follows the minimiser from step to step, at about 0.05 ms per touching or nearly
-// touching pair, still ~350 times a spherocylinder pair. Most of it is spent in the last, failing
-// Newton steps (40 halvings each) of the nine smooth-region starts: the next optimisation.
+// Cost: the global search takes about 0.15 ms per pair, so a simulation uses it only to start
+// tracking a pair; from then on track_cylinder_contact below follows the minimiser from step to step
+// (measured costs in unit_cylinder_contact_tracking and studies/performance/shapes_benchmark.sh).
 #include "bagnold/dem/shapes/shape_contact.h"
 #include "bagnold/dem/shapes/shapes.h"
 
@@ -49,16 +47,31 @@ ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j);
 // overestimate an overlap (a missed exchange of minima), never underestimate it.
 ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j, const Vec3& previous);
 
-// The narrow phase of the pair loop, with 3 doubles of per-pair state holding the last minimising
-// (or separating) direction, zero for a pair not yet seen:
-//   1. separating-axis test: G(m) < 0 at the stored direction or along the centre line proves
-//      separation (the stored direction is kept up to date by the winner);
-//   2. otherwise the warm-started search from the stored direction, or the global search for a pair
-//      without one;
+// The narrow phase of the pair loop, with cylinder_tracking_state_size doubles of per-pair state: the
+// last minimising (or separating) direction and the stratum of G it lies on (interior, a side circle,
+// an isolated point, or "only a separating witness"); all zero for a pair not yet seen.
+//   1. rejections: G(m) < 0 at the stored direction; the bounding spherocylinders apart (segment-
+//      segment distance above r_i + r_j); G(m) < 0 along their closest-point line, the centre line
+//      or either axis: each proves separation;
+//   2. otherwise the certified local search (cylinder_contact_tracking.cpp): Newton within the stored
+//      stratum and the isolated points, each local minimum checked by its closed-form optimality
+//      condition; the warm-started search above when nothing certifies (the minimiser changed kind),
+//      the global search for a pair without a stored minimiser;
 //   3. a warm overlap beyond 2% of the smallest body dimension (more than a resolved contact
 //      reaches) is re-checked by the global search, which removes the one failure mode of step 2.
-// A pair that is separated by this test reports touching = false with overlap = G(witness), an
-// upper bound of minus the gap.
+// A pair that is separated by step 1 reports touching = false with overlap = G(witness), an upper
+// bound of minus the gap.
+inline constexpr int cylinder_tracking_state_size = 4;
+
+// The stratum of G holding the stored direction (state[3]): `witness` is a separating direction that
+// is not known to minimise G; `point` a face normal or the common perpendicular of the axes.
+enum class CylinderStratum : int { witness = 0, interior = 1, side_circle_i = 2, side_circle_j = 3, point = 4 };
 ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double* state);
+
+// Whether the two cylinders overlap (the minimum of G is positive), for placing bodies: alternating
+// projections onto the two bodies find a common point, which proves it, or a separating axis, which
+// disproves it; the few pairs left undecided after 20 rounds (bodies barely touching) go to
+// track_cylinder_contact and its global search.
+bool cylinders_intersect(const Cylinder& i, const Cylinder& j);
 
 }  // namespace bagnold::dem::shapes
