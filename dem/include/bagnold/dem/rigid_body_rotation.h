@@ -54,6 +54,20 @@ inline double rotational_kinetic_energy(const Quaternion& q, const Vec3& angular
 }
 
 namespace detail {
+// cos x and sin x, by their Taylor series for |x| <= 0.01 (the half-angles of a resolved time step,
+// ~1e-4), where the first omitted terms, x^10/10! and x^9/9!, are below 1e-21 of the result: the
+// same values to round-off without the cost of the library calls, which dominated a rigid-body step.
+inline void small_angle_cos_sin(double x, double& c, double& s) {
+  if (std::abs(x) > 0.01) {
+    c = std::cos(x);
+    s = std::sin(x);
+    return;
+  }
+  const double x2 = x * x;
+  s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+  c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+}
+
 // q <- q (cos(ω_k t / 2), sin(ω_k t / 2) e_k): the exact flow of H_k for time t. ω_k is read from
 // the current q, since the earlier sub-rotations have turned the body under the fixed world L.
 inline void rotate_about_body_axis(Quaternion& q, const Vec3& angular_momentum, const PrincipalInertia& inertia,
@@ -61,7 +75,8 @@ inline void rotate_about_body_axis(Quaternion& q, const Vec3& angular_momentum, 
   const Vec3 l = rotate_inverse(q, angular_momentum);
   const double omega = axis == 0 ? l.x / inertia.moments.x : (axis == 1 ? l.y / inertia.moments.y : l.z / inertia.moments.z);
   const double half_angle = 0.5 * omega * t;
-  const double c = std::cos(half_angle), s = std::sin(half_angle);
+  double c, s;
+  small_angle_cos_sin(half_angle, c, s);
   const Quaternion turn{c, axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0};
   q = q * turn;
 }
