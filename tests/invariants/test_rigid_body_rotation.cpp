@@ -13,6 +13,18 @@
 namespace bagnold::dem {
 namespace {
 
+// The series used for the sub-rotations' half-angles agrees with the library to round-off where it
+// is used (|x| <= 0.01), and hands over to it beyond.
+TEST(RigidBodyRotation, SmallAngleCosineAndSineMatchTheLibrary) {
+  for (int k = -1000; k <= 1000; ++k) {
+    const double x = 1.2e-2 * k / 1000.0;
+    double c, s;
+    detail::small_angle_cos_sin(x, c, s);
+    EXPECT_NEAR(c, std::cos(x), 2.3e-16) << x;
+    EXPECT_NEAR(s, std::sin(x), 2.3e-16 * std::abs(std::sin(x)) + 1e-300) << x;
+  }
+}
+
 // Measured accuracies go into the test report (ctest --output-junit / gtest --gtest_output=xml).
 std::string scientific(double value) {
   char text[32];
