@@ -1,5 +1,6 @@
-// True cylinder rods in the shear cell (support/rigid_shear_smoke.h). They cost some 6 times more per
-// body-step than spherocylinders (minutes on 2 cores), hence the validation label.
+// True cylinder rods in the shear cell (support/rigid_shear_smoke.h). With the tracked narrow phase
+// the run takes about 25 s of CPU (the spherocylinder one, an invariants test, 15 s), still too long
+// for the default suite, hence the validation label.
 #include "../support/rigid_shear_smoke.h"
 
 namespace {
