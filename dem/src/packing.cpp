@@ -68,7 +68,7 @@ double relax_overlaps(ParticleStore& p, const Vec3& L, double mean_diameter, dou
   for (Vec3& v : p.velocity) v = {};
   SphereSimulation<RelaxLaw> sim(std::move(p), LeesEdwardsBox(L, 0.0), law, 0.1 * tau, 0.3 * mean_diameter, threads);
   const double drag_rate = 1.0 / (3.0 * tau);
-  sim.set_body_force([drag_rate](ParticleStore& q) {
+  sim.add_external_force([drag_rate](ParticleStore& q, double) {
     for (std::size_t i = 0; i < q.size(); ++i) q.force[i] -= (drag_rate * q.mass[i]) * q.velocity[i];
   });
   double overlap = 1.0;

@@ -1,7 +1,7 @@
 #pragma once
 // One time step of a sphere system in a Lees-Edwards box, in the fixed order
 //   box offset advance -> first half-kick + drift + wrap -> neighbour rebuild if needed
-//   -> contact forces (+ body forces) -> second half-kick.
+//   -> contact forces (+ external forces: walls, gravity) -> second half-kick.
 // Templated on the contact law so that the pair loop is compiled for exactly the physics in use.
 //
 // At every neighbour-list rebuild the particles are put in spatial order (spatial_order.h), so
@@ -56,10 +56,7 @@ class SphereSimulation {
     steps_ = steps;
   }
 
-  // Optional external force per particle, added after the contact forces (gravity, fields).
-  void set_body_force(std::function<void(ParticleStore&)> f) { body_force_ = std::move(f); }
-
-  // External forces (walls, gravity), added after the contact forces in the order added; each gets
+  // External forces (walls, gravity, drag), added after the contact forces in the order added; each gets
   // the particles and the time t = steps * dt its forces belong to. Applied at once to the current
   // forces, so that the first half-kick already feels them.
   void add_external_force(std::function<void(ParticleStore&, double)> f) {
@@ -96,7 +93,6 @@ class SphereSimulation {
       compute_contact_forces<Law, true>(particles_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
     else
       compute_contact_forces<Law, false>(particles_, box_, list_, law_, dt_, threads_, scratch_, nullptr);
-    if (body_force_) body_force_(particles_);
     for (auto& f : external_forces_) f(particles_, time);
   }
 
@@ -106,7 +102,6 @@ class SphereSimulation {
   NeighborList list_;
   ForceScratch scratch_;
   ContactSums sums_;
-  std::function<void(ParticleStore&)> body_force_;
   std::vector<std::function<void(ParticleStore&, double)>> external_forces_;
   double dt_;
   int threads_;
