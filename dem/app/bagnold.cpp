@@ -20,7 +20,6 @@
 #include "bagnold/cli/command_line.h"
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
-#include "chute_command.h"
 #include "dem_command.h"
 #include "dem_chute_parameters.h"
 #include "fit_command.h"
@@ -123,7 +122,6 @@ int advise(const std::vector<std::string>& args) {
 }
 
 int params(const std::vector<std::string>& args) {
-  if (args.size() == 1 && args[0] == "chute") return app::print_chute_parameters();
   if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute, dem");
   cli::ParameterHandler prm;
   if (args[0] == "shear-cell") app::declare_shear_cell_parameters(prm);
@@ -141,39 +139,32 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string command_line;
   for (int k = 0; k < argc; ++k) command_line += (k ? " " : "") + std::string(argv[k]);
-  try {
+  return cli::run_with_exit_codes("bagnold", usage, [&]() -> int {
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
       std::cout << usage;
       return args.empty() ? bad_input : ok;
     }
     const std::string command = args[0];
     args.erase(args.begin());
-    if (command == "shear-cell") return shear_cell(args, command_line);
-    if (command == "sweep") return sweep(args, command_line, argv[0]);
-    if (command == "advise") return advise(args);
-    if (command == "fit") return app::run_fit_command(args, command_line);
-    if (command == "chute") return app::chute_command(args, command_line);
-    if (command == "dem") return app::run_dem_command(args, command_line);
-    if (command == "params") return params(args);
+    // The continuum solver runs in its own executable: deal.II, Trilinos and PETSc stay out of
+    // the DEM commands' processes (about 150 MB of shared libraries resident in each).
+    if (command == "chute") cli::exec_sibling("bagnold-chute", args);
+    if (command == "params" && args.size() == 1 && args[0] == "chute") cli::exec_sibling("bagnold-chute", {"--params"});
+    try {
+      if (command == "shear-cell") return shear_cell(args, command_line);
+      if (command == "sweep") return sweep(args, command_line, argv[0]);
+      if (command == "advise") return advise(args);
+      if (command == "fit") return app::run_fit_command(args, command_line);
+      if (command == "dem") return app::run_dem_command(args, command_line);
+      if (command == "params") return params(args);
+    } catch (const app::NumericalInstability& e) {
+      std::cerr << "\nbagnold: " << e.what() << "\n";
+      return numerical_failure;
+    }
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";
       return ok;
     }
     throw UsageError("unknown command \"" + command + "\"");
-  } catch (const UsageError& e) {
-    std::cerr << "bagnold: " << e.what() << "\n" << usage;
-    return bad_input;
-  } catch (const cli::ParameterError& e) {
-    std::cerr << "bagnold: " << e.what() << "\n";
-    return bad_input;
-  } catch (const app::NumericalInstability& e) {
-    std::cerr << "\nbagnold: " << e.what() << "\n";
-    return numerical_failure;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "bagnold: " << e.what() << "\n";
-    return io_failure;
-  } catch (const std::exception& e) {
-    std::cerr << "bagnold: " << e.what() << "\n";
-    return io_failure;
-  }
+  });
 }

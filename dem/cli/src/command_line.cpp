@@ -2,7 +2,13 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "bagnold/cli/parameter_handler.h"
 
 namespace bagnold::cli {
 
@@ -33,6 +39,33 @@ std::string hostname() {
   char buf[256] = {};
   gethostname(buf, sizeof buf - 1);
   return buf;
+}
+
+int run_with_exit_codes(const std::string& program, const std::string& usage, const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const UsageError& e) {
+    std::cerr << program << ": " << e.what() << "\n" << usage;
+    return bad_input;
+  } catch (const ParameterError& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return bad_input;
+  } catch (const std::exception& e) {  // filesystem errors included
+    std::cerr << program << ": " << e.what() << "\n";
+    return io_failure;
+  }
+}
+
+void exec_sibling(const std::string& name, const std::vector<std::string>& args) {
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe").parent_path() / name;
+  std::vector<std::string> owned{exe.string()};
+  owned.insert(owned.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : owned) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(exe.c_str(), argv.data());
+  throw std::runtime_error("cannot run " + exe.string() + ": " + std::strerror(errno) +
+                           " (it is built with the toolkit; rebuild, or run it from the build folder)");
 }
 
 }  // namespace bagnold::cli

@@ -2,6 +2,7 @@
 // arguments, and the timestamps and host name of the provenance attributes.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,6 +29,16 @@ struct CommandArguments {
 /// `resumable` is true.
 CommandArguments parse_command_arguments(const std::string& command, const std::vector<std::string>& args,
                                          bool resumable = false);
+
+/// Runs a command and turns what escapes it into the documented exit codes, with the message on
+/// stderr after "PROGRAM: ": UsageError (followed by `usage`) and ParameterError give bad_input,
+/// filesystem errors and any other exception io_failure.
+int run_with_exit_codes(const std::string& program, const std::string& usage, const std::function<int()>& command);
+
+/// Runs the executable `name` that sits beside the running one with `args`, in place of this
+/// process (execv), so a command with heavy dependencies keeps them out of every other command's
+/// process. Throws std::runtime_error when it cannot be started.
+[[noreturn]] void exec_sibling(const std::string& name, const std::vector<std::string>& args);
 
 /// Current UTC time as ISO 8601, e.g. 2026-12-13T21:40:00Z.
 std::string now_iso();
