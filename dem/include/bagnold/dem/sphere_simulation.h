@@ -21,11 +21,13 @@ class SphereSimulation {
   }
 
   // Advances by one step; with gather = true the contact sums of the new configuration are
-  // collected (virial, contact count, largest overlap).
-  void step(bool gather = false) {
+  // collected (virial, contact count, largest overlap). `before_forces`, when set, sees the state
+  // the forces are computed from (half-step velocities, the history before the update).
+  void step(bool gather = false, const std::function<void(const SphereSimulation&)>& before_forces = {}) {
     box_.advance(dt_);
     velocity_verlet_first_half(particles_, box_, list_, dt_, threads_);
     if (list_.needs_rebuild(box_)) list_.build(particles_, box_);
+    if (before_forces) before_forces(*this);
     compute_forces(gather);
     velocity_verlet_second_half(particles_, dt_, threads_);
     ++steps_;

@@ -5,6 +5,8 @@
 //   -> contact forces and torques -> second half-kick.
 // The neighbour list is built on bounding spheres and carries, per pair, the law's history followed
 // by the shape's narrow-phase state (the cylinder's tracked direction).
+#include <functional>
+
 #include "bagnold/dem/rigid/rigid_body_verlet.h"
 #include "bagnold/dem/rigid/rigid_contact_force_loop.h"
 
@@ -21,10 +23,12 @@ class RigidBodySimulation {
     compute_forces(false);
   }
 
-  void step(bool gather = false) {
+  // As SphereSimulation::step: `before_forces` sees the state the forces are computed from.
+  void step(bool gather = false, const std::function<void(const RigidBodySimulation&)>& before_forces = {}) {
     box_.advance(dt_);
     rigid_body_verlet_first_half(state_, box_, list_, dt_, threads_);
     if (list_.needs_rebuild(box_)) list_.build(state_.bodies, box_);
+    if (before_forces) before_forces(*this);
     compute_forces(gather);
     rigid_body_verlet_second_half(state_, dt_, threads_);
     ++steps_;
@@ -44,6 +48,7 @@ class RigidBodySimulation {
   const LeesEdwardsBox& box() const { return box_; }
   const NeighborList& neighbors() const { return list_; }
   const ContactSums& contact_sums() const { return sums_; }
+  const Law& law() const { return law_; }
   double time_step() const { return dt_; }
   std::uint64_t steps() const { return steps_; }
 

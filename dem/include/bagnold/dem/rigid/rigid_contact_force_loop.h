@@ -4,27 +4,12 @@
 // forces and torques, with the same deterministic threading as the sphere loop
 // (for_each_row_in_parallel in contact_force_loop.h).
 //
-// From the ShapeContact (normal n from j to i, contact point c) the law's ContactGeometry is built as
-// for spheres, with the rigid-body kinematics of the contact point:
-//   lever arms b_i = c - x_i, b_j = c - x_j (x_j: the nearest image of j's centre),
-//   relative velocity v_c = (v_i + w_i x b_i) - (v_j + w_j x b_j) + the Lees-Edwards image shift,
-//   torques b_i x F on i and -b_j x F on j (plus any rolling torque).
-// Effective mass: the mass that resists relative motion of the two contact points along n,
-//   1/m* = 1/m_i + 1/m_j + (b_i x n).I_i^-1 (b_i x n) + (b_j x n).I_j^-1 (b_j x n),
-// so that the normal motion of the contact is the one-degree-of-freedom impact the damping was
-// calibrated on and an eccentric impact has the same restitution coefficient as a central one
-// (for spheres the lever terms vanish and m* = m_i m_j / (m_i + m_j)).
-// Effective radius: Hertz's R* = 1/sqrt(det K) is infinite for conformal contacts (parallel sides,
-// a face on a face or on a side), where the force of a line or area contact is not Hertzian. We cap
-// R* at the cross-section radius r of the bodies, the value of two sides crossing at right angles:
-// the stiffness is then continuous as a crossing angle closes to parallel, bounded (so the time
-// step chosen from R* = r resolves every contact) and of the right order for the width of a real
-// line contact. See RigidBodySimulation for the time step.
+// The geometry of each pair (lever arms, effective mass, capped effective radius) is
+// rigid_pair_contact.h, shared with the samplers that re-evaluate contacts.
 #include <algorithm>
 
 #include "bagnold/dem/pair_loop_threads.h"
-#include "bagnold/dem/rigid/body_shape.h"
-#include "bagnold/dem/rigid/rigid_bodies.h"
+#include "bagnold/dem/rigid/rigid_pair_contact.h"
 
 namespace bagnold::dem {
 
@@ -43,43 +28,26 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const L
 
   for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, [&](std::uint32_t i, Vec3* F, Vec3* T,
                                                                           ContactSums& local) {
-    const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.angular_velocity[i];
-    const Quaternion qi = s.orientation[i];
-    const typename Shape::Posed body_i = shape.posed(xi, body_axis(qi));
-    const double mi = p.mass[i];
+    const PosedBody<Shape> body_i = posed_body(s, shape, i, p.position[i]);
     Vec3 fi{}, ti{};
     for (std::uint32_t k = row_begin[i]; k < row_begin[i + 1]; ++k) {
       const std::uint32_t j = neighbor[k];
-      const MinimumImage mim = box.minimum_image(xi, p.position[j]);
+      const MinimumImage mim = box.minimum_image(body_i.centre, p.position[j]);
       double* hk = history + std::size_t(k) * h;
       if (norm2(mim.dx) >= reach * reach) {  // bounding spheres apart: no contact, no tracking
         std::fill_n(hk, h, 0.0);
         continue;
       }
-      const Vec3 xj = xi - mim.dx;  // the nearest image of j's centre
-      const shapes::ShapeContact sc = Shape::contact(body_i, shape.posed(xj, body_axis(s.orientation[j])),
-                                                     hk + Law::history_size);
-      if (!sc.touching) {
+      // j posed at the nearest image of its centre
+      const std::optional<RigidPairContact> pc =
+          rigid_pair_contact(body_i, posed_body(s, shape, j, body_i.centre - mim.dx), mim, s.inertia, r_eff_cap, dt,
+                             hk + Law::history_size);
+      if (!pc) {
         std::fill_n(hk, Law::history_size, 0.0);  // contact lost: the law's history ends
         continue;
       }
-      const Vec3 bi = sc.point - xi, bj = sc.point - xj;
-      const Vec3 ni = cross(bi, sc.normal), nj = cross(bj, sc.normal);
-      const double mj = p.mass[j];
-      contact::ContactGeometry g;
-      g.normal = sc.normal;
-      g.overlap = sc.overlap;
-      g.r_eff = std::min(sc.r_eff, r_eff_cap);
-      g.m_eff = 1.0 / (1.0 / mi + 1.0 / mj + dot(ni, inverse_inertia_times(qi, s.inertia, ni)) +
-                       dot(nj, inverse_inertia_times(s.orientation[j], s.inertia, nj)));
-      const Vec3 wj = p.angular_velocity[j];
-      Vec3 vc = (vi + cross(wi, bi)) - (p.velocity[j] + cross(wj, bj));
-      vc.x += mim.velocity_shift;
-      g.normal_velocity = dot(vc, g.normal);
-      g.tangential_velocity = vc - g.normal_velocity * g.normal;
-      g.relative_angular_velocity = wi - wj;
-      g.dt = dt;
-      const contact::ContactForce c = law.evaluate(g, hk);
+      const Vec3 bi = pc->lever_i, bj = pc->lever_j;
+      const contact::ContactForce c = law.evaluate(pc->geometry, hk);
       fi += c.force;
       F[j] -= c.force;
       ti += cross(bi, c.force) + c.rolling_torque;
@@ -89,8 +57,8 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const L
         // -F_on_body (x) (c - x_body) = F (x) (b_j - b_i), the pair form F (x) (x_i - x_j).
         local.virial.add_outer(c.force, bj - bi);
         ++local.contacts;
-        local.max_overlap_ratio = std::max(local.max_overlap_ratio, g.overlap / smallest);
-        local.max_approach_speed = std::max(local.max_approach_speed, -g.normal_velocity);
+        local.max_overlap_ratio = std::max(local.max_overlap_ratio, pc->geometry.overlap / smallest);
+        local.max_approach_speed = std::max(local.max_approach_speed, -pc->geometry.normal_velocity);
       }
     }
     F[i] += fi;
