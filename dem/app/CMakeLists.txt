@@ -1,11 +1,13 @@
 # The command-line layer: parameter declarations and parsing, result files, sweeps, and the
 # `bagnold` executable. The shear-cell runner is a library so tests drive it with plain structs.
-add_library(bagnold_shear_cell shear_cell.cpp)
+add_library(bagnold_shear_cell shear_cell.cpp shear_cell_microstructure.cpp)
 target_include_directories(bagnold_shear_cell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bagnold_shear_cell PUBLIC bagnold_dem bagnold_homogenization bagnold_fitting)
 
-add_library(bagnold_app_io hdf5_file.cpp shear_cell_output.cpp shear_cell_parameters.cpp shear_cell_command.cpp
-            sweep_definition.cpp sweep_table.cpp sweep_runner.cpp scene_advice.cpp)
+# homogenization_output: the homogenization library's structs laid out in HDF5 with units and
+# definitions, kept here so that bagnold_homogenization needs no HDF5.
+add_library(bagnold_app_io hdf5_file.cpp homogenization_output.cpp shear_cell_output.cpp shear_cell_parameters.cpp
+            shear_cell_command.cpp sweep_definition.cpp sweep_table.cpp sweep_runner.cpp scene_advice.cpp)
 target_include_directories(bagnold_app_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bagnold_app_io PUBLIC bagnold_shear_cell bagnold_cli bagnold::hdf5
                       PRIVATE nlohmann_json::nlohmann_json MPI::MPI_CXX)
@@ -13,8 +15,3 @@ target_link_libraries(bagnold_app_io PUBLIC bagnold_shear_cell bagnold_cli bagno
 add_executable(bagnold bagnold.cpp)
 target_link_libraries(bagnold PRIVATE bagnold_app_io)
 set_target_properties(bagnold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-
-# Homogenization results in the run's HDF5 file: the library's structs laid out with units and
-# definitions, kept here so that bagnold_homogenization needs no HDF5.
-add_library(bagnold_homogenization_output homogenization_output.cpp)
-target_link_libraries(bagnold_homogenization_output PUBLIC bagnold_app_io bagnold_homogenization)

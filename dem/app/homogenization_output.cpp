@@ -15,16 +15,6 @@ void describe(Hdf5File& f, const std::string& path, const std::string& definitio
   f.attribute(path, "definition", definition);
 }
 
-void write_mean(Hdf5File& f, const std::string& name, const hom::SteadyMean& m, const std::string& unit,
-                const std::string& definition) {
-  const std::string path = "/summary/" + name;
-  f.write(path, m.mean, unit);
-  describe(f, path, definition);
-  f.attribute(path, "effective_samples", m.effective_samples);
-  f.write(path + "_stderr", m.standard_error, unit);
-  describe(f, path + "_stderr", "standard error of " + name + " by blocking");
-}
-
 void write_tensor(Hdf5File& f, const std::string& name, const hom::SteadyTensor& t, const std::string& definition) {
   const std::string path = "/summary/" + name;
   // Eigen stores column-major; the file holds rows i, columns j.
@@ -60,27 +50,39 @@ void write_anisotropies(Hdf5File& f, const std::array<hom::SteadyAnisotropy, 5>&
 
 }  // namespace
 
+void write_steady_mean(Hdf5File& f, const std::string& name, const hom::SteadyMean& m, const std::string& unit,
+                       const std::string& definition) {
+  const std::string path = "/summary/" + name;
+  f.write(path, m.mean, unit);
+  describe(f, path, definition);
+  f.attribute(path, "effective_samples", m.effective_samples);
+  f.write(path + "_stderr", m.standard_error, unit);
+  describe(f, path + "_stderr", "standard error of " + name + " by blocking");
+}
+
 void write_microstructure_summary(Hdf5File& f, const hom::MicrostructureSummary& m) {
-  write_mean(f, "order_parameter", m.order_parameter, "1",
-             "S, largest eigenvalue of Q = <3/2 u u - 1/2 I> over the particles' symmetry axes u");
-  write_mean(f, "director_angle", m.director_angle, "rad",
+  write_steady_mean(f, "order_parameter", m.order_parameter, "1",
+             "S, largest eigenvalue of Q = <3/2 u u - 1/2 I> over the particles' symmetry axes u (NaN for spheres)");
+  write_steady_mean(f, "director_angle", m.director_angle, "rad",
              "angle of the director's projection on the flow-gradient plane to the flow direction x");
   f.write("/summary/director", std::vector<double>{m.director.x(), m.director.y(), m.director.z()}, "1");
-  describe(f, "/summary/director", "unit principal axis of the time-averaged order tensor Q (sign arbitrary)");
-  write_mean(f, "A_eff", m.effective_projected_area, "1",
-             "mean projected area on the plane normal to the flow, over that of the equal-volume sphere");
-  write_mean(f, "coordination_number", m.coordination_number, "1", "Z = 2 N_contacts / N_particles");
-  write_mean(f, "rattler_fraction", m.rattler_fraction, "1",
+  describe(f, "/summary/director",
+           "unit principal axis of the time-averaged order tensor Q (sign arbitrary; NaN for spheres)");
+  write_steady_mean(f, "A_eff", m.effective_projected_area, "1",
+             "mean projected area on the plane normal to the flow, over that of the equal-volume sphere (1 for spheres)");
+  write_steady_mean(f, "coordination_number", m.coordination_number, "1", "Z = 2 N_contacts / N_particles");
+  write_steady_mean(f, "rattler_fraction", m.rattler_fraction, "1",
              "fraction of rattlers: fewer than 2 contacts (frictional) or 4 (frictionless), removed until none is left");
-  write_mean(f, "network_coordination_number", m.network_coordination_number, "1",
+  write_steady_mean(f, "network_coordination_number", m.network_coordination_number, "1",
              "Z of the load-bearing network, rattlers removed");
   write_tensor(f, "fabric", m.contact_fabric, "contact-normal fabric <n n>, trace 1");
   write_tensor(f, "branch_fabric", m.branch_fabric, "fabric <l l / |l|^2> of the centre-to-centre branch directions, trace 1");
   write_anisotropies(f, m.anisotropies);
-  f.write("/summary/microstructure_window",
+  f.write("/summary/averaging_window",
           std::vector<double>{double(m.first_steady_snapshot), double(m.snapshots), m.steady ? 1.0 : 0.0}, "1");
-  describe(f, "/summary/microstructure_window",
-           "first averaged snapshot (MSER-5 on S and Z), number of snapshots, steady state reached (1) or not (0)");
+  describe(f, "/summary/averaging_window",
+           "first averaged snapshot (after the transients found by MSER-5), number of snapshots, steady state "
+           "reached (1) or not (0); each mean's effective_samples attribute: the independent snapshots it is worth");
 }
 
 void write_contact_distributions(Hdf5File& f, const hom::PolarDistributions& d) {

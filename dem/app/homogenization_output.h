@@ -3,7 +3,7 @@
 // and a one-line definition as attributes:
 //   /summary/{order_parameter, director_angle, director, A_eff, coordination_number,
 //             rattler_fraction, network_coordination_number, fabric, branch_fabric, anisotropies,
-//             anisotropy_directions}, time-averaged with *_stderr beside each mean
+//             anisotropy_directions, averaging_window}, time-averaged with *_stderr beside each mean
 //   /distributions/{contacts, orientation, radial, velocity_profile}/...
 //   /fields/...  coarse-grained fields, with an XDMF file beside so ParaView opens them.
 // The library itself stays free of HDF5; this layer only lays out its structs.
@@ -20,6 +20,11 @@
 namespace bagnold::app {
 
 void write_microstructure_summary(Hdf5File& file, const homogenization::MicrostructureSummary& summary);
+
+// /summary/NAME and /summary/NAME_stderr, with the unit, the definition and the effective number
+// of independent samples as attributes.
+void write_steady_mean(Hdf5File& file, const std::string& name, const homogenization::SteadyMean& mean,
+                       const std::string& unit, const std::string& definition);
 
 // /distributions/contacts/{angle, contact_density, mean_normal_force, ...}
 void write_contact_distributions(Hdf5File& file, const homogenization::PolarDistributions& distributions);

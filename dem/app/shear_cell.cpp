@@ -15,9 +15,9 @@
 #include "bagnold/dem/sphere_simulation.h"
 #include "bagnold/dem/time_step.h"
 #include "bagnold/fitting/kinetic_theory.h"
-#include "bagnold/homogenization/orientation_order.h"
-#include "bagnold/homogenization/projected_area.h"
-#include "bagnold/homogenization/stress.h"
+#include "bagnold/homogenization/engine_contact_samples.h"
+#include "bagnold/homogenization/engine_particle_samples.h"
+#include "bagnold/homogenization/snapshot_stress.h"
 #include "bagnold/homogenization/time_series_statistics.h"
 
 namespace bagnold::app {
@@ -44,31 +44,34 @@ double impact_speed_scale(const ShearCellSettings& s, double box_height) {
 }
 
 struct Sample {
-  Tensor3 kinetic, collisional;
+  Eigen::Matrix3d kinetic, collisional;
   double temperature, coordination, solid_fraction, box_height, max_overlap;
 };
 
-// Orientation statistics of rigid bodies from their symmetry axes (the rod axis, or a disk's normal:
-// the axis the review's S and A_eff refer to). Spheres have none.
+// The particles of a sphere or rigid-body simulation as the homogenization library takes them.
 template <class Simulation>
-void sample_orientations(const Simulation& sim, ShearCellTimeSeries& ts) {
-  if constexpr (requires { sim.state().orientation; }) {
-    using Shape = std::decay_t<decltype(sim.shape())>;
-    const auto& shape = sim.shape();
-    const bool cylinder = std::is_same_v<Shape, dem::CylinderBody>;
-    std::vector<hom::ParticleSample> bodies(sim.state().orientation.size());
-    for (std::size_t k = 0; k < bodies.size(); ++k) {
-      hom::ParticleSample& b = bodies[k];
-      b.axis = dem::body_axis(sim.state().orientation[k]);
-      b.shape = cylinder ? hom::ShapeKind::cylinder : hom::ShapeKind::spherocylinder;
-      b.diameter = 2.0 * shape.radius;
-      b.length = 2.0 * shape.half_length + (cylinder ? 0.0 : 2.0 * shape.radius);
-    }
-    const hom::OrientationOrder order = hom::orientation_order(bodies);
-    ts.order_parameter.push_back(order.order_parameter);
-    ts.director_angle.push_back(order.director_angle);
-    ts.a_eff.push_back(hom::effective_projected_area(bodies));
-  }
+std::vector<hom::ParticleSample> particle_samples(const Simulation& sim) {
+  if constexpr (requires { sim.state().orientation; })
+    return hom::particle_samples(sim.state(), sim.shape());
+  else
+    return hom::particle_samples(sim.particles());
+}
+
+// Its contacts, re-evaluated on copies of their history (engine_contact_samples.h); called from the
+// step's before_forces hook, so that they carry the forces the step applies.
+template <class Simulation>
+std::vector<hom::ContactSample> contact_samples(const Simulation& sim) {
+  if constexpr (requires { sim.state().orientation; })
+    return hom::rigid_contact_samples(sim.state(), sim.shape(), sim.box(), sim.neighbors(), sim.law(), sim.time_step());
+  else
+    return hom::sphere_contact_samples(sim.particles(), sim.box(), sim.neighbors(), sim.law(), sim.time_step());
+}
+
+Tensor3 to_tensor(const Eigen::Matrix3d& m) {
+  Tensor3 t;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.a[i][j] = m(i, j);
+  return t;
 }
 
 double sum_volume(const dem::ParticleStore& p) {
@@ -90,6 +93,8 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   const std::size_t samples_per_check = std::max<std::size_t>(1, std::llround(1.0 / s.sample_strain));
 
   std::vector<Sample> samples;
+  MicrostructureSampler microstructure(s.diameter, s.material.friction > 0.0);
+  std::vector<hom::ContactSample> contacts;  // of the sampling step, taken where its forces are computed
   ShearCellTimeSeries& ts = result.series;
   Clock::time_point last_report = start;
   std::string stop_reason;
@@ -98,11 +103,11 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   const auto sample_now = [&]() {
     const auto& box = sim.box();
     const dem::ContactSums& c = sim.contact_sums();
-    Sample smp{hom::kinetic_stress(sim.particles(), box), hom::collisional_stress(c.virial, box.volume()),
-               hom::granular_temperature(sim.particles(), box), 2.0 * double(c.contacts) / double(sim.particles().size()),
-               solid_volume / box.volume(), box.lengths().y, c.max_overlap_ratio};
-    Tensor3 total = smp.kinetic;
-    total += smp.collisional;
+    const MicrostructureSampler::Sample m = microstructure.add(particle_samples(sim), contacts, box);
+    Sample smp{m.kinetic_stress, m.contact_stress, m.translational_temperature,
+               m.microstructure.coordination.mean_contacts, solid_volume / box.volume(), box.lengths().y,
+               c.max_overlap_ratio};
+    const Eigen::Matrix3d total = smp.kinetic + smp.collisional;
     const double p = hom::pressure(total), tau = hom::shear_stress(total);
     result.max_overlap = std::max(result.max_overlap, c.max_overlap_ratio);
     result.max_approach_speed = std::max(result.max_approach_speed, c.max_approach_speed);
@@ -129,22 +134,33 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
     ts.pressure_kinetic.push_back(hom::pressure(smp.kinetic));
     ts.shear_stress_kinetic.push_back(hom::shear_stress(smp.kinetic));
     ts.granular_temperature.push_back(smp.temperature);
+    ts.rotational_temperature.push_back(m.rotational_temperature);
     ts.coordination_number.push_back(smp.coordination);
+    ts.rattler_fraction.push_back(m.microstructure.coordination.rattler_fraction);
     ts.solid_fraction.push_back(smp.solid_fraction);
     ts.box_height.push_back(smp.box_height);
     ts.max_overlap.push_back(smp.max_overlap);
-    sample_orientations(sim, ts);
+    if (m.microstructure.oriented_particles > 0) {
+      ts.order_parameter.push_back(m.microstructure.order.order_parameter);
+      ts.director_angle.push_back(m.microstructure.order.director_angle);
+      ts.a_eff.push_back(m.microstructure.effective_projected_area);
+    }
   };
+  const auto take_contacts = [&](const Simulation& at_forces) { contacts = contact_samples(at_forces); };
 
   while (true) {
     for (std::uint64_t k = 1; k <= steps_per_sample; ++k) {
       const bool servo_step = servo && k % servo_interval == 0;
-      sim.step(k == steps_per_sample || servo_step);
+      if (k == steps_per_sample)
+        sim.step(true, take_contacts);
+      else
+        sim.step(servo_step);
       if (servo_step) {
         // Height servo on sigma_yy: relative height rate = gain * shear_rate * (sigma_yy - P) / P,
         // limited to 0.1% per update so that a stress spike cannot collapse the box.
         const auto& box = sim.box();
-        const double syy = hom::kinetic_stress(sim.particles(), box).a[1][1] +
+        const hom::SimpleShearFlow flow{s.shear_rate, 0.5 * box.lengths().y};
+        const double syy = hom::kinetic_stress(particle_samples(sim), box.volume(), flow)(1, 1) +
                            sim.contact_sums().virial.a[1][1] / box.volume();
         const double rate = s.servo_gain * s.shear_rate * (syy - s.pressure) / s.pressure;
         sim.scale_height(1.0 + std::clamp(rate * dt * double(servo_interval), -1e-3, 1e-3));
@@ -176,9 +192,16 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   }
 
   // ---- steady-state averages ----
+  // One window for every average: after the transients of the stresses (MSER-5 on p and tau) and
+  // of the microstructure (on Z and S, microstructure_summary.h), whichever ends last.
   p_avg = hom::steady_state_average(ts.pressure);
   tau_avg = hom::steady_state_average(ts.shear_stress);
-  const std::size_t first = std::max(p_avg.detection.first_steady_sample, tau_avg.detection.first_steady_sample);
+  const hom::SteadyStateDetection micro = microstructure.steady_state();
+  const std::size_t first = std::max({p_avg.detection.first_steady_sample, tau_avg.detection.first_steady_sample,
+                                      micro.first_steady_sample});
+  result.microstructure =
+      microstructure.summarize({first, p_avg.detection.steady && tau_avg.detection.steady && micro.steady});
+  result.first_steady_sample = first;
   std::vector<double> mu(ts.pressure.size());
   for (std::size_t k = 0; k < mu.size(); ++k) mu[k] = ts.shear_stress[k] / ts.pressure[k];
   const auto steady = [&](const std::vector<double>& x) {
@@ -193,24 +216,19 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
                                     result.shear_stress.standard_error / stress_unit};
   result.friction_coefficient = est(steady(mu));
   result.granular_temperature = est(steady(ts.granular_temperature));
-  result.coordination_number = est(steady(ts.coordination_number));
   result.solid_fraction = est(steady(ts.solid_fraction));
-  if (!ts.order_parameter.empty()) {
-    result.order_parameter = est(steady(ts.order_parameter));
-    result.director_angle = est(steady(ts.director_angle));
-    result.a_eff = est(steady(ts.a_eff));
-  }
   const double inertial = s.shear_rate * s.diameter / std::sqrt(result.pressure.mean / s.material.density);
   result.inertial_number = {inertial, 0.5 * inertial * result.pressure.standard_error / result.pressure.mean};
   const hom::BlockAverage tau_block = steady(ts.shear_stress);
   result.correlation_strain = tau_block.correlation_time_samples * s.sample_strain;
+  Eigen::Matrix3d kinetic = Eigen::Matrix3d::Zero(), collisional = Eigen::Matrix3d::Zero();
   for (std::size_t k = first; k < samples.size(); ++k) {
-    result.stress_kinetic += samples[k].kinetic;
-    result.stress_collisional += samples[k].collisional;
+    kinetic += samples[k].kinetic;
+    collisional += samples[k].collisional;
   }
   const double n_steady = double(samples.size() - first);
-  result.stress_kinetic *= 1.0 / n_steady;
-  result.stress_collisional *= 1.0 / n_steady;
+  result.stress_kinetic = to_tensor(kinetic / n_steady);
+  result.stress_collisional = to_tensor(collisional / n_steady);
   result.stress = result.stress_kinetic;
   result.stress += result.stress_collisional;
   result.steady_from_strain = ts.strain[first];

@@ -1,6 +1,6 @@
 #pragma once
-// Simple shear of spheres in a Lees-Edwards box: set-up, run to a statistically converged steady
-// state, and the averaged stresses. Plain structs in and out; parameter files are parsed elsewhere.
+// Simple shear of spheres or rigid bodies in a Lees-Edwards box: set-up, run to a statistically
+// converged steady state, and the averaged stresses and microstructure. Plain structs in and out; parameter files are parsed elsewhere.
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -10,6 +10,7 @@
 
 #include "bagnold/dem/contact/presets.h"
 #include "bagnold/dem/vec3.h"
+#include "shear_cell_microstructure.h"
 
 namespace bagnold::app {
 
@@ -59,7 +60,8 @@ struct Estimate {
 
 struct ShearCellTimeSeries {
   std::vector<double> strain, pressure, shear_stress, pressure_kinetic, shear_stress_kinetic,
-      granular_temperature, coordination_number, solid_fraction, box_height, max_overlap;
+      granular_temperature, rotational_temperature, coordination_number, rattler_fraction, solid_fraction,
+      box_height, max_overlap;
   // Non-spherical bodies only (empty for spheres): order parameter S of the symmetry axes, angle of
   // the director to the flow in the flow-gradient plane (rad), and A_eff.
   std::vector<double> order_parameter, director_angle, a_eff;
@@ -69,11 +71,11 @@ struct ShearCellResult {
   // Averages over the steady part
   Tensor3 stress, stress_kinetic, stress_collisional;  // Pa, compressive positive
   Estimate pressure, shear_stress, normalized_pressure, normalized_shear_stress, friction_coefficient,
-      granular_temperature, coordination_number, solid_fraction, inertial_number;
-  // Orientation of non-spherical bodies (NaN for spheres): S = largest eigenvalue of
-  // Q = (3/2N) sum(a a - I/3) of the symmetry axes a, the director's angle to the flow, and A_eff,
-  // the mean projected area normal to the flow over that of the equal-volume sphere (1 for spheres).
-  Estimate order_parameter{NAN, NAN}, director_angle{NAN, NAN}, a_eff{1.0, 0.0};
+      granular_temperature, solid_fraction, inertial_number;
+  // Over the same window: coordination and rattlers, fabrics and anisotropies, orientation order
+  // and A_eff of non-spherical bodies, temperatures, g at contact, and the pooled distributions.
+  ShearCellMicrostructure microstructure;
+  std::size_t first_steady_sample = 0;  // the averaging window: samples from this one to the end
   double steady_from_strain = 0.0;
   double correlation_strain = 0.0;  // integrated correlation time of the shear stress, strain units
   bool converged = false;           // target relative error reached

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -43,12 +44,20 @@ void print_report(const ShearCellResult& r, const std::string& results) {
   std::printf("friction tau/p   %.4f +- %.4f   inertial number %.4g   solid fraction %.4f\n",
               r.friction_coefficient.mean, r.friction_coefficient.standard_error, r.inertial_number.mean,
               r.solid_fraction.mean);
-  std::printf("coordination     %.3f   granular temperature %.4g m^2/s^2\n", r.coordination_number.mean,
-              r.granular_temperature.mean);
+  const homogenization::MicrostructureSummary& m = r.microstructure.summary;
+  std::printf("coordination     %.3f   rattlers %.3f   granular temperature %.4g m^2/s^2 (rotational %.4g)\n",
+              m.coordination_number.mean, m.rattler_fraction.mean, r.granular_temperature.mean,
+              r.microstructure.rotational_temperature.mean);
+  std::printf("anisotropies     a_c %.3f  a_n %.3f  a_t %.3f  a_ln %.3f  a_lt %.3f%s\n", m.anisotropies[0].magnitude.mean,
+              m.anisotropies[1].magnitude.mean, m.anisotropies[2].magnitude.mean, m.anisotropies[3].magnitude.mean,
+              m.anisotropies[4].magnitude.mean, r.microstructure.velocity_profile.shear_banded ? "   SHEAR-BANDED" : "");
   std::printf("speed            %.3g particle-steps/s (%llu neighbour builds)\n", r.particle_steps_per_second,
               static_cast<unsigned long long>(r.neighbor_builds));
   std::printf("results          %s\n", results.c_str());
 }
+
+// summary.json keys of the anisotropies, in the order of homogenization::anisotropy_kinds.
+constexpr std::array<const char*, 5> anisotropy_names{"a_c", "a_n", "a_t", "a_ln", "a_lt"};
 
 // The flat record a sweep table row is made of: the run's fixed inputs that closures depend on and
 // every steady-state mean with its standard error. JSON has no NaN, so a missing value is null.
@@ -59,16 +68,19 @@ void write_summary(const std::filesystem::path& path, const ShearCellSettings& s
     number(key, e.mean);
     number(key + "_stderr", e.standard_error);
   };
+  const auto steady_mean = [&](const std::string& key, const homogenization::SteadyMean& e) {
+    estimate(key, {e.mean, e.standard_error});
+  };
+  const ShearCellMicrostructure& micro = r.microstructure;
   number("shear_rate", r.shear_rate);
   number("diameter", s.diameter);
   number("density", s.material.density);
   number("friction", s.material.friction);
   number("restitution", s.material.restitution);
   number("aspect_ratio", s.aspect_ratio);
-  // The effective projected area of non-spherical shapes is not measured yet: null.
-  estimate("a_eff", r.a_eff);
-  estimate("order_parameter", r.order_parameter);
-  estimate("director_angle", r.director_angle);
+  steady_mean("a_eff", micro.summary.effective_projected_area);
+  steady_mean("order_parameter", micro.summary.order_parameter);
+  steady_mean("director_angle", micro.summary.director_angle);
   number("number", double(s.number));
   estimate("pressure", r.pressure);
   estimate("shear_stress", r.shear_stress);
@@ -78,7 +90,13 @@ void write_summary(const std::filesystem::path& path, const ShearCellSettings& s
   estimate("inertial_number", r.inertial_number);
   estimate("solid_fraction", r.solid_fraction);
   estimate("granular_temperature", r.granular_temperature);
-  estimate("coordination_number", r.coordination_number);
+  steady_mean("rotational_temperature", micro.rotational_temperature);
+  steady_mean("coordination_number", micro.summary.coordination_number);
+  steady_mean("rattler_fraction", micro.summary.rattler_fraction);
+  for (std::size_t k = 0; k < anisotropy_names.size(); ++k)
+    steady_mean(anisotropy_names[k], micro.summary.anisotropies[k].magnitude);
+  steady_mean("contact_radial_distribution", micro.contact_radial_distribution);
+  number("shear_banded", micro.velocity_profile.shear_banded ? 1.0 : 0.0);
   number("converged", r.converged ? 1.0 : 0.0);
   number("strain", r.strain);
   number("steady_from_strain", r.steady_from_strain);

@@ -4,14 +4,40 @@
 
 #include "bagnold/version.h"
 #include "hdf5_file.h"
+#include "homogenization_output.h"
 
 namespace bagnold::app {
 
 namespace {
 
+void describe(Hdf5File& f, const std::string& path, const std::string& definition) {
+  f.attribute(path, "definition", definition);
+}
+
 void write_estimate(Hdf5File& f, const std::string& name, const Estimate& e, const std::string& unit) {
   f.write("/summary/" + name, e.mean, unit);
   f.write("/summary/" + name + "_stderr", e.standard_error, unit);
+}
+
+// The homogenization library's summaries and distributions (homogenization_output.h), and what the
+// shear cell adds to them.
+void write_microstructure(Hdf5File& f, const ShearCellMicrostructure& m) {
+  write_microstructure_summary(f, m.summary);
+  write_steady_mean(f, "rotational_temperature", m.rotational_temperature, "m^2/s^2",
+                    "sum (w - W).I(w - W) / (3 sum m) about the mean spin W = -shear_rate/2 e_z, per unit mass as "
+                    "granular_temperature");
+  write_steady_mean(f, "contact_radial_distribution", m.contact_radial_distribution, "1",
+                    "g of the centres on the shell [d, 1.05 d) just outside contact (NaN for non-spherical bodies)");
+  f.write("/summary/shear_banded", m.velocity_profile.shear_banded ? 1.0 : 0.0, "1");
+  describe(f, "/summary/shear_banded",
+           "1 if the window-averaged v_x(y) leaves its fitted line by more than 10% of the velocity difference "
+           "across the cell (/distributions/velocity_profile)");
+  write_contact_distributions(f, m.contacts);
+  f.attribute("/distributions/contacts/contact_density", "pooled",
+              "the contacts of every sample of the averaging window together");
+  write_velocity_profile(f, m.velocity_profile);
+  write_radial_distribution(f, m.radial_distribution);
+  if (!m.flow_plane_angle.density.empty()) write_orientation_distributions(f, m.flow_plane_angle, m.flow_polar_angle);
 }
 
 void write_tensor(Hdf5File& f, const std::string& path, const Tensor3& t) {
@@ -31,26 +57,19 @@ void write_shear_cell_results(const std::string& path, const ShearCellResult& r,
     write_estimate(f, "normalized_shear_stress", r.normalized_shear_stress, "1");
     write_estimate(f, "friction_coefficient", r.friction_coefficient, "1");
     write_estimate(f, "granular_temperature", r.granular_temperature, "m^2/s^2");
-    write_estimate(f, "coordination_number", r.coordination_number, "1");
+    f.attribute("/summary/granular_temperature", "definition",
+                "translational temperature sum m |v - u(y)|^2 / (3 sum m) about the mean shear flow u");
     write_estimate(f, "solid_fraction", r.solid_fraction, "1");
     write_estimate(f, "inertial_number", r.inertial_number, "1");
-    write_estimate(f, "a_eff", r.a_eff, "1");
-    if (!r.series.order_parameter.empty()) {
-      write_estimate(f, "order_parameter", r.order_parameter, "1");
-      write_estimate(f, "director_angle", r.director_angle, "rad");
-      f.attribute("/summary/order_parameter", "definition",
-                  "largest eigenvalue S of Q = (3/2N) sum(a a - I/3) over the bodies' symmetry axes a (rod axis, disk normal)");
-      f.attribute("/summary/director_angle", "definition",
-                  "angle of the director's projection on the flow-gradient plane to the flow direction x, towards y");
-      f.attribute("/summary/a_eff", "definition",
-                  "mean projected area of the bodies on the plane normal to the flow, over that of the equal-volume sphere");
-    }
+    write_microstructure(f, r.microstructure);
     write_tensor(f, "/summary/stress", r.stress);
     write_tensor(f, "/summary/stress_kinetic", r.stress_kinetic);
     write_tensor(f, "/summary/stress_collisional", r.stress_collisional);
     f.write("/summary/shear_rate", r.shear_rate, "1/s");
     f.write("/summary/strain", r.strain, "1");
     f.write("/summary/steady_from_strain", r.steady_from_strain, "1");
+    describe(f, "/summary/steady_from_strain",
+             "strain of the first averaged sample: every steady mean averages from there (/summary/averaging_window)");
     f.write("/summary/correlation_strain", r.correlation_strain, "1");
     f.write("/summary/converged", r.converged ? 1.0 : 0.0, "1");
     f.write("/summary/steps", double(r.steps), "1");
@@ -78,7 +97,9 @@ void write_shear_cell_results(const std::string& path, const ShearCellResult& r,
     f.write("/timeseries/pressure_kinetic", s.pressure_kinetic, "Pa");
     f.write("/timeseries/shear_stress_kinetic", s.shear_stress_kinetic, "Pa");
     f.write("/timeseries/granular_temperature", s.granular_temperature, "m^2/s^2");
+    f.write("/timeseries/rotational_temperature", s.rotational_temperature, "m^2/s^2");
     f.write("/timeseries/coordination_number", s.coordination_number, "1");
+    f.write("/timeseries/rattler_fraction", s.rattler_fraction, "1");
     f.write("/timeseries/solid_fraction", s.solid_fraction, "1");
     f.write("/timeseries/box_height", s.box_height, "m");
     f.write("/timeseries/max_overlap", s.max_overlap, "diameters");

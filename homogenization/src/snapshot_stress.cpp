@@ -24,7 +24,10 @@ Eigen::Matrix3d kinetic_stress(std::span<const ParticleSample> particles, double
 Eigen::Matrix3d interaction_stress(std::span<const ContactSample> contacts, double volume, InteractionKind kind) {
   Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
   for (const ContactSample& c : contacts)
-    if (c.kind == kind) s += to_eigen(c.force) * to_eigen(c.branch).transpose();
+    if (c.kind == kind) {
+      const Vec3 l = kind == InteractionKind::contact ? c.branch_j - c.branch_i : c.branch;
+      s += to_eigen(c.force) * to_eigen(l).transpose();
+    }
   return s / volume;
 }
 

@@ -54,11 +54,11 @@ inline void expect_plausible_rod_shear(bagnold::app::ParticleShape shape, const 
   // Orientation statistics: one sample per stress sample; S is an eigenvalue of a traceless
   // order tensor of unit vectors, so 0 <= S <= 1; A_eff lies between the smallest and largest
   // projection of the body (a_eff of one body at angle theta to the flow, over all theta).
-  ::testing::Test::RecordProperty(std::string(name) + "_order_parameter", std::to_string(r.order_parameter.mean));
-  ::testing::Test::RecordProperty(std::string(name) + "_a_eff", std::to_string(r.a_eff.mean));
+  ::testing::Test::RecordProperty(std::string(name) + "_order_parameter", std::to_string(r.microstructure.summary.order_parameter.mean));
+  ::testing::Test::RecordProperty(std::string(name) + "_a_eff", std::to_string(r.microstructure.summary.effective_projected_area.mean));
   EXPECT_EQ(r.series.order_parameter.size(), r.series.strain.size());
-  EXPECT_GT(r.order_parameter.mean, 0.0);
-  EXPECT_LE(r.order_parameter.mean, 1.0);
+  EXPECT_GT(r.microstructure.summary.order_parameter.mean, 0.0);
+  EXPECT_LE(r.microstructure.summary.order_parameter.mean, 1.0);
   const auto s = smoke_cell(shape);
   const bool cylinder = shape == bagnold::app::ParticleShape::cylinder;
   double radius, side;  // cross-section radius, and the straight length of the side
@@ -77,8 +77,8 @@ inline void expect_plausible_rod_shear(bagnold::app::ParticleShape shape, const 
     lo = std::min(lo, area / sphere);
     hi = std::max(hi, area / sphere);
   }
-  EXPECT_GT(r.a_eff.mean, lo);
-  EXPECT_LT(r.a_eff.mean, hi);
+  EXPECT_GT(r.microstructure.summary.effective_projected_area.mean, lo);
+  EXPECT_LT(r.microstructure.summary.effective_projected_area.mean, hi);
 }
 
 }  // namespace bagnold::test

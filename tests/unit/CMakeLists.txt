@@ -10,7 +10,7 @@ bagnold_add_test(unit_velocity_profile LABEL unit SOURCES test_velocity_profile.
 bagnold_add_test(unit_radial_distribution LABEL unit SOURCES test_radial_distribution.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_coarse_graining LABEL unit SOURCES test_coarse_graining.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_microstructure_summary LABEL unit SOURCES test_microstructure_summary.cpp LIBS bagnold_homogenization)
-bagnold_add_test(unit_homogenization_output LABEL unit SOURCES test_homogenization_output.cpp LIBS bagnold_homogenization_output)
+bagnold_add_test(unit_homogenization_output LABEL unit SOURCES test_homogenization_output.cpp LIBS bagnold_app_io)
 bagnold_add_test(unit_kinetic_theory LABEL unit SOURCES test_kinetic_theory.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_closure_file LABEL unit SOURCES test_closure_file.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_shape_contacts LABEL unit SOURCES test_shape_contacts.cpp LIBS bagnold_dem)

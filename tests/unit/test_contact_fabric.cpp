@@ -123,5 +123,39 @@ TEST(PolarDistributions, BinsFollowTheHarmonicForms) {
   }
 }
 
+TEST(ContactHarmonics, SnapshotsPoolTheirContacts) {
+  // Two snapshots' sums together are the sums of all their contacts: the pooled anisotropies and
+  // polar distributions are those of the union, to round-off.
+  Harmonics h;
+  h.a_c = 0.3, h.theta_c = 0.4, h.a_n = 0.2, h.theta_n = 0.5, h.a_t = 0.1, h.theta_t = 0.6;
+  const std::vector<ContactSample> first = harmonic_contacts(300, h, 3), second = harmonic_contacts(500, h, 4);
+  std::vector<ContactSample> all = first;
+  all.insert(all.end(), second.begin(), second.end());
+  ContactHarmonics pooled = contact_harmonics(first);
+  pooled += contact_harmonics(second);
+  const ContactAnisotropies a = contact_anisotropies(pooled), b = contact_anisotropies(all);
+  EXPECT_NEAR(a.contact.magnitude, b.contact.magnitude, 1e-14);
+  EXPECT_NEAR(a.normal_force.magnitude, b.normal_force.magnitude, 1e-14);
+  EXPECT_NEAR(a.tangential_force.direction, b.tangential_force.direction, 1e-13);
+  PolarSums sums = polar_sums(first, 12);
+  sums += polar_sums(second, 12);
+  const PolarDistributions p = polar_distributions(sums), q = polar_distributions(all, 12);
+  for (std::size_t k = 0; k < 12; ++k) {
+    EXPECT_NEAR(p.contact_density[k], q.contact_density[k], 1e-14);
+    EXPECT_NEAR(p.mean_normal_force[k], q.mean_normal_force[k], 1e-13);
+  }
+}
+
+TEST(ContactHarmonics, ContactsWithoutForceGiveNoForceAnisotropy) {
+  // A contact whose dashpot just let go carries no force: zero force anisotropies rather than 0/0.
+  ContactSample c;
+  c.normal = {1, 0, 0};
+  c.branch = {1, 0, 0};
+  const ContactAnisotropies a = contact_anisotropies(std::vector<ContactSample>{c});
+  EXPECT_EQ(a.normal_force.magnitude, 0.0);
+  EXPECT_EQ(a.tangential_force.magnitude, 0.0);
+  EXPECT_NEAR(a.contact.magnitude, 2.0, 1e-15);  // a single direction: the largest a_c
+}
+
 }  // namespace
 }  // namespace bagnold::homogenization

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,40 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "../support/hdf5_reading.h"
+
 namespace bagnold::app {
 namespace {
 
 namespace hom = homogenization;
-
-// A file name of this test process in the temporary directory, removed at the end.
-struct TemporaryFile {
-  std::filesystem::path path;
-  explicit TemporaryFile(const std::string& suffix)
-      : path(std::filesystem::temp_directory_path() / ("bagnold_homogenization_" + std::to_string(getpid()) + suffix)) {}
-  ~TemporaryFile() { std::filesystem::remove(path); }
-};
-
-std::vector<double> read_doubles(hid_t file, const std::string& path) {
-  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  EXPECT_GE(set, 0) << path;
-  const hid_t space = H5Dget_space(set);
-  std::vector<double> values(std::size_t(H5Sget_simple_extent_npoints(space)));
-  H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
-  H5Sclose(space);
-  H5Dclose(set);
-  return values;
-}
-
-std::string read_text_attribute(hid_t file, const std::string& path, const std::string& name) {
-  const hid_t attr = H5Aopen_by_name(file, path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
-  EXPECT_GE(attr, 0) << path << " @" << name;
-  const hid_t type = H5Aget_type(attr);
-  std::string text(H5Tget_size(type), '\0');
-  H5Aread(attr, type, text.data());
-  H5Tclose(type);
-  H5Aclose(attr);
-  return text.substr(0, text.find('\0'));
-}
+using test::read_doubles;
+using test::read_text_attribute;
+using test::TemporaryFile;
 
 hom::MicrostructureSummary known_summary() {
   hom::MicrostructureSummary m;
@@ -86,7 +60,7 @@ TEST(HomogenizationOutput, SummaryIsReadBackAtTheDocumentedPaths) {
   EXPECT_EQ(fabric[3], 0.05);
   EXPECT_EQ(read_doubles(file, "/summary/anisotropies"), (std::vector<double>{0.1, 0.2, 0.30000000000000004, 0.4, 0.5}));
   EXPECT_EQ(read_text_attribute(file, "/summary/anisotropies", "components"), "a_c a_n a_t a_ln a_lt");
-  EXPECT_EQ(read_doubles(file, "/summary/microstructure_window"), (std::vector<double>{120, 1000, 1}));
+  EXPECT_EQ(read_doubles(file, "/summary/averaging_window"), (std::vector<double>{120, 1000, 1}));
   H5Fclose(file);
 }
 

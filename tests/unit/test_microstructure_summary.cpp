@@ -13,14 +13,25 @@ namespace bagnold::homogenization {
 namespace {
 
 TEST(MicrostructureSummary, LatticeSnapshot) {
-  // Spheres on a cubic lattice, axes all along z: S = 1, A_eff = 1, Z = 6, isotropic fabric.
-  const test::CubicLattice lattice = test::cubic_lattice(3, 1.0, 1.0, 1.0);
+  // Spheres on a cubic lattice: A_eff = 1, Z = 6, isotropic fabric, and no orientation (a
+  // sphere's axis is arbitrary).
+  test::CubicLattice lattice = test::cubic_lattice(3, 1.0, 1.0, 1.0);
   const MicrostructureSnapshot s = measure_microstructure(lattice.particles, lattice.contacts, frictional_rattler_threshold);
-  EXPECT_NEAR(s.order.order_parameter, 1.0, 1e-14);
+  EXPECT_EQ(s.oriented_particles, 0u);
+  EXPECT_EQ(s.order.order_parameter, 0.0);
   EXPECT_NEAR(s.effective_projected_area, 1.0, 1e-14);
   EXPECT_EQ(s.coordination.mean_contacts, 6.0);
   EXPECT_LT((s.contact_fabric - Eigen::Matrix3d::Identity() / 3).norm(), 1e-15);
   EXPECT_LT(s.anisotropies.contact.magnitude, 1e-15);
+  // The same sites holding rods, axes all along z: S = 1.
+  for (ParticleSample& p : lattice.particles) {
+    p.shape = ShapeKind::spherocylinder;
+    p.diameter = 0.5;
+    p.length = 1.0;
+  }
+  const MicrostructureSnapshot rods = measure_microstructure(lattice.particles, lattice.contacts, frictional_rattler_threshold);
+  EXPECT_EQ(rods.oriented_particles, lattice.particles.size());
+  EXPECT_NEAR(rods.order.order_parameter, 1.0, 1e-14);
 }
 
 TEST(MicrostructureSummary, AveragesTheSteadyPartWithBlockingErrors) {
@@ -30,12 +41,14 @@ TEST(MicrostructureSummary, AveragesTheSteadyPartWithBlockingErrors) {
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::vector<MicrostructureSnapshot> series(1000);
   for (std::size_t k = 0; k < series.size(); ++k) {
+    series[k].oriented_particles = 100;
     series[k].order.order_parameter = 0.5 + 0.4 * std::exp(-double(k) / 20.0) + 0.01 * gauss(generator);
     series[k].coordination.mean_contacts = 6.0 + 0.05 * gauss(generator);
+    series[k].contacts = double(300 + k % 7);  // pooled with these weights, the constant fabric stays exact
     series[k].contact_fabric = Eigen::Vector3d(0.5, 0.3, 0.2).asDiagonal();
     series[k].order.order_tensor = Eigen::Vector3d(0.5, -0.2, -0.3).asDiagonal();
   }
-  const MicrostructureSummary m = summarize_microstructure(series);
+  const MicrostructureSummary m = summarize_microstructure(series, detect_microstructure_steady_state(series));
   EXPECT_TRUE(m.steady);
   // The transient (0.4 exp(-k/20) above the noise 0.01 until k ~ 75) is cut, not much more.
   EXPECT_GT(m.first_steady_snapshot, 40u);

@@ -10,6 +10,7 @@
 
 #include "../support/cubic_lattice.h"
 #include "bagnold/dem/lees_edwards_box.h"
+#include "bagnold/homogenization/engine_pair_distances.h"
 
 namespace bagnold::homogenization {
 namespace {
@@ -51,6 +52,27 @@ TEST(RadialDistribution, CubicLatticeContactShellHoldsTheSixNeighbours) {
               1e-12 * expected);
   // Next shell out to sqrt 2 - 0.05 is empty.
   EXPECT_EQ(contact_radial_distribution(64, 64.0, nearest_image(box, positions), 1.05, 0.3), 0.0);
+}
+
+TEST(RadialDistribution, CellSearchFindsEveryNearPair) {
+  // The y-z cell search through the sliding images gives the all-pairs g exactly (offset 3.7 of 10,
+  // a box 3 cells thick in z so that periodic neighbours coincide).
+  dem::LeesEdwardsBox box({10, 10, 4.5}, 1.0);
+  box.advance(0.37);
+  std::mt19937_64 generator(9);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec3> positions(1500);
+  std::vector<ParticleSample> particles(positions.size());
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    positions[k] = {10 * unit(generator), 10 * unit(generator), 4.5 * unit(generator)};
+    particles[k].position = positions[k];
+  }
+  const std::vector<double> near = near_pair_distances(particles, box, 1.5);
+  const RadialDistribution all = radial_distribution(positions.size(), box.volume(), nearest_image(box, positions), 0.0, 1.5, 15);
+  const RadialDistribution cells = radial_distribution_of_distances(positions.size(), box.volume(), near, 0.0, 1.5, 15);
+  EXPECT_EQ(cells.g, all.g);
+  EXPECT_EQ(cells.r, all.r);
+  EXPECT_THROW(near_pair_distances(particles, box, 2.5), std::invalid_argument);  // beyond half of L_z
 }
 
 }  // namespace

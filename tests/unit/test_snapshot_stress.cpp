@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../support/gas.h"
-#include "bagnold/homogenization/stress.h"
+#include "bagnold/homogenization/engine_particle_samples.h"
 
 namespace bagnold::homogenization {
 namespace {
@@ -128,27 +128,29 @@ TEST(SnapshotStress, MaxwellianGasGivesNmTIdentity) {
   EXPECT_NEAR(rotational_temperature(gas, flow), temperature, 5.0 * temperature * std::sqrt(2.0 / (3.0 * n)));
 }
 
-TEST(SnapshotStress, AgreesWithTheEngineStressOfSpheres) {
-  // The shear cell's ParticleStore functions and the snapshot ones on the same sheared sphere gas,
-  // with the Lees-Edwards mean flow u_x = shear_rate (y - L_y/2).
+TEST(SnapshotStress, EngineSpheresGiveTheirSamples) {
+  // A sheared sphere gas from the engine's ParticleStore: the samples carry its masses, inertias,
+  // sizes and velocities, so the temperatures about the Lees-Edwards mean flow u_x = shear_rate
+  // (y - L_y/2) are the engine's sums.
   dem::Packing gas = test::random_gas(300, 0.2, 1e-3, 0.1, 8);
   const dem::LeesEdwardsBox box(gas.box_lengths, 40.0);
-  std::vector<ParticleSample> samples;
-  for (std::size_t p = 0; p < gas.particles.size(); ++p) {
-    gas.particles.velocity[p].x += box.mean_velocity_x(gas.particles.position[p].y);
-    ParticleSample s;
-    s.position = gas.particles.position[p];
-    s.velocity = gas.particles.velocity[p];
-    s.mass = gas.particles.mass[p];
-    samples.push_back(s);
+  dem::ParticleStore& p = gas.particles;
+  double twice_translational = 0.0, twice_rotational = 0.0, mass = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    p.velocity[k].x += box.mean_velocity_x(p.position[k].y);
+    p.angular_velocity[k] = {0.0, 3.0 * double(k % 7), -20.0};
+    const Vec3 v{p.velocity[k].x - box.mean_velocity_x(p.position[k].y), p.velocity[k].y, p.velocity[k].z};
+    twice_translational += p.mass[k] * dem::norm2(v);
+    twice_rotational += p.inertia[k] * dem::norm2(p.angular_velocity[k] - Vec3{0.0, 0.0, -20.0});
+    mass += p.mass[k];
   }
+  const std::vector<ParticleSample> samples = particle_samples(p);
+  ASSERT_EQ(samples.size(), p.size());
+  EXPECT_EQ(samples[5].diameter, 2.0 * p.radius[5]);
   const SimpleShearFlow flow{box.shear_rate(), 0.5 * gas.box_lengths.y};
-  const Tensor3 engine = kinetic_stress(gas.particles, box);
-  const Eigen::Matrix3d snapshot = kinetic_stress(samples, box.volume(), flow);
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) EXPECT_NEAR(snapshot(a, b), engine.a[a][b], 1e-12 * engine.trace());
-  EXPECT_NEAR(translational_temperature(samples, flow), granular_temperature(gas.particles, box),
-              1e-12 * granular_temperature(gas.particles, box));
+  const double t = twice_translational / (3.0 * mass), t_rot = twice_rotational / (3.0 * mass);
+  EXPECT_NEAR(translational_temperature(samples, flow), t, 1e-12 * t);
+  EXPECT_NEAR(rotational_temperature(samples, flow), t_rot, 1e-12 * t_rot);
 }
 
 }  // namespace

@@ -33,7 +33,10 @@
 // stress integral: (sigma_1 - sigma_2) / (sigma_1 + sigma_2) ~ (a_c + a_n + a_t + a_ln + a_lt) / 2.
 // Contacts whose normal is along z have no in-plane direction and are left out; only contacts count.
 // Without contacts every tensor, anisotropy and distribution here is zero. A dilute snapshot holds
-// few contacts: pool the contacts of many snapshots rather than average per-snapshot values.
+// few contacts: pool the contacts of many snapshots (ContactHarmonics, PolarSums) rather than
+// average per-snapshot values.
+#include <array>
+#include <complex>
 #include <span>
 #include <vector>
 
@@ -61,6 +64,24 @@ struct ContactAnisotropies {
 
 ContactAnisotropies contact_anisotropies(std::span<const ContactSample> contacts);
 
+// What the anisotropies are ratios of, summed over the in-plane contacts: their number, the sums
+// of f_n and l_n, and the moments sum w e^{2i theta} with the weights w = 1, f_n, f_t, l_n, l_t.
+// Sums of many snapshots pool their contacts, which a dilute flow needs (a snapshot with one
+// contact or none has no meaningful anisotropy of its own).
+struct ContactHarmonics {
+  double count = 0.0, normal_force = 0.0, normal_branch = 0.0;
+  std::complex<double> contact_moment, normal_force_moment, tangential_force_moment, normal_branch_moment,
+      tangential_branch_moment;
+  ContactHarmonics& operator+=(const ContactHarmonics& other);
+};
+
+ContactHarmonics contact_harmonics(std::span<const ContactSample> contacts);
+// The anisotropies a e^{2i theta_a} as complex amplitudes, in the order a_c, a_n, a_t, a_ln, a_lt;
+// zero without contacts, and the force (branch) ones zero when no contact carries a normal force
+// (has a normal branch).
+std::array<std::complex<double>, 5> anisotropy_amplitudes(const ContactHarmonics& harmonics);
+ContactAnisotropies contact_anisotropies(const ContactHarmonics& harmonics);
+
 // The polar distributions themselves on `bins` equal bins of theta in [0, pi).
 struct PolarDistributions {
   std::vector<double> angle;                   // bin centres, rad
@@ -72,5 +93,15 @@ struct PolarDistributions {
 };
 
 PolarDistributions polar_distributions(std::span<const ContactSample> contacts, std::size_t bins);
+
+// What the distributions are made of: per bin the number of contacts and the sums of f_n, f_t,
+// l_n, l_t over them. Sums of many snapshots pool their contacts.
+struct PolarSums {
+  std::vector<double> contacts, normal_force, tangential_force, normal_branch, tangential_branch;
+  PolarSums& operator+=(const PolarSums& other);  // same number of bins
+};
+
+PolarSums polar_sums(std::span<const ContactSample> contacts, std::size_t bins);
+PolarDistributions polar_distributions(const PolarSums& sums);
 
 }  // namespace bagnold::homogenization

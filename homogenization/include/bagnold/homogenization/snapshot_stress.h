@@ -1,18 +1,20 @@
 #pragma once
 // Volume-averaged stress of a snapshot of rigid, possibly non-spherical bodies, compressive
 // positive:
-//   sigma_ij = (1/V) [ sum_p m_p v'_p,i v'_p,j  +  sum_c f_c,i l_c,j ]
-// with v' = v - u(x_p) the fluctuation of the centre-of-mass velocity about the mean flow, f_c the
-// force on i from j and l_c = x_i - x_j the centre-to-centre branch vector through the nearest
-// image.
+//   sigma_ij = (1/V) [ sum_p m_p v'_p,i v'_p,j  -  sum_p sum_{c on p} F^p_c,i (x_c - x_p)_j ]
+// with v' = v - u(x_p) the fluctuation of the centre-of-mass velocity about the mean flow and F^p_c
+// the force that contact c exerts on body p at the contact point x_c.
 //
-// Which branch vector. Written body by body, about each body's own centre, the contact term is
-// -(1/V) sum_p sum_{c on p} F_c (x) (x_c - x_p), which is -f (x) (branch_i - branch_j) per pair and
-// equals f (x) (x_i - x_j) exactly when both bodies report the same contact point. We use the
-// centre-to-centre form: it does not depend on where the narrow phase puts the contact point of
-// two overlapping soft bodies (the two forms then differ by f (x) (gap between the two points),
-// an artefact of the overlap), and it needs no contact point at all, so the same formula serves
-// bonds and cohesive bridges between bodies that do not touch.
+// Which branch vector. Contacts use the branch from each body's centre of mass to the contact
+// point (Love-Weber): it is what the average of each body's internal stress reduces to by the
+// divergence theorem, int_p sigma dV = sum_{c on p} F^p_c (x) (x_c - x_p) (tensile positive) for a
+// body in equilibrium, whatever its shape, and its antisymmetric part is exactly the contact torque on the bodies
+// (below). Per pair, with f the force on i, this is f (x) (branch_j - branch_i). It equals the
+// centre-to-centre form f (x) (x_i - x_j) when both bodies report the same contact point, as the
+// engine's samples do (engine_contact_samples.h), so the two differ only for samples whose two
+// points disagree (they then differ by f (x) the gap between the points). Bonds and cohesive
+// bridges join bodies that need not touch and have no contact point: they use the
+// centre-to-centre branch l = x_i - x_j through the nearest image.
 //
 // Rotational subtleties. (1) The kinetic part uses centre-of-mass velocities only: the flux
 // int rho (w x r) (x) (w x r) dV that a body's spin carries is cancelled exactly by its centripetal
@@ -46,11 +48,17 @@ struct SnapshotStress {
 // (1/V) sum_p m_p v'_p (x) v'_p, Pa.
 Eigen::Matrix3d kinetic_stress(std::span<const ParticleSample> particles, double volume, const SimpleShearFlow& flow);
 
-// (1/V) sum over the interactions of one kind of f (x) (x_i - x_j), Pa.
+// (1/V) sum over the interactions of one kind of f (x) (branch_j - branch_i) for contacts, of
+// f (x) (x_i - x_j) for bonds and cohesion, Pa.
 Eigen::Matrix3d interaction_stress(std::span<const ContactSample> contacts, double volume, InteractionKind kind);
 
 SnapshotStress snapshot_stress(std::span<const ParticleSample> particles, std::span<const ContactSample> contacts,
                                double volume, const SimpleShearFlow& flow);
+
+// p = tr(sigma)/3 and the shear stress tau = -sigma_xy of simple shear u_x(y), with u_x increasing
+// with y (so sigma_xy < 0), symmetrised for non-spherical bodies, Pa.
+inline double pressure(const Eigen::Matrix3d& s) { return s.trace() / 3.0; }
+inline double shear_stress(const Eigen::Matrix3d& s) { return -0.5 * (s(0, 1) + s(1, 0)); }
 
 // Translational granular temperature T = sum_p m_p |v'_p|^2 / (3 sum_p m_p), m^2/s^2.
 double translational_temperature(std::span<const ParticleSample> particles, const SimpleShearFlow& flow);

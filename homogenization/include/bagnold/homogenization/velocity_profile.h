@@ -30,4 +30,9 @@ struct VelocityProfile {
 VelocityProfile velocity_profile(std::span<const ParticleSample> particles, double y_min, double y_max,
                                  std::size_t bins, double banding_threshold);
 
+// The fit of a profile whose y, mean_velocity_x and particle_count are filled (e.g. averaged over
+// snapshots): sets the fitted line, relative_deviation and shear_banded. Throws
+// std::invalid_argument for fewer than two occupied bins.
+void fit_velocity_profile(VelocityProfile& profile, double y_min, double y_max, double banding_threshold);
+
 }  // namespace bagnold::homogenization

@@ -1,0 +1,88 @@
+#pragma once
+// The microstructure of a shear-cell run, measured by the homogenization library on every sample
+// of the time series from the sample's particles and contacts (engine_*_samples.h), and averaged
+// over the run's steady window with blocking standard errors:
+//   per sample      coordination and rattlers, contact and branch fabric, the Fourier anisotropies
+//                   a_c, a_n, a_t, a_ln, a_lt, orientation order and A_eff (non-spherical bodies),
+//                   translational and rotational temperature, g at contact (spheres; every
+//                   10th sample);
+//   pooled          the polar distributions of the contacts (their contacts summed over the
+//                   window), the mean velocity profile across y with its shear-band flag, g(r),
+//                   and the orientation densities (non-spherical bodies), averaged over the window.
+// Everything here is O(N + contacts) per sample; samples come every Run/Sample strain only.
+#include <span>
+#include <vector>
+
+#include "bagnold/dem/lees_edwards_box.h"
+#include "bagnold/homogenization/contact_fabric.h"
+#include "bagnold/homogenization/microstructure_summary.h"
+#include "bagnold/homogenization/orientation_order.h"
+#include "bagnold/homogenization/radial_distribution.h"
+#include "bagnold/homogenization/snapshot.h"
+#include "bagnold/homogenization/velocity_profile.h"
+
+namespace bagnold::app {
+
+// Resolution of the pooled distributions.
+inline constexpr std::size_t polar_bins = 18;           // 10 degrees
+inline constexpr std::size_t velocity_profile_bins = 10;
+inline constexpr std::size_t orientation_bins = 18;
+inline constexpr double radial_bin_width = 0.05;        // in diameters: g at contact is g on [d, 1.05 d)
+inline constexpr double radial_range = 1.5;             // in diameters: the first shell of neighbours
+// g(r) is measured on every 10th sample only: its pair search costs some tens of steps' worth of
+// pair work, and successive samples of it are strongly correlated anyway.
+inline constexpr std::size_t radial_sample_interval = 10;
+// A window-averaged profile that leaves the fitted line by more than this fraction of the velocity
+// difference across the cell is flagged as shear-banded. The sampling noise of a bin averaged over
+// the window, sqrt(T / (particles per bin x independent samples)) / (shear_rate L_y), is far below
+// it in any run long enough to average; a shear band bends the profile by tens of per cent.
+inline constexpr double shear_band_threshold = 0.1;
+
+struct ShearCellMicrostructure {
+  homogenization::MicrostructureSummary summary;  // the window, Z, rattlers, fabrics, anisotropies, S, A_eff
+  homogenization::SteadyMean translational_temperature, rotational_temperature;  // m^2/s^2
+  homogenization::SteadyMean contact_radial_distribution;  // g on [d, 1.05 d); NaN for non-spherical bodies
+  homogenization::PolarDistributions contacts;               // pooled over the window
+  homogenization::VelocityProfile velocity_profile;          // averaged over the window, then fitted
+  homogenization::RadialDistribution radial_distribution;    // r from 0 to 1.5 d, averaged over the window
+  // Non-spherical bodies only (empty densities for spheres), averaged over the window.
+  homogenization::AngleDensity flow_plane_angle, flow_polar_angle;
+};
+
+class MicrostructureSampler {
+ public:
+  // diameter: the (equivalent) particle diameter, the unit of the radial distribution;
+  // frictional: rattlers are bodies with fewer than 2 contacts, else fewer than 4.
+  MicrostructureSampler(double diameter, bool frictional);
+
+  // What the runner's time series takes from one sample.
+  struct Sample {
+    Eigen::Matrix3d kinetic_stress, contact_stress;  // Pa (snapshot_stress.h)
+    homogenization::MicrostructureSnapshot microstructure;
+    double translational_temperature, rotational_temperature;
+  };
+
+  Sample add(std::span<const homogenization::ParticleSample> particles,
+             std::span<const homogenization::ContactSample> contacts, const dem::LeesEdwardsBox& box);
+
+  // MSER-5 on the order parameter and the coordination number (microstructure_summary.h).
+  homogenization::SteadyStateDetection steady_state() const;
+
+  // Averages over the samples from window.first_steady_sample on.
+  ShearCellMicrostructure summarize(const homogenization::SteadyStateDetection& window) const;
+
+ private:
+  double diameter_;
+  std::size_t rattler_threshold_;
+  std::size_t radial_bins_ = 0;  // fixed by the first sample's box
+  std::vector<homogenization::MicrostructureSnapshot> snapshots_;
+  std::vector<double> translational_temperature_, rotational_temperature_, box_height_;
+  std::vector<std::size_t> radial_sample_;  // the samples g was measured on
+  std::vector<double> contact_g_;
+  std::vector<homogenization::PolarSums> polar_;
+  std::vector<homogenization::VelocityProfile> profiles_;
+  std::vector<std::vector<double>> radial_g_;
+  std::vector<homogenization::AngleDensity> flow_plane_angle_, flow_polar_angle_;
+};
+
+}  // namespace bagnold::app

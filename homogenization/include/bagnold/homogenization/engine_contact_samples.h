@@ -1,0 +1,90 @@
+#pragma once
+// ContactSamples of the DEM engine's current contacts: every pair of the neighbour list is
+// re-evaluated (narrow phase and contact law) on a copy of its contact history, so that sampling
+// changes nothing in the run. Called where the step computes its forces from (the before_forces
+// hook of SphereSimulation::step and RigidBodySimulation::step: half-step velocities, history not
+// yet updated), the samples carry exactly the forces the step applies; elsewhere a frictional or
+// damped law would see other velocities or an already advanced tangential spring.
+//
+// Each sample holds one contact point, shared by both bodies, so branch_j - branch_i = branch =
+// x_i - x_j (the nearest image) up to round-off.
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "bagnold/dem/neighbor_list.h"
+#include "bagnold/dem/rigid/rigid_pair_contact.h"
+#include "bagnold/dem/sphere_pair_contact.h"
+#include "bagnold/homogenization/snapshot.h"
+
+namespace bagnold::homogenization {
+
+// Spheres: the contact point is the middle of the overlap along the normal.
+template <class Law>
+std::vector<ContactSample> sphere_contact_samples(const dem::ParticleStore& p, const dem::LeesEdwardsBox& box,
+                                                  const dem::NeighborList& list, const Law& law, double dt) {
+  constexpr int h = Law::history_size;
+  std::array<double, std::max(h, 1)> history{};
+  std::vector<ContactSample> samples;
+  const std::uint32_t* row_begin = list.row_begin_data();
+  const std::uint32_t* neighbor = list.neighbor_data();
+  for (std::uint32_t i = 0; i < list.rows(); ++i)
+    for (std::uint32_t k = row_begin[i]; k < row_begin[i + 1]; ++k) {
+      const std::uint32_t j = neighbor[k];
+      const dem::MinimumImage mim = box.minimum_image(p.position[i], p.position[j]);
+      const std::optional<dem::SpherePairContact> pc = dem::sphere_pair_contact(p, i, j, mim, dt);
+      if (!pc) continue;
+      std::copy_n(list.history_data() + std::size_t(k) * h, h, history.data());
+      const Vec3 n = pc->geometry.normal;
+      ContactSample c;
+      c.i = i;
+      c.j = j;
+      c.normal = n;
+      c.force = law.evaluate(pc->geometry, history.data()).force;
+      c.branch_i = -pc->lever_i * n;
+      c.branch_j = pc->lever_j * n;
+      c.point = p.position[i] + c.branch_i;
+      c.branch = mim.dx;
+      samples.push_back(c);
+    }
+  return samples;
+}
+
+// Rigid bodies of one shape: the narrow phase's contact point and normal.
+template <class Shape, class Law>
+std::vector<ContactSample> rigid_contact_samples(const dem::RigidBodyStore& s, const Shape& shape,
+                                                 const dem::LeesEdwardsBox& box, const dem::NeighborList& list,
+                                                 const Law& law, double dt) {
+  constexpr int h = Law::history_size + Shape::history_size;
+  std::array<double, std::max(h, 1)> history{};
+  const double reach = 2.0 * shape.bounding_radius();
+  std::vector<ContactSample> samples;
+  const std::uint32_t* row_begin = list.row_begin_data();
+  const std::uint32_t* neighbor = list.neighbor_data();
+  for (std::uint32_t i = 0; i < list.rows(); ++i) {
+    const dem::PosedBody<Shape> body_i = dem::posed_body(s, shape, i, s.bodies.position[i]);
+    for (std::uint32_t k = row_begin[i]; k < row_begin[i + 1]; ++k) {
+      const std::uint32_t j = neighbor[k];
+      const dem::MinimumImage mim = box.minimum_image(body_i.centre, s.bodies.position[j]);
+      if (dem::norm2(mim.dx) >= reach * reach) continue;
+      std::copy_n(list.history_data() + std::size_t(k) * h, h, history.data());
+      const std::optional<dem::RigidPairContact> pc =
+          dem::rigid_pair_contact(body_i, dem::posed_body(s, shape, j, body_i.centre - mim.dx), mim, s.inertia,
+                                  shape.radius, dt, history.data() + Law::history_size);
+      if (!pc) continue;
+      ContactSample c;
+      c.i = i;
+      c.j = j;
+      c.point = pc->point;
+      c.normal = pc->geometry.normal;
+      c.force = law.evaluate(pc->geometry, history.data()).force;
+      c.branch_i = pc->lever_i;
+      c.branch_j = pc->lever_j;
+      c.branch = mim.dx;
+      samples.push_back(c);
+    }
+  }
+  return samples;
+}
+
+}  // namespace bagnold::homogenization

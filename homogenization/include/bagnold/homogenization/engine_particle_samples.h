@@ -1,0 +1,18 @@
+#pragma once
+// ParticleSamples filled from the DEM engine's state: spheres, and rigid bodies of one shape.
+#include <vector>
+
+#include "bagnold/dem/particles.h"
+#include "bagnold/dem/rigid/body_shape.h"
+#include "bagnold/dem/rigid/rigid_bodies.h"
+#include "bagnold/homogenization/snapshot.h"
+
+namespace bagnold::homogenization {
+
+std::vector<ParticleSample> particle_samples(const dem::ParticleStore& spheres);
+
+// The bodies' centres of mass, world-frame spins and symmetry axes (body frame e_z).
+std::vector<ParticleSample> particle_samples(const dem::RigidBodyStore& bodies, const dem::SpherocylinderBody& shape);
+std::vector<ParticleSample> particle_samples(const dem::RigidBodyStore& bodies, const dem::CylinderBody& shape);
+
+}  // namespace bagnold::homogenization
