@@ -4,10 +4,13 @@ add_library(bagnold_dem
   src/particles.cpp
   src/lees_edwards_box.cpp
   src/neighbor_list.cpp
+  src/neighbor_list_state.cpp
+  src/spatial_order.cpp
   src/velocity_verlet.cpp
   src/restitution.cpp
   src/packing.cpp
   src/contact_presets.cpp
+  src/rough_base.cpp
 )
 target_include_directories(bagnold_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bagnold_dem PUBLIC OpenMP::OpenMP_CXX)

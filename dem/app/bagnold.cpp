@@ -1,8 +1,9 @@
 // bagnold: the command-line front end of the toolkit.
 //
-//   bagnold shear-cell FILE.prm [--set "Section/Key=value"]... [--output DIR]
+//   bagnold shear-cell FILE.prm [--set "Section/Key=value"]... [--output DIR] [--resume]
 //   bagnold sweep FILE.prm [--set "Section/Key=value"]... [--output DIR]   (also under mpirun)
 //   bagnold advise FILE.prm [--set "Section/Key=value"]...
+//   bagnold dem FILE.prm [--set "Section/Key=value"]... [--output DIR]   (Scene/Preset = chute)
 //   bagnold params shear-cell|sweep
 //   bagnold version
 //
@@ -20,6 +21,8 @@
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/version.h"
 #include "chute_command.h"
+#include "dem_command.h"
+#include "dem_chute_parameters.h"
 #include "fit_command.h"
 #include "shear_cell.h"
 #include "shear_cell_command.h"
@@ -38,9 +41,11 @@ using cli::UsageError;
 const char* usage =
     "usage: bagnold COMMAND [ARGS]\n"
     "commands:\n"
-    "  shear-cell FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
+    "  shear-cell FILE.prm [--set \"Section/Key=value\"]... [--output DIR] [--resume]\n"
     "                      simple shear in a Lees-Edwards cell; writes DIR/results.h5 (DIR defaults to\n"
-    "                      the parameter file's name without .prm)\n"
+    "                      the parameter file's name without .prm), periodic DIR/checkpoint.h5 (Run/Checkpoint\n"
+    "                      interval ...) and particle snapshots (Output/Snapshot interval); --resume\n"
+    "                      continues a killed run from its checkpoint, bitwise as if uninterrupted\n"
     "  sweep FILE.prm [--set ...]... [--output DIR]\n"
     "                      shear-cell runs over a grid or list of parameter values, resumable; runs\n"
     "                      points as local processes, or as an MPI task farm under mpirun; writes\n"
@@ -53,15 +58,19 @@ const char* usage =
     "  chute FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
     "                      steady mu(I) chute flow (deal.II) against the Bagnold profile; writes\n"
     "                      DIR/summary.h5 and VTU\n"
-    "  params shear-cell|sweep|fit|chute\n"
+    "  dem FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
+    "                      a DEM scene with walls and gravity (Scene/Preset = chute: spheres down a rough\n"
+    "                      incline, depth profiles of velocity, solid fraction and stress); writes\n"
+    "                      DIR/results.h5\n"
+    "  params shear-cell|sweep|fit|chute|dem\n"
     "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
 
 int shear_cell(const std::vector<std::string>& args, const std::string& command_line) {
-  const cli::CommandArguments a = cli::parse_command_arguments("shear-cell", args);
+  const cli::CommandArguments a = cli::parse_command_arguments("shear-cell", args, /*resumable=*/true);
   if (a.help) { std::cout << usage; return ok; }
-  app::run_shear_cell_job({a.prm_file, a.overrides, a.output, command_line, /*show_progress=*/true});
+  app::run_shear_cell_job({a.prm_file, a.overrides, a.output, command_line, /*show_progress=*/true, a.resume});
   return ok;
 }
 
@@ -115,12 +124,13 @@ int advise(const std::vector<std::string>& args) {
 
 int params(const std::vector<std::string>& args) {
   if (args.size() == 1 && args[0] == "chute") return app::print_chute_parameters();
-  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute");
+  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute, dem");
   cli::ParameterHandler prm;
   if (args[0] == "shear-cell") app::declare_shear_cell_parameters(prm);
   else if (args[0] == "sweep") app::declare_sweep_parameters(prm);
   else if (args[0] == "fit") app::declare_fit_parameters(prm);
-  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit, chute)");
+  else if (args[0] == "dem") app::declare_dem_parameters(prm);
+  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit, chute, dem)");
   std::cout << prm.print_declarations();
   return ok;
 }
@@ -143,6 +153,7 @@ int main(int argc, char** argv) {
     if (command == "advise") return advise(args);
     if (command == "fit") return app::run_fit_command(args, command_line);
     if (command == "chute") return app::chute_command(args, command_line);
+    if (command == "dem") return app::run_dem_command(args, command_line);
     if (command == "params") return params(args);
     if (command == "version") {
       std::cout << "bagnold " << bagnold::version << " (" << bagnold::git_hash << ")\n";

@@ -36,9 +36,10 @@ hom::AngleDensity mean_density(std::span<const hom::AngleDensity> densities) {
 }
 }  // namespace
 
-MicrostructureSampler::MicrostructureSampler(double diameter, bool frictional)
+MicrostructureSampler::MicrostructureSampler(double diameter, bool frictional, MicrostructureRecords& records)
     : diameter_(diameter),
-      rattler_threshold_(frictional ? hom::frictional_rattler_threshold : hom::frictionless_rattler_threshold) {}
+      rattler_threshold_(frictional ? hom::frictional_rattler_threshold : hom::frictionless_rattler_threshold),
+      records_(records) {}
 
 MicrostructureSampler::Sample MicrostructureSampler::add(std::span<const hom::ParticleSample> particles,
                                                          std::span<const hom::ContactSample> contacts,
@@ -56,54 +57,56 @@ MicrostructureSampler::Sample MicrostructureSampler::add(std::span<const hom::Pa
   const dem::Vec3 L = box.lengths();
   const std::size_t bins =
       std::size_t(std::min(radial_range, 0.5 * std::min({L.x, L.y, L.z}) / diameter_) / radial_bin_width);
-  if (snapshots_.empty()) radial_bins_ = bins;
-  if (snapshots_.size() % radial_sample_interval == 0) {
-    std::vector<double> g(radial_bins_, nan);
-    if (bins >= radial_bins_ && radial_bins_ > 0) {
-      const double r_max = double(radial_bins_) * radial_bin_width * diameter_;
+  if (records_.snapshots.empty()) records_.radial_bins = bins;
+  const std::size_t radial_bins = records_.radial_bins;
+  if (records_.snapshots.size() % radial_sample_interval == 0) {
+    std::vector<double> g(radial_bins, nan);
+    if (bins >= radial_bins && radial_bins > 0) {
+      const double r_max = double(radial_bins) * radial_bin_width * diameter_;
       const std::vector<double> distances = hom::near_pair_distances(particles, box, r_max);
-      g = hom::radial_distribution_of_distances(particles.size(), box.volume(), distances, 0.0, r_max, radial_bins_).g;
+      g = hom::radial_distribution_of_distances(particles.size(), box.volume(), distances, 0.0, r_max, radial_bins).g;
     }
     const std::size_t contact_shell = std::size_t(std::lround(1.0 / radial_bin_width));
-    radial_sample_.push_back(snapshots_.size());
-    contact_g_.push_back(s.microstructure.oriented_particles == 0 && contact_shell < g.size() ? g[contact_shell] : nan);
-    radial_g_.push_back(std::move(g));
+    const bool spheres = s.microstructure.oriented_particles == 0;
+    records_.radial_sample.push_back(records_.snapshots.size());
+    records_.contact_g.push_back(spheres && contact_shell < g.size() ? g[contact_shell] : nan);
+    records_.radial_g.push_back(std::move(g));
   }
 
-  snapshots_.push_back(s.microstructure);
-  translational_temperature_.push_back(s.translational_temperature);
-  rotational_temperature_.push_back(s.rotational_temperature);
-  box_height_.push_back(L.y);
-  polar_.push_back(hom::polar_sums(contacts, polar_bins));
-  profiles_.push_back(hom::velocity_profile(particles, 0.0, L.y, velocity_profile_bins, shear_band_threshold));
+  records_.snapshots.push_back(s.microstructure);
+  records_.translational_temperature.push_back(s.translational_temperature);
+  records_.rotational_temperature.push_back(s.rotational_temperature);
+  records_.box_height.push_back(L.y);
+  records_.polar.push_back(hom::polar_sums(contacts, polar_bins));
+  records_.profiles.push_back(hom::velocity_profile(particles, 0.0, L.y, velocity_profile_bins, shear_band_threshold));
   if (s.microstructure.oriented_particles > 0) {
-    flow_plane_angle_.push_back(hom::flow_plane_angle_density(particles, orientation_bins));
-    flow_polar_angle_.push_back(hom::flow_polar_angle_density(particles, orientation_bins));
+    records_.flow_plane_angle.push_back(hom::flow_plane_angle_density(particles, orientation_bins));
+    records_.flow_polar_angle.push_back(hom::flow_polar_angle_density(particles, orientation_bins));
   }
   return s;
 }
 
 hom::SteadyStateDetection MicrostructureSampler::steady_state() const {
-  return hom::detect_microstructure_steady_state(snapshots_);
+  return hom::detect_microstructure_steady_state(records_.snapshots);
 }
 
 ShearCellMicrostructure MicrostructureSampler::summarize(const hom::SteadyStateDetection& window) const {
   const std::size_t first = window.first_steady_sample;
   const auto from_first = [first](const std::vector<double>& series) { return std::span<const double>(series).subspan(first); };
   ShearCellMicrostructure m;
-  m.summary = hom::summarize_microstructure(snapshots_, window);
-  m.translational_temperature = steady_mean(from_first(translational_temperature_));
-  m.rotational_temperature = steady_mean(from_first(rotational_temperature_));
+  m.summary = hom::summarize_microstructure(records_.snapshots, window);
+  m.translational_temperature = steady_mean(from_first(records_.translational_temperature));
+  m.rotational_temperature = steady_mean(from_first(records_.rotational_temperature));
   // The radial samples in the window (the last one if the window is shorter than their interval).
-  const std::size_t first_radial = std::min<std::size_t>(
-      std::lower_bound(radial_sample_.begin(), radial_sample_.end(), first) - radial_sample_.begin(),
-      radial_sample_.size() - 1);
-  m.contact_radial_distribution = std::isnan(contact_g_[first_radial])
+  const std::vector<std::size_t>& radial = records_.radial_sample;
+  const std::size_t first_radial =
+      std::min<std::size_t>(std::lower_bound(radial.begin(), radial.end(), first) - radial.begin(), radial.size() - 1);
+  m.contact_radial_distribution = std::isnan(records_.contact_g[first_radial])
                                       ? hom::SteadyMean{nan, nan, nan}
-                                      : steady_mean(std::span<const double>(contact_g_).subspan(first_radial));
+                                      : steady_mean(std::span<const double>(records_.contact_g).subspan(first_radial));
 
-  hom::PolarSums pooled = polar_[first];
-  for (std::size_t k = first + 1; k < polar_.size(); ++k) pooled += polar_[k];
+  hom::PolarSums pooled = records_.polar[first];
+  for (std::size_t k = first + 1; k < records_.polar.size(); ++k) pooled += records_.polar[k];
   m.contacts = hom::polar_distributions(pooled);
 
   // The window's mean profile: each bin's height and velocity weighted by its particle counts.
@@ -112,16 +115,16 @@ ShearCellMicrostructure MicrostructureSampler::summarize(const hom::SteadyStateD
   profile.mean_velocity_x.assign(velocity_profile_bins, 0.0);
   profile.particle_count.assign(velocity_profile_bins, 0.0);
   double height = 0.0;
-  for (std::size_t s = first; s < profiles_.size(); ++s) {
-    height += box_height_[s];
+  for (std::size_t s = first; s < records_.profiles.size(); ++s) {
+    height += records_.box_height[s];
     for (std::size_t k = 0; k < velocity_profile_bins; ++k) {
-      const double n = profiles_[s].particle_count[k];
-      profile.y[k] += n * profiles_[s].y[k];
-      profile.mean_velocity_x[k] += n * profiles_[s].mean_velocity_x[k];
+      const double n = records_.profiles[s].particle_count[k];
+      profile.y[k] += n * records_.profiles[s].y[k];
+      profile.mean_velocity_x[k] += n * records_.profiles[s].mean_velocity_x[k];
       profile.particle_count[k] += n;
     }
   }
-  const double window_samples = double(profiles_.size() - first);
+  const double window_samples = double(records_.profiles.size() - first);
   height /= window_samples;
   for (std::size_t k = 0; k < velocity_profile_bins; ++k) {
     const double n = profile.particle_count[k];
@@ -132,11 +135,11 @@ ShearCellMicrostructure MicrostructureSampler::summarize(const hom::SteadyStateD
   hom::fit_velocity_profile(profile, 0.0, height, shear_band_threshold);
 
   const double width = radial_bin_width * diameter_;
-  m.radial_distribution.g = mean_row(std::span(radial_g_).subspan(first_radial));
-  for (std::size_t k = 0; k < radial_bins_; ++k) m.radial_distribution.r.push_back((double(k) + 0.5) * width);
-  if (!flow_plane_angle_.empty()) {
-    m.flow_plane_angle = mean_density(std::span(flow_plane_angle_).subspan(first));
-    m.flow_polar_angle = mean_density(std::span(flow_polar_angle_).subspan(first));
+  m.radial_distribution.g = mean_row(std::span(records_.radial_g).subspan(first_radial));
+  for (std::size_t k = 0; k < records_.radial_bins; ++k) m.radial_distribution.r.push_back((double(k) + 0.5) * width);
+  if (!records_.flow_plane_angle.empty()) {
+    m.flow_plane_angle = mean_density(std::span(records_.flow_plane_angle).subspan(first));
+    m.flow_polar_angle = mean_density(std::span(records_.flow_polar_angle).subspan(first));
   }
   return m;
 }

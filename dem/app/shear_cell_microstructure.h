@@ -49,11 +49,28 @@ struct ShearCellMicrostructure {
   homogenization::AngleDensity flow_plane_angle, flow_polar_angle;
 };
 
+// What the sampler has recorded so far: per sample, and per radial sample for g. Part of the run's
+// state (shear_cell_state.h), so that a checkpoint holds it and a resumed run averages over the
+// samples taken before the interruption too.
+struct MicrostructureRecords {
+  std::size_t radial_bins = 0;  // fixed by the first sample's box
+  std::vector<homogenization::MicrostructureSnapshot> snapshots;
+  std::vector<double> translational_temperature, rotational_temperature, box_height;
+  std::vector<std::size_t> radial_sample;  // the samples g was measured on
+  std::vector<double> contact_g;
+  std::vector<std::vector<double>> radial_g;
+  std::vector<homogenization::PolarSums> polar;
+  std::vector<homogenization::VelocityProfile> profiles;
+  // Non-spherical bodies only (empty for spheres).
+  std::vector<homogenization::AngleDensity> flow_plane_angle, flow_polar_angle;
+};
+
 class MicrostructureSampler {
  public:
   // diameter: the (equivalent) particle diameter, the unit of the radial distribution;
-  // frictional: rattlers are bodies with fewer than 2 contacts, else fewer than 4.
-  MicrostructureSampler(double diameter, bool frictional);
+  // frictional: rattlers are bodies with fewer than 2 contacts, else fewer than 4;
+  // records: where the samples go, empty for a fresh run (it must outlive the sampler).
+  MicrostructureSampler(double diameter, bool frictional, MicrostructureRecords& records);
 
   // What the runner's time series takes from one sample.
   struct Sample {
@@ -74,15 +91,7 @@ class MicrostructureSampler {
  private:
   double diameter_;
   std::size_t rattler_threshold_;
-  std::size_t radial_bins_ = 0;  // fixed by the first sample's box
-  std::vector<homogenization::MicrostructureSnapshot> snapshots_;
-  std::vector<double> translational_temperature_, rotational_temperature_, box_height_;
-  std::vector<std::size_t> radial_sample_;  // the samples g was measured on
-  std::vector<double> contact_g_;
-  std::vector<homogenization::PolarSums> polar_;
-  std::vector<homogenization::VelocityProfile> profiles_;
-  std::vector<std::vector<double>> radial_g_;
-  std::vector<homogenization::AngleDensity> flow_plane_angle_, flow_polar_angle_;
+  MicrostructureRecords& records_;
 };
 
 }  // namespace bagnold::app

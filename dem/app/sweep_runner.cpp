@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "bagnold/cli/parameter_handler.h"
+#include "checkpoint.h"
 #include "shear_cell.h"
 #include "shear_cell_command.h"
 
@@ -143,7 +144,8 @@ pid_t spawn_point(const SweepDefinition& sweep, const SweepRunOptions& options, 
   const fs::path folder = point_folder(options.output, p);
   std::vector<std::string> args = {options.executable, "shear-cell", sweep.base_file};
   for (const std::string& o : point_overrides(sweep, p)) args.insert(args.end(), {"--set", o});
-  args.insert(args.end(), {"--output", folder.string()});
+  // A point killed with the sweep continues from its checkpoint (or starts afresh if it had none).
+  args.insert(args.end(), {"--output", folder.string(), "--resume"});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -238,7 +240,7 @@ void run_mpi_worker(const SweepDefinition& sweep, const SweepRunOptions& options
     bool failed = false;
     try {
       run_shear_cell_job({sweep.base_file, point_overrides(sweep, p), folder.string(),
-                          "bagnold sweep (MPI worker)", /*show_progress=*/false});
+                          "bagnold sweep (MPI worker)", /*show_progress=*/false, /*resume=*/true});
     } catch (const std::exception& e) {
       record_failure(folder, e.what());
       failed = true;
@@ -283,6 +285,8 @@ SweepOutcome run_sweep(const SweepDefinition& sweep, const SweepRunOptions& opti
       if (row.status == PointStatus::finished) ++finished;
       else if (row.status == PointStatus::failed && !sweep.retry_failed) ++failed_before;
       else if (row.status == PointStatus::not_run || sweep.retry_failed) {
+        // An interrupted point resumes from its checkpoint; a failed one retried starts afresh.
+        if (row.status == PointStatus::failed) fs::remove(point_folder(options.output, p) / checkpoint_file_name);
         fs::remove(point_folder(options.output, p) / "failed.json");
         todo.push_back(p);
       }

@@ -32,6 +32,13 @@ class NeighborList {
 
   bool needs_rebuild(const LeesEdwardsBox& box) const;
 
+  // Follows a renumbering of the particles: new_index[old] is the particle's new index, or
+  // `removed` for a particle that left the store. Pairs and their history move with the particles
+  // (pairs with a removed particle are dropped), so the list stays valid without a rebuild and the
+  // next build carries the history over as usual.
+  static constexpr std::uint32_t removed = ~std::uint32_t(0);
+  void renumber(const std::vector<std::uint32_t>& new_index);
+
   // Called by the integrator: adds the step's non-affine displacement of each particle and returns
   // the running maximum of |u|^2 since the last build.
   std::vector<Vec3>& nonaffine_displacement() { return displacement_; }
@@ -53,6 +60,17 @@ class NeighborList {
   const std::vector<std::uint32_t>& row_begin() const { return row_begin_; }
   const std::vector<std::uint32_t>& neighbor() const { return neighbor_; }
   const std::vector<double>& history() const { return history_; }
+
+  // Everything the list holds, for checkpoints: restore(state()) gives back this very list.
+  struct State {
+    std::vector<std::uint32_t> row_begin, neighbor;
+    std::vector<double> history;
+    std::vector<Vec3> displacement;
+    double max_displacement2 = 0, strain_at_build = 0, height_at_build = 0, pair_range = 0;
+    std::size_t builds = 0;
+  };
+  State state() const;
+  void restore(State state);  // throws std::invalid_argument on inconsistent sizes
 
  private:
   int history_size_;

@@ -3,9 +3,16 @@
 //   box offset advance -> first half-kick + drift + wrap -> neighbour rebuild if needed
 //   -> contact forces (+ body forces) -> second half-kick.
 // Templated on the contact law so that the pair loop is compiled for exactly the physics in use.
+//
+// At every neighbour-list rebuild the particles are put in spatial order (spatial_order.h), so
+// particle indices change then; ParticleStore::tag is the identity that survives it. Order::keep
+// keeps the caller's order instead (for tests that follow particle 0 and particle 1).
+#include <algorithm>
 #include <functional>
+#include <vector>
 
 #include "bagnold/dem/contact_force_loop.h"
+#include "bagnold/dem/spatial_order.h"
 #include "bagnold/dem/velocity_verlet.h"
 
 namespace bagnold::dem {
@@ -13,11 +20,14 @@ namespace bagnold::dem {
 template <class Law>
 class SphereSimulation {
  public:
-  SphereSimulation(ParticleStore particles, LeesEdwardsBox box, Law law, double dt, double skin, int threads)
+  enum class Order { spatial, keep };
+
+  SphereSimulation(ParticleStore particles, LeesEdwardsBox box, Law law, double dt, double skin, int threads,
+                   Order order = Order::spatial)
       : particles_(std::move(particles)), box_(box), law_(law), list_(Law::history_size, skin, threads), dt_(dt),
-        threads_(threads) {
-    list_.build(particles_, box_);
-    compute_forces(false);
+        threads_(threads), order_(order) {
+    rebuild();
+    compute_forces(false, 0.0);
   }
 
   // Advances by one step; with gather = true the contact sums of the new configuration are
@@ -25,11 +35,12 @@ class SphereSimulation {
   // the forces are computed from (half-step velocities, the history before the update).
   void step(bool gather = false, const std::function<void(const SphereSimulation&)>& before_forces = {}) {
     box_.advance(dt_);
-    velocity_verlet_first_half(particles_, box_, list_, dt_, threads_);
-    if (list_.needs_rebuild(box_)) list_.build(particles_, box_);
+    scratch_.prepare(threads_, particles_.size(), list_);  // no-op unless the list or particles changed
+    velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.blocks());
+    if (list_.needs_rebuild(box_)) rebuild();
     if (before_forces) before_forces(*this);
-    compute_forces(gather);
-    velocity_verlet_second_half(particles_, dt_, threads_);
+    compute_forces(gather, double(steps_ + 1) * dt_);
+    velocity_verlet_second_half(particles_, dt_, scratch_.blocks());
     ++steps_;
   }
 
@@ -39,8 +50,24 @@ class SphereSimulation {
     box_.scale_height(scale);
   }
 
+  // Resumes from a checkpoint (the particles, forces included, are restored through particles()).
+  void restore(const LeesEdwardsBox& box, NeighborList::State list, std::uint64_t steps) {
+    box_ = box;
+    list_.restore(std::move(list));
+    scratch_ = ForceScratch{};  // its row blocks belong to the list it saw last
+    steps_ = steps;
+  }
+
   // Optional external force per particle, added after the contact forces (gravity, fields).
   void set_body_force(std::function<void(ParticleStore&)> f) { body_force_ = std::move(f); }
+
+  // External forces (walls, gravity), added after the contact forces in the order added; each gets
+  // the particles and the time t = steps * dt its forces belong to. Applied at once to the current
+  // forces, so that the first half-kick already feels them.
+  void add_external_force(std::function<void(ParticleStore&, double)> f) {
+    f(particles_, double(steps_) * dt_);
+    external_forces_.push_back(std::move(f));
+  }
 
   const ParticleStore& particles() const { return particles_; }
   ParticleStore& particles() { return particles_; }
@@ -55,12 +82,24 @@ class SphereSimulation {
   int threads() const { return threads_; }
 
  private:
-  void compute_forces(bool gather) {
+  // Spatial re-sort (the list and its history follow the particles), then a fresh list.
+  void rebuild() {
+    if (order_ == Order::spatial && !particles_.radius.empty()) {
+      const double r_max = *std::max_element(particles_.radius.begin(), particles_.radius.end());
+      const std::vector<std::uint32_t> order = cell_order(particles_, box_.lengths(), 2.0 * r_max + list_.skin());
+      particles_.reorder(order);
+      if (list_.rows() == particles_.size() && list_.builds() > 0) list_.renumber(inverse_permutation(order));
+    }
+    list_.build(particles_, box_);
+  }
+
+  void compute_forces(bool gather, double time) {
     if (gather)
       compute_contact_forces<Law, true>(particles_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
     else
       compute_contact_forces<Law, false>(particles_, box_, list_, law_, dt_, threads_, scratch_, nullptr);
     if (body_force_) body_force_(particles_);
+    for (auto& f : external_forces_) f(particles_, time);
   }
 
   ParticleStore particles_;
@@ -70,8 +109,10 @@ class SphereSimulation {
   ForceScratch scratch_;
   ContactSums sums_;
   std::function<void(ParticleStore&)> body_force_;
+  std::vector<std::function<void(ParticleStore&, double)>> external_forces_;
   double dt_;
   int threads_;
+  Order order_;
   std::uint64_t steps_ = 0;
 };
 

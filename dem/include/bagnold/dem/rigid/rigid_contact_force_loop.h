@@ -8,6 +8,8 @@
 // rigid_pair_contact.h, shared with the samplers that re-evaluate contacts.
 #include <algorithm>
 
+#include "bagnold/dem/contact/law.h"
+#include "bagnold/dem/lees_edwards_box.h"
 #include "bagnold/dem/pair_loop_threads.h"
 #include "bagnold/dem/rigid/rigid_pair_contact.h"
 
@@ -26,7 +28,8 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const L
   const double smallest = shape.smallest_dimension();
   const double reach = 2.0 * shape.bounding_radius();
 
-  for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, [&](std::uint32_t i, Vec3* F, Vec3* T,
+  for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, [&](std::uint32_t i, const BlockAccumulator& F,
+                                                                          const BlockAccumulator& T,
                                                                           ContactSums& local) {
     const PosedBody<Shape> body_i = posed_body(s, shape, i, p.position[i]);
     Vec3 fi{}, ti{};
