@@ -1,7 +1,9 @@
 #include "checkpoint.h"
 
 #include <algorithm>
+#include <complex>
 #include <map>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,6 +16,8 @@
 namespace bagnold::app {
 
 namespace {
+
+namespace hom = homogenization;
 
 constexpr double format_version = 1;
 
@@ -34,13 +38,205 @@ const std::pair<const char*, SeriesColumn> series_columns[] = {
     {"pressure_kinetic", &ShearCellTimeSeries::pressure_kinetic},
     {"shear_stress_kinetic", &ShearCellTimeSeries::shear_stress_kinetic},
     {"granular_temperature", &ShearCellTimeSeries::granular_temperature},
+    {"rotational_temperature", &ShearCellTimeSeries::rotational_temperature},
     {"coordination_number", &ShearCellTimeSeries::coordination_number},
+    {"rattler_fraction", &ShearCellTimeSeries::rattler_fraction},
     {"solid_fraction", &ShearCellTimeSeries::solid_fraction},
     {"box_height", &ShearCellTimeSeries::box_height},
     {"max_overlap", &ShearCellTimeSeries::max_overlap},
     {"order_parameter", &ShearCellTimeSeries::order_parameter},
     {"director_angle", &ShearCellTimeSeries::director_angle},
     {"a_eff", &ShearCellTimeSeries::a_eff}};
+
+using PolarColumn = std::vector<double> hom::PolarSums::*;
+const std::pair<const char*, PolarColumn> polar_columns[] = {
+    {"contacts", &hom::PolarSums::contacts}, {"normal_force", &hom::PolarSums::normal_force},
+    {"tangential_force", &hom::PolarSums::tangential_force}, {"normal_branch", &hom::PolarSums::normal_branch},
+    {"tangential_branch", &hom::PolarSums::tangential_branch}};
+using ProfileColumn = std::vector<double> hom::VelocityProfile::*;
+const std::pair<const char*, ProfileColumn> profile_columns[] = {
+    {"y", &hom::VelocityProfile::y},
+    {"mean_velocity_x", &hom::VelocityProfile::mean_velocity_x},
+    {"particle_count", &hom::VelocityProfile::particle_count}};
+using ProfileScalar = double hom::VelocityProfile::*;
+const std::pair<const char*, ProfileScalar> profile_scalars[] = {
+    {"fitted_shear_rate", &hom::VelocityProfile::fitted_shear_rate},
+    {"fitted_velocity_at_centre", &hom::VelocityProfile::fitted_velocity_at_centre},
+    {"relative_deviation", &hom::VelocityProfile::relative_deviation}};
+using DensityList = std::vector<hom::AngleDensity> MicrostructureRecords::*;
+const std::pair<const char*, DensityList> angle_densities[] = {
+    {"flow_plane_angle", &MicrostructureRecords::flow_plane_angle},
+    {"flow_polar_angle", &MicrostructureRecords::flow_polar_angle}};
+
+// The doubles of a microstructure snapshot by name, each field as consecutive doubles (an Eigen
+// matrix column-major, a complex number real part first), so that writing and reading walk the same
+// list; oriented_particles, a count, is stored on its own.
+std::vector<std::pair<std::string, std::span<double>>> snapshot_fields(hom::MicrostructureSnapshot& m) {
+  const auto one = [](double& x) { return std::span<double>(&x, 1); };
+  const auto complex = [](std::complex<double>& z) { return std::span<double>(reinterpret_cast<double*>(&z), 2); };
+  hom::ContactHarmonics& h = m.harmonics;
+  std::vector<std::pair<std::string, std::span<double>>> fields = {
+      {"order_tensor", {m.order.order_tensor.data(), 9}},
+      {"order_parameter", one(m.order.order_parameter)},
+      {"director", {m.order.director.data(), 3}},
+      {"director_angle", one(m.order.director_angle)},
+      {"effective_projected_area", one(m.effective_projected_area)},
+      {"mean_contacts", one(m.coordination.mean_contacts)},
+      {"rattler_fraction", one(m.coordination.rattler_fraction)},
+      {"network_mean_contacts", one(m.coordination.network_mean_contacts)},
+      {"contacts", one(m.contacts)},
+      {"contact_fabric", {m.contact_fabric.data(), 9}},
+      {"branch_fabric", {m.branch_fabric.data(), 9}},
+      {"harmonics/count", one(h.count)},
+      {"harmonics/normal_force", one(h.normal_force)},
+      {"harmonics/normal_branch", one(h.normal_branch)},
+      {"harmonics/contact_moment", complex(h.contact_moment)},
+      {"harmonics/normal_force_moment", complex(h.normal_force_moment)},
+      {"harmonics/tangential_force_moment", complex(h.tangential_force_moment)},
+      {"harmonics/normal_branch_moment", complex(h.normal_branch_moment)},
+      {"harmonics/tangential_branch_moment", complex(h.tangential_branch_moment)}};
+  const char* const names[] = {"a_c", "a_n", "a_t", "a_ln", "a_lt"};  // the order of anisotropy_kinds
+  for (std::size_t k = 0; k < hom::anisotropy_kinds.size(); ++k) {
+    hom::PlaneAnisotropy& a = m.anisotropies.*hom::anisotropy_kinds[k];
+    fields.push_back({std::string("anisotropies/") + names[k], one(a.magnitude)});
+    fields.push_back({std::string("anisotropy_directions/") + names[k], one(a.direction)});
+  }
+  return fields;
+}
+
+// A record's member, from a const record or not.
+template <class Member>
+auto member(Member m) {
+  return [m](auto& record) -> auto& { return record.*m; };
+}
+
+// One record per row: the `width` doubles that row(record) holds.
+template <class Record, class Row>
+void write_rows(Hdf5File& f, const std::string& path, const std::vector<Record>& records, Row row, std::size_t width) {
+  std::vector<double> flat;
+  for (const Record& r : records) {
+    const std::vector<double>& x = row(r);
+    if (x.size() != width)
+      throw std::logic_error("checkpoint: " + path + " has a row not " + std::to_string(width) + " long");
+    flat.insert(flat.end(), x.begin(), x.end());
+  }
+  f.write_matrix(path, flat.data(), records.size(), width);
+}
+
+template <class Record, class Row>
+void read_rows(const Hdf5Reader& f, const std::string& path, std::vector<Record>& records, Row row, std::size_t width) {
+  const std::vector<double> flat = f.doubles(path);
+  if (flat.size() != records.size() * width)
+    throw std::runtime_error("checkpoint: " + path + " does not hold " + std::to_string(records.size()) + " rows of " +
+                             std::to_string(width));
+  for (std::size_t k = 0; k < records.size(); ++k)
+    row(records[k]).assign(flat.begin() + k * width, flat.begin() + (k + 1) * width);
+}
+
+// One number per record (a flag as 0 or 1).
+template <class Record, class T>
+void write_column(Hdf5File& f, const std::string& path, const std::vector<Record>& records, T Record::*field) {
+  std::vector<double> column;
+  for (const Record& r : records) column.push_back(double(r.*field));
+  f.write(path, column);
+}
+
+template <class Record, class T>
+void read_column(const Hdf5Reader& f, const std::string& path, std::vector<Record>& records, T Record::*field) {
+  const std::vector<double> column = f.doubles(path);
+  if (column.size() != records.size()) throw std::runtime_error("checkpoint: " + path + " does not fit the samples");
+  for (std::size_t k = 0; k < records.size(); ++k) records[k].*field = T(column[k]);
+}
+
+void write_microstructure(Hdf5File& f, const MicrostructureRecords& r) {
+  const std::string g = "/run/microstructure/";
+  f.write(g + "radial_bins", std::vector<std::uint64_t>{r.radial_bins});
+  std::vector<std::uint64_t> oriented;
+  for (const hom::MicrostructureSnapshot& m : r.snapshots) oriented.push_back(m.oriented_particles);
+  f.write(g + "snapshots/oriented_particles", oriented);
+  hom::MicrostructureSnapshot layout;
+  const auto fields = snapshot_fields(layout);
+  std::vector<std::vector<double>> columns(fields.size());
+  for (hom::MicrostructureSnapshot m : r.snapshots) {  // a copy: snapshot_fields hands out writable views
+    const auto values = snapshot_fields(m);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      columns[i].insert(columns[i].end(), values[i].second.begin(), values[i].second.end());
+  }
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    f.write_matrix(g + "snapshots/" + fields[i].first, columns[i].data(), r.snapshots.size(), fields[i].second.size());
+  f.write(g + "translational_temperature", r.translational_temperature, "m^2/s^2");
+  f.write(g + "rotational_temperature", r.rotational_temperature, "m^2/s^2");
+  f.write(g + "box_height", r.box_height, "m");
+  f.write(g + "radial_sample", std::vector<std::uint64_t>(r.radial_sample.begin(), r.radial_sample.end()));
+  f.write(g + "contact_g", r.contact_g, "1");
+  write_rows(f, g + "radial_g", r.radial_g, [](auto& row) -> auto& { return row; }, r.radial_bins);
+  for (const auto& [name, column] : polar_columns)
+    write_rows(f, g + "polar/" + name, r.polar, member(column), polar_bins);
+  for (const auto& [name, column] : profile_columns)
+    write_rows(f, g + "profiles/" + name, r.profiles, member(column), velocity_profile_bins);
+  for (const auto& [name, scalar] : profile_scalars) write_column(f, g + "profiles/" + name, r.profiles, scalar);
+  write_column(f, g + "profiles/shear_banded", r.profiles, &hom::VelocityProfile::shear_banded);
+  for (const auto& [name, list] : angle_densities) {
+    write_column(f, g + name + "/lower", r.*list, &hom::AngleDensity::lower);
+    write_column(f, g + name + "/upper", r.*list, &hom::AngleDensity::upper);
+    write_rows(f, g + name + "/density", r.*list, member(&hom::AngleDensity::density), orientation_bins);
+  }
+}
+
+// `samples`: the length of the time series, which every per-sample record must have.
+MicrostructureRecords read_microstructure(const Hdf5Reader& f, std::size_t samples, const std::string& where) {
+  const std::string g = "/run/microstructure/";
+  MicrostructureRecords r;
+  const std::vector<std::uint64_t> bins = f.uint64s(g + "radial_bins");
+  if (bins.size() != 1) throw std::runtime_error(where + g + "radial_bins is not one number");
+  r.radial_bins = bins[0];
+  const std::vector<std::uint64_t> oriented = f.uint64s(g + "snapshots/oriented_particles");
+  r.snapshots.resize(oriented.size());
+  for (std::size_t k = 0; k < oriented.size(); ++k) r.snapshots[k].oriented_particles = oriented[k];
+  hom::MicrostructureSnapshot layout;
+  const auto fields = snapshot_fields(layout);
+  std::vector<std::vector<double>> columns;
+  for (const auto& [name, values] : fields) {
+    columns.push_back(f.doubles(g + "snapshots/" + name));
+    if (columns.back().size() != r.snapshots.size() * values.size())
+      throw std::runtime_error(where + g + "snapshots/" + name + " does not fit the snapshots");
+  }
+  for (std::size_t k = 0; k < r.snapshots.size(); ++k) {
+    const auto values = snapshot_fields(r.snapshots[k]);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      std::copy_n(columns[i].begin() + k * values[i].second.size(), values[i].second.size(), values[i].second.begin());
+  }
+  r.translational_temperature = f.doubles(g + "translational_temperature");
+  r.rotational_temperature = f.doubles(g + "rotational_temperature");
+  r.box_height = f.doubles(g + "box_height");
+  for (std::size_t size : {r.snapshots.size(), r.translational_temperature.size(), r.rotational_temperature.size(),
+                           r.box_height.size()})
+    if (size != samples) throw std::runtime_error(where + "the microstructure records do not fit the time series");
+  const std::vector<std::uint64_t> radial_sample = f.uint64s(g + "radial_sample");
+  r.radial_sample.assign(radial_sample.begin(), radial_sample.end());
+  r.contact_g = f.doubles(g + "contact_g");
+  if (r.contact_g.size() != r.radial_sample.size())
+    throw std::runtime_error(where + "the radial distribution records differ in length");
+  r.radial_g.resize(r.radial_sample.size());
+  read_rows(f, g + "radial_g", r.radial_g, [](auto& row) -> auto& { return row; }, r.radial_bins);
+  r.polar.resize(samples);
+  for (const auto& [name, column] : polar_columns)
+    read_rows(f, g + "polar/" + name, r.polar, member(column), polar_bins);
+  r.profiles.resize(samples);
+  for (const auto& [name, column] : profile_columns)
+    read_rows(f, g + "profiles/" + name, r.profiles, member(column), velocity_profile_bins);
+  for (const auto& [name, scalar] : profile_scalars) read_column(f, g + "profiles/" + name, r.profiles, scalar);
+  read_column(f, g + "profiles/shear_banded", r.profiles, &hom::VelocityProfile::shear_banded);
+  // Orientation densities come with the samples of non-spherical bodies only.
+  const std::size_t oriented_samples = std::count_if(oriented.begin(), oriented.end(), [](auto n) { return n > 0; });
+  for (const auto& [name, list] : angle_densities) {
+    (r.*list).resize(oriented_samples);
+    read_column(f, g + name + "/lower", r.*list, &hom::AngleDensity::lower);
+    read_column(f, g + name + "/upper", r.*list, &hom::AngleDensity::upper);
+    read_rows(f, g + name + "/density", r.*list, member(&hom::AngleDensity::density), orientation_bins);
+  }
+  return r;
+}
 
 std::vector<double> flatten(const std::vector<Vec3>& v) {
   std::vector<double> out;
@@ -137,6 +333,7 @@ void write_checkpoint(const std::filesystem::path& path, const ShearCellState& s
     write_tensors(f, "/run/stress_kinetic", st.stress_kinetic);
     write_tensors(f, "/run/stress_collisional", st.stress_collisional);
     for (const auto& [name, column] : series_columns) f.write(std::string("/run/series/") + name, st.series.*column);
+    write_microstructure(f, st.microstructure);
     std::vector<std::uint64_t> snapshot_steps;
     std::vector<double> snapshot_strains, snapshot_times;
     for (const SnapshotRecord& r : st.snapshots) {
@@ -218,6 +415,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
       throw std::runtime_error(where + "the time series differ in length");
   if (st.stress_kinetic.size() != samples || st.stress_collisional.size() != samples)
     throw std::runtime_error(where + "the stress samples do not fit the time series");
+  st.microstructure = read_microstructure(f, samples, where);
   const std::vector<std::uint64_t> snapshot_steps = f.uint64s("/run/snapshots/step");
   const std::vector<double> strains = f.doubles("/run/snapshots/strain"), times = f.doubles("/run/snapshots/time");
   if (strains.size() != snapshot_steps.size() || times.size() != snapshot_steps.size())

@@ -11,7 +11,14 @@
 //   /neighbors/{row_begin, neighbor, history, displacement (N x 3), max_displacement2,
 //               strain_at_build, height_at_build, pair_range, builds}
 //   /run/{steps, initial_box_height, max_overlap, max_approach_speed, wall_time,
-//         stress_kinetic, stress_collisional (samples x 9), series/*, snapshots/{step, strain, time}}
+//         stress_kinetic, stress_collisional (samples x 9), series/*, snapshots/{step, strain, time},
+//         microstructure/*}
+//   /run/microstructure/: the sampler's records (MicrostructureRecords), one row per sample:
+//         radial_bins; snapshots/{oriented_particles, order_tensor, director, fabrics (x 9, x 3;
+//         column-major), harmonics/* (moments as real, imaginary), anisotropies/*, ...};
+//         translational_temperature, rotational_temperature, box_height; polar/*, profiles/*;
+//         per radial sample radial_sample, contact_g, radial_g (x radial_bins); non-spherical
+//         bodies flow_plane_angle/, flow_polar_angle/{lower, upper, density}
 //   attributes of /: format_version, parameters and the provenance of results.h5.
 #include <filesystem>
 #include <string>

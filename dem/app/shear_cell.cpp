@@ -15,9 +15,9 @@
 #include "bagnold/dem/sphere_simulation.h"
 #include "bagnold/dem/time_step.h"
 #include "bagnold/fitting/kinetic_theory.h"
-#include "bagnold/homogenization/orientation_order.h"
-#include "bagnold/homogenization/projected_area.h"
-#include "bagnold/homogenization/stress.h"
+#include "bagnold/homogenization/engine_contact_samples.h"
+#include "bagnold/homogenization/engine_particle_samples.h"
+#include "bagnold/homogenization/snapshot_stress.h"
 #include "bagnold/homogenization/time_series_statistics.h"
 #include "shear_cell_state.h"
 
@@ -44,27 +44,30 @@ double impact_speed_scale(const ShearCellSettings& s, double box_height) {
   return std::min(v, s.shear_rate * box_height);  // no impact is faster than the box's velocity difference
 }
 
-// Orientation statistics of rigid bodies from their symmetry axes (the rod axis, or a disk's normal:
-// the axis the review's S and A_eff refer to). Spheres have none.
+// The particles of a sphere or rigid-body simulation as the homogenization library takes them.
 template <class Simulation>
-void sample_orientations(const Simulation& sim, ShearCellTimeSeries& ts) {
-  if constexpr (requires { sim.state().orientation; }) {
-    using Shape = std::decay_t<decltype(sim.shape())>;
-    const auto& shape = sim.shape();
-    const bool cylinder = std::is_same_v<Shape, dem::CylinderBody>;
-    std::vector<hom::ParticleSample> bodies(sim.state().orientation.size());
-    for (std::size_t k = 0; k < bodies.size(); ++k) {
-      hom::ParticleSample& b = bodies[k];
-      b.axis = dem::body_axis(sim.state().orientation[k]);
-      b.shape = cylinder ? hom::ShapeKind::cylinder : hom::ShapeKind::spherocylinder;
-      b.diameter = 2.0 * shape.radius;
-      b.length = 2.0 * shape.half_length + (cylinder ? 0.0 : 2.0 * shape.radius);
-    }
-    const hom::OrientationOrder order = hom::orientation_order(bodies);
-    ts.order_parameter.push_back(order.order_parameter);
-    ts.director_angle.push_back(order.director_angle);
-    ts.a_eff.push_back(hom::effective_projected_area(bodies));
-  }
+std::vector<hom::ParticleSample> particle_samples(const Simulation& sim) {
+  if constexpr (requires { sim.state().orientation; })
+    return hom::particle_samples(sim.state(), sim.shape());
+  else
+    return hom::particle_samples(sim.particles());
+}
+
+// Its contacts, re-evaluated on copies of their history (engine_contact_samples.h); called from the
+// step's before_forces hook, so that they carry the forces the step applies.
+template <class Simulation>
+std::vector<hom::ContactSample> contact_samples(const Simulation& sim) {
+  if constexpr (requires { sim.state().orientation; })
+    return hom::rigid_contact_samples(sim.state(), sim.shape(), sim.box(), sim.neighbors(), sim.law(), sim.time_step());
+  else
+    return hom::sphere_contact_samples(sim.particles(), sim.box(), sim.neighbors(), sim.law(), sim.time_step());
+}
+
+Tensor3 to_tensor(const Eigen::Matrix3d& m) {
+  Tensor3 t;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.a[i][j] = m(i, j);
+  return t;
 }
 
 double sum_volume(const dem::ParticleStore& p) {
@@ -127,6 +130,8 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   const std::uint64_t servo_interval = std::min<std::uint64_t>(steps_per_sample, 10);
   const std::size_t samples_per_check = std::max<std::size_t>(1, std::llround(1.0 / s.sample_strain));
 
+  MicrostructureSampler microstructure(s.diameter, s.material.friction > 0.0, run.microstructure);
+  std::vector<hom::ContactSample> contacts;  // of the sampling step, taken where its forces are computed
   ShearCellTimeSeries& ts = run.series;
   Clock::time_point last_report = start, last_checkpoint = start;
   std::uint64_t last_checkpoint_step = sim.steps();
@@ -136,10 +141,8 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   const auto sample_now = [&]() {
     const auto& box = sim.box();
     const dem::ContactSums& c = sim.contact_sums();
-    const Tensor3 kinetic = hom::kinetic_stress(sim.particles(), box);
-    const Tensor3 collisional = hom::collisional_stress(c.virial, box.volume());
-    Tensor3 total = kinetic;
-    total += collisional;
+    const MicrostructureSampler::Sample m = microstructure.add(particle_samples(sim), contacts, box);
+    const Eigen::Matrix3d total = m.kinetic_stress + m.contact_stress;
     const double p = hom::pressure(total), tau = hom::shear_stress(total);
     run.max_overlap = std::max(run.max_overlap, c.max_overlap_ratio);
     run.max_approach_speed = std::max(run.max_approach_speed, c.max_approach_speed);
@@ -159,20 +162,27 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
       m << ".";
       throw NumericalInstability(m.str());
     }
-    run.stress_kinetic.push_back(kinetic);
-    run.stress_collisional.push_back(collisional);
+    run.stress_kinetic.push_back(to_tensor(m.kinetic_stress));
+    run.stress_collisional.push_back(to_tensor(m.contact_stress));
     ts.strain.push_back(box.strain());
     ts.pressure.push_back(p);
     ts.shear_stress.push_back(tau);
-    ts.pressure_kinetic.push_back(hom::pressure(kinetic));
-    ts.shear_stress_kinetic.push_back(hom::shear_stress(kinetic));
-    ts.granular_temperature.push_back(hom::granular_temperature(sim.particles(), box));
-    ts.coordination_number.push_back(2.0 * double(c.contacts) / double(sim.particles().size()));
+    ts.pressure_kinetic.push_back(hom::pressure(m.kinetic_stress));
+    ts.shear_stress_kinetic.push_back(hom::shear_stress(m.kinetic_stress));
+    ts.granular_temperature.push_back(m.translational_temperature);
+    ts.rotational_temperature.push_back(m.rotational_temperature);
+    ts.coordination_number.push_back(m.microstructure.coordination.mean_contacts);
+    ts.rattler_fraction.push_back(m.microstructure.coordination.rattler_fraction);
     ts.solid_fraction.push_back(solid_volume / box.volume());
     ts.box_height.push_back(box.lengths().y);
     ts.max_overlap.push_back(c.max_overlap_ratio);
-    sample_orientations(sim, ts);
+    if (m.microstructure.oriented_particles > 0) {
+      ts.order_parameter.push_back(m.microstructure.order.order_parameter);
+      ts.director_angle.push_back(m.microstructure.order.director_angle);
+      ts.a_eff.push_back(m.microstructure.effective_projected_area);
+    }
   };
+  const auto take_contacts = [&](const Simulation& at_forces) { contacts = contact_samples(at_forces); };
 
   // Snapshots at the first step past each multiple of the strain interval and every so many steps.
   const auto snapshot = [&]() {
@@ -201,12 +211,16 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   while (true) {
     for (std::uint64_t k = 1; k <= steps_per_sample; ++k) {
       const bool servo_step = servo && k % servo_interval == 0;
-      sim.step(k == steps_per_sample || servo_step);
+      if (k == steps_per_sample)
+        sim.step(true, take_contacts);
+      else
+        sim.step(servo_step);
       if (servo_step) {
         // Height servo on sigma_yy: relative height rate = gain * shear_rate * (sigma_yy - P) / P,
         // limited to 0.1% per update so that a stress spike cannot collapse the box.
         const auto& box = sim.box();
-        const double syy = hom::kinetic_stress(sim.particles(), box).a[1][1] +
+        const hom::SimpleShearFlow flow{s.shear_rate, 0.5 * box.lengths().y};
+        const double syy = hom::kinetic_stress(particle_samples(sim), box.volume(), flow)(1, 1) +
                            sim.contact_sums().virial.a[1][1] / box.volume();
         const double rate = s.servo_gain * s.shear_rate * (syy - s.pressure) / s.pressure;
         sim.scale_height(1.0 + std::clamp(rate * dt * double(servo_interval), -1e-3, 1e-3));
@@ -248,9 +262,16 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   if (hooks.snapshot && run.snapshots.back().step != sim.steps()) snapshot();
 
   // ---- steady-state averages ----
+  // One window for every average: after the transients of the stresses (MSER-5 on p and tau) and
+  // of the microstructure (on Z and S, microstructure_summary.h), whichever ends last.
   p_avg = hom::steady_state_average(ts.pressure);
   tau_avg = hom::steady_state_average(ts.shear_stress);
-  const std::size_t first = std::max(p_avg.detection.first_steady_sample, tau_avg.detection.first_steady_sample);
+  const hom::SteadyStateDetection micro = microstructure.steady_state();
+  const std::size_t first = std::max({p_avg.detection.first_steady_sample, tau_avg.detection.first_steady_sample,
+                                      micro.first_steady_sample});
+  result.microstructure =
+      microstructure.summarize({first, p_avg.detection.steady && tau_avg.detection.steady && micro.steady});
+  result.first_steady_sample = first;
   std::vector<double> mu(ts.pressure.size());
   for (std::size_t k = 0; k < mu.size(); ++k) mu[k] = ts.shear_stress[k] / ts.pressure[k];
   const auto steady = [&](const std::vector<double>& x) {
@@ -265,13 +286,7 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
                                     result.shear_stress.standard_error / stress_unit};
   result.friction_coefficient = est(steady(mu));
   result.granular_temperature = est(steady(ts.granular_temperature));
-  result.coordination_number = est(steady(ts.coordination_number));
   result.solid_fraction = est(steady(ts.solid_fraction));
-  if (!ts.order_parameter.empty()) {
-    result.order_parameter = est(steady(ts.order_parameter));
-    result.director_angle = est(steady(ts.director_angle));
-    result.a_eff = est(steady(ts.a_eff));
-  }
   const double inertial = s.shear_rate * s.diameter / std::sqrt(result.pressure.mean / s.material.density);
   result.inertial_number = {inertial, 0.5 * inertial * result.pressure.standard_error / result.pressure.mean};
   const hom::BlockAverage tau_block = steady(ts.shear_stress);

@@ -34,6 +34,7 @@ struct ShearCellState {
   double initial_box_height = 0;               // m; the impact speed scale, hence the time step, derive from it
   ShearCellTimeSeries series;
   std::vector<Tensor3> stress_kinetic, stress_collisional;  // per sample, Pa
+  MicrostructureRecords microstructure;        // the sampler's records (shear_cell_microstructure.h)
   double max_overlap = 0, max_approach_speed = 0;
   double wall_time = 0;                        // s, summed over the sessions so far
   std::vector<SnapshotRecord> snapshots;

@@ -1,6 +1,7 @@
 // Checkpoint and restart: a shear-cell run taken out at a checkpoint, written to checkpoint.h5,
 // read back and resumed in a fresh simulation continues bitwise as the uninterrupted run (positions,
-// velocities, spins, forces, contact history, time series and averages), for frictional spheres
+// velocities, spins, forces, contact history, time series, averages and the microstructure, whose
+// averages take in the samples before the checkpoint), for frictional spheres
 // under the pressure servo and for cylinders (whose contact history also carries the narrow
 // phase's tracked direction; at one thread, as rods are slow), the spheres at two threads.
 #include <gtest/gtest.h>
@@ -59,6 +60,28 @@ bool bitwise_equal(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
+// NaN included (the orientation statistics of spheres, g at contact of rods).
+bool bitwise_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same_microstructure(const ShearCellMicrostructure& a, const ShearCellMicrostructure& b) {
+  EXPECT_EQ(a.summary.first_steady_snapshot, b.summary.first_steady_snapshot);
+  EXPECT_EQ(a.summary.snapshots, b.summary.snapshots);
+  EXPECT_TRUE(bitwise_equal(a.summary.coordination_number.mean, b.summary.coordination_number.mean));
+  EXPECT_TRUE(bitwise_equal(a.summary.rattler_fraction.standard_error, b.summary.rattler_fraction.standard_error));
+  EXPECT_TRUE(bitwise_equal(a.summary.order_parameter.mean, b.summary.order_parameter.mean));
+  EXPECT_TRUE(bitwise_equal(a.summary.contact_fabric.mean(0, 1), b.summary.contact_fabric.mean(0, 1)));
+  for (std::size_t k = 0; k < a.summary.anisotropies.size(); ++k)
+    EXPECT_TRUE(bitwise_equal(a.summary.anisotropies[k].magnitude.mean, b.summary.anisotropies[k].magnitude.mean));
+  EXPECT_TRUE(bitwise_equal(a.rotational_temperature.mean, b.rotational_temperature.mean));
+  EXPECT_TRUE(bitwise_equal(a.contact_radial_distribution.mean, b.contact_radial_distribution.mean));
+  EXPECT_TRUE(bitwise_equal(a.contacts.contact_density, b.contacts.contact_density));
+  EXPECT_TRUE(bitwise_equal(a.contacts.mean_tangential_force, b.contacts.mean_tangential_force));
+  EXPECT_TRUE(bitwise_equal(a.velocity_profile.mean_velocity_x, b.velocity_profile.mean_velocity_x));
+  EXPECT_TRUE(bitwise_equal(a.radial_distribution.g, b.radial_distribution.g));
+  EXPECT_TRUE(bitwise_equal(a.flow_plane_angle.density, b.flow_plane_angle.density));
+  EXPECT_TRUE(bitwise_equal(a.flow_polar_angle.density, b.flow_polar_angle.density));
+}
+
 void expect_same_particles(const ShearCellState& a, const ShearCellState& b) {
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_TRUE(bitwise_equal(a.particles.position, b.particles.position));
@@ -95,6 +118,14 @@ void expect_resume_is_bitwise(ParticleShape shape) {
   EXPECT_EQ(loaded.parameters, prov.parameters);
   EXPECT_EQ(loaded.start_time, prov.start_time);
   EXPECT_TRUE(bitwise_equal(loaded.state.neighbors.history, middle.neighbors.history));
+  const MicrostructureRecords &saved = middle.microstructure, &read = loaded.state.microstructure;
+  ASSERT_EQ(read.snapshots.size(), saved.snapshots.size());
+  EXPECT_EQ(read.snapshots.back().oriented_particles, saved.snapshots.back().oriented_particles);
+  EXPECT_TRUE(bitwise_equal(read.snapshots.back().harmonics.contact_moment.imag(),
+                            saved.snapshots.back().harmonics.contact_moment.imag()));
+  EXPECT_TRUE(bitwise_equal(read.rotational_temperature, saved.rotational_temperature));
+  EXPECT_TRUE(bitwise_equal(read.radial_g.back(), saved.radial_g.back()));
+  EXPECT_TRUE(bitwise_equal(read.polar.back().normal_force, saved.polar.back().normal_force));
 
   Recorded resumed;
   const ShearCellResult r1 = run(s, resumed, &loaded.state);
@@ -114,6 +145,9 @@ void expect_resume_is_bitwise(ParticleShape shape) {
   EXPECT_TRUE(bitwise_equal(r0.series.shear_stress, r1.series.shear_stress));
   EXPECT_TRUE(bitwise_equal(r0.series.box_height, r1.series.box_height));
   EXPECT_TRUE(bitwise_equal(r0.series.order_parameter, r1.series.order_parameter));
+  EXPECT_TRUE(bitwise_equal(r0.series.rotational_temperature, r1.series.rotational_temperature));
+  EXPECT_TRUE(bitwise_equal(r0.series.rattler_fraction, r1.series.rattler_fraction));
+  expect_same_microstructure(r0.microstructure, r1.microstructure);
   EXPECT_EQ(r0.steps, r1.steps);
   EXPECT_EQ(r0.neighbor_builds, r1.neighbor_builds);
   EXPECT_EQ(r0.pressure.mean, r1.pressure.mean);

@@ -31,12 +31,14 @@ class SphereSimulation {
   }
 
   // Advances by one step; with gather = true the contact sums of the new configuration are
-  // collected (virial, contact count, largest overlap).
-  void step(bool gather = false) {
+  // collected (virial, contact count, largest overlap). `before_forces`, when set, sees the state
+  // the forces are computed from (half-step velocities, the history before the update).
+  void step(bool gather = false, const std::function<void(const SphereSimulation&)>& before_forces = {}) {
     box_.advance(dt_);
     scratch_.prepare(threads_, particles_.size(), list_);  // no-op unless the list or particles changed
     velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.blocks());
     if (list_.needs_rebuild(box_)) rebuild();
+    if (before_forces) before_forces(*this);
     compute_forces(gather, double(steps_ + 1) * dt_);
     velocity_verlet_second_half(particles_, dt_, scratch_.blocks());
     ++steps_;
