@@ -26,7 +26,9 @@ std::map<std::pair<std::uint64_t, std::uint64_t>, std::vector<double>> pairs_by_
     for (std::uint32_t k = list.row_begin()[i]; k < list.row_begin()[i + 1]; ++k) {
       const std::uint32_t j = list.neighbor()[k];
       EXPECT_LT(i, j) << "a half list stores each pair in the row of its smaller index";
-      if (k > list.row_begin()[i]) EXPECT_LT(list.neighbor()[k - 1], j) << "rows are sorted";
+      if (k > list.row_begin()[i]) {
+        EXPECT_LT(list.neighbor()[k - 1], j) << "rows are sorted";
+      }
       const auto key = std::minmax(p.tag[i], p.tag[j]);
       out[{key.first, key.second}] = {list.history().begin() + k * h, list.history().begin() + (k + 1) * h};
     }
@@ -69,7 +71,9 @@ TEST(SpatialOrder, CellOrderSortsByCellAndIsStable) {
   };
   for (std::size_t k = 1; k < order.size(); ++k) {
     ASSERT_LE(cell(order[k - 1]), cell(order[k])) << "y slowest, then z, then x";
-    if (cell(order[k - 1]) == cell(order[k])) EXPECT_LT(order[k - 1], order[k]) << "stable within a cell";
+    if (cell(order[k - 1]) == cell(order[k])) {
+      EXPECT_LT(order[k - 1], order[k]) << "stable within a cell";
+    }
   }
   const std::vector<std::uint32_t> inverse = inverse_permutation(order);
   for (std::uint32_t k = 0; k < order.size(); ++k) EXPECT_EQ(inverse[order[k]], k);
