@@ -175,7 +175,10 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   const double stress_unit = settings.material.density * settings.diameter * settings.diameter *
                              settings.shear_rate * settings.shear_rate;
   if (job.show_progress) {
-    std::cerr << "bagnold shear-cell: " << settings.number << " spheres, solid fraction " << settings.solid_fraction
+    const char* bodies = settings.shape == ParticleShape::sphere           ? " spheres"
+                         : settings.shape == ParticleShape::spherocylinder ? " spherocylinders"
+                                                                           : " cylinders";
+    std::cerr << "bagnold shear-cell: " << settings.number << bodies << ", solid fraction " << settings.solid_fraction
               << ", shear rate " << settings.shear_rate << " 1/s, " << settings.threads << " thread(s)\n";
     if (resumed)
       std::cerr << "resuming from " << checkpoint.string() << " at step " << resumed->state.steps << ", strain "
