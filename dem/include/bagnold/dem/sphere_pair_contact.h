@@ -1,9 +1,11 @@
 #pragma once
 // The contact of two spheres as the contact law sees it, for samplers that re-evaluate contacts on
-// sampling steps: the same expressions as the pair loop (contact_force_loop.h), which keeps its
-// own inlined copy while it is being rewritten (it may call this instead).
+// sampling steps: the same expressions as the pair loop (contact_force_loop.h), which keeps its own
+// inlined copy because calling this from the loop measured about 30% slower (values re-read through
+// the store on every pair). Change both together.
 #include <optional>
 
+#include "bagnold/dem/contact/effective_mass.h"
 #include "bagnold/dem/contact/geometry.h"
 #include "bagnold/dem/lees_edwards_box.h"
 #include "bagnold/dem/particles.h"
@@ -30,7 +32,7 @@ inline std::optional<SpherePairContact> sphere_pair_contact(const ParticleStore&
   g.overlap = rsum - r;
   g.r_eff = ri * rj / rsum;
   const double mi = p.mass[i], mj = p.mass[j];
-  g.m_eff = mi * mj / (mi + mj);
+  g.m_eff = contact::effective_mass(mi, mj);  // a fixed particle has infinite mass
   c.lever_i = ri - 0.5 * g.overlap;
   c.lever_j = rj - 0.5 * g.overlap;
   Vec3 dv = p.velocity[i] - p.velocity[j];
