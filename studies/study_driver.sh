@@ -3,9 +3,15 @@
 # `bagnold study` exported, else the build folder's) and $python (matplotlib + h5py + numpy).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[1]}")" && pwd)
-mode=${1:?usage: run.sh quick|full OUTPUT}
-out=${2:?usage: run.sh quick|full OUTPUT}
-case $mode in quick|full) ;; *) echo "run.sh: mode must be quick or full, not \"$mode\"" >&2; exit 2 ;; esac
+mode=${1:?usage: run.sh quick|full|smoke OUTPUT}
+out=${2:?usage: run.sh quick|full|smoke OUTPUT}
+# A driver that has a seconds-long smoke version besides its quick one sets study_modes to "quick
+# full smoke" before sourcing this file; for the others the smoke version is the quick one.
+case $mode in
+  quick|full) ;;
+  smoke) [[ " ${study_modes:-quick full} " == *" smoke "* ]] || mode=quick ;;
+  *) echo "run.sh: mode must be quick, full or smoke, not \"$mode\"" >&2; exit 2 ;;
+esac
 bagnold=${BAGNOLD:-$here/../../build/bagnold}
 python=${BAGNOLD_PYTHON:-/usr/bin/python3}
 mkdir -p "$out"
