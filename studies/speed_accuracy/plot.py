@@ -32,7 +32,12 @@ KNOBS = {
     "number": ("particles.number", "number of spheres N", max),
     "skin": ("run.neighbor_skin", "Verlet skin / d", lambda values: 0.2 if 0.2 in values else sorted(values)[len(values) // 2]),
     "stiffness": ("material.young_modulus", "Young's modulus E (Pa)", max),
+    "contact_model": ("run.time_step_factor", "Hertz vs linear law, over $\\Delta t/t_c$", min),
 }
+# Knobs whose points form one curve per level of a second, text-valued column. The reference is
+# chosen among the first level's points: for the contact law, Hertz (the elastic law of spheres)
+# at its smallest time step, so that the linear law's error includes its departure from Hertz.
+SERIES = {"contact_model": "material.contact_model"}
 
 out = sys.argv[1] if len(sys.argv) > 1 else "out/speed-accuracy"
 present = [k for k in KNOBS if os.path.exists(os.path.join(out, k, "sweep.h5"))]
@@ -48,7 +53,14 @@ for ax, knob in zip(axes[0], present):
     t = read_sweep(folder)
     ok = np.flatnonzero(t["status"] == 0)
     value = t[column][ok]
-    ref = ok[list(value).index(choose(list(value)))]
+    series, levels = np.zeros(len(ok), dtype=int), [""]
+    if knob in SERIES:
+        with h5py.File(os.path.join(folder, "sweep.h5"), "r") as f:
+            levels = [v.strip() for v in f["points/" + SERIES[knob]].attrs["levels"].decode().split(",")]
+        series = t[SERIES[knob]][ok].astype(int)
+    first = [j for j in range(len(ok)) if series[j] == 0]
+    ref = ok[first[[value[j] for j in first].index(choose([value[j] for j in first]))]]
+    setting = ["%s%g" % (levels[series[j]] + " " if levels[series[j]] else "", value[j]) for j in range(len(ok))]
     cost = t["wall_time"][ok] / t["strain"][ok]
     steps = np.array([summary_scalar(folder, k, "steps") for k in ok]) / t["strain"][ok]
     err = {}
@@ -63,18 +75,22 @@ for ax, knob in zip(axes[0], present):
                     ("shear_stress_error_sigma", err["normalized_shear_stress_sigma"])):
         g.create_dataset(name, data=v)
     g.attrs["knob"], g.attrs["reference"] = column, float(t[column][ref])
+    if knob in SERIES:
+        g.create_dataset("series", data=series)
+        g.attrs["series"], g.attrs["series_levels"] = SERIES[knob], ", ".join(levels)
     lines.append("")
-    lines.append("%s (reference %g)" % (label.replace("$", "").replace("\\Delta t/t_c", "dt/t_c"), t[column][ref]))
+    lines.append("%s (reference %s)" % (label.replace("$", "").replace("\\Delta t/t_c", "dt/t_c"),
+                                        setting[list(ok).index(ref)]))
     lines.append("  value        s/strain   steps/strain  |p/p_ref-1|  |tau/tau_ref-1|  +-sigma(p)")
     for j in np.argsort(cost):
-        lines.append("  %-10g  %9.3g   %10.4g     %8.4f     %8.4f        %.4f" % (
-            value[j], cost[j], steps[j], err["normalized_pressure"][j], err["normalized_shear_stress"][j],
+        lines.append("  %-10s  %9.3g   %10.4g     %8.4f     %8.4f        %.4f" % (
+            setting[j], cost[j], steps[j], err["normalized_pressure"][j], err["normalized_shear_stress"][j],
             err["normalized_pressure_sigma"][j]))
     for tol in (0.02, 0.05):
         within = [j for j in np.argsort(cost) if err["normalized_pressure"][j] < tol]
         if within:
             j = within[0]
-            lines.append("  cheapest within %d%%: %g (%.3g s/strain)" % (100 * tol, value[j], cost[j]))
+            lines.append("  cheapest within %d%%: %s (%.3g s/strain)" % (100 * tol, setting[j], cost[j]))
             ax.scatter(cost[j], max(err["normalized_pressure"][j], 1e-4), s=160, facecolors="none",
                        edgecolors="C%d" % (3 if tol == 0.02 else 1), label="cheapest within %d%%" % (100 * tol))
     if knob == "skin":
@@ -83,11 +99,13 @@ for ax, knob in zip(axes[0], present):
                         for j in range(len(ok)) if ok[j] != ref)
         g.attrs["physics_unchanged"] = int(unchanged)
         lines.append("  physics unchanged by the skin (all within 3 standard errors): %s" % ("yes" if unchanged else "NO"))
-    o = np.argsort(cost)
-    for key, color, name in (("normalized_pressure", "C0", "p"), ("normalized_shear_stress", "C2", "$\\tau$")):
-        shown = np.maximum(err[key][o], 1e-4)  # the reference itself (error 0) drawn at the axis floor
-        ax.errorbar(cost[o], shown, yerr=err[key + "_sigma"][o], fmt="o-", ms=4, color=color, label=name)
-    for j in o:
+    for level, (fmt, line) in zip(range(len(levels)), (("o", "-"), ("s", "--"), ("^", "-."))):
+        o = [j for j in np.argsort(cost) if series[j] == level]
+        for key, color, name in (("normalized_pressure", "C0", "p"), ("normalized_shear_stress", "C2", "$\\tau$")):
+            shown = np.maximum(err[key][o], 1e-4)  # the reference itself (error 0) drawn at the axis floor
+            ax.errorbar(cost[o], shown, yerr=err[key + "_sigma"][o], fmt=fmt + line, ms=4, color=color,
+                        label=name + (" " + levels[level] if levels[level] else ""))
+    for j in range(len(ok)):
         ax.annotate("%g" % value[j], (cost[j], max(err["normalized_pressure"][j], 1e-4)), fontsize=7,
                     xytext=(3, 3), textcoords="offset points")
     for tol in (0.02, 0.05):
