@@ -42,13 +42,14 @@ def curves(rows, key, mask=None):
     return {label: sorted(ks, key=lambda k: rows[key][k]) for label, ks in result.items()}
 
 
-# One colour per aspect ratio in every shape figure; disks squares, rods triangles, spheres black.
-_COLOURS = {0.25: "C0", 0.5: "C1", 1.0: "C2", 2.0: "C3", 4.0: "C4", 6.0: "C5"}
+# One colour and marker per aspect ratio in every shape figure: disks squares and pentagons, rods
+# triangles, the equant cylinder a diamond, spheres black circles.
+_STYLES = {0.25: ("C0", "p"), 0.5: ("C1", "s"), 1.0: ("C2", "D"), 2.0: ("C3", "^"), 4.0: ("C4", "v"), 6.0: ("C5", ">")}
 
 
 def style(label):
     """matplotlib keyword arguments (colour, marker) of a curve labelled by `shape_points`."""
     if label == "spheres":
         return dict(color="k", marker="o")
-    ar = float(label.split()[1])
-    return dict(color=_COLOURS.get(ar, "C7"), marker="s" if ar < 1 else ("^" if ar > 1 else "D"))
+    colour, marker = _STYLES.get(float(label.split()[1]), ("C7", "x"))
+    return dict(color=colour, marker=marker)
