@@ -88,7 +88,7 @@ set_tests_properties(cli.chute_parallel PROPERTIES LABELS invariants
 add_test(NAME cli.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_command.sh $<TARGET_FILE:bagnold>
          ${CMAKE_SOURCE_DIR}/studies)
 set_tests_properties(cli.study PROPERTIES LABELS unit)
-foreach(study kinetic_theory stability speed_accuracy demo)
+foreach(study kinetic_theory stability speed_accuracy demo fig4 fig5 fig7)
   add_test(NAME studies.${study} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_${study}.sh $<TARGET_FILE:bagnold>)
   set_tests_properties(studies.${study} PROPERTIES LABELS studies ENVIRONMENT OMP_WAIT_POLICY=passive)
 endforeach()

@@ -5,7 +5,7 @@
 //   bagnold advise FILE.prm [--set "Section/Key=value"]...
 //   bagnold shape FILE.prm [--set "Section/Key=value"]...
 //   bagnold dem FILE.prm [--set "Section/Key=value"]... [--output DIR]   (Scene/Preset = chute, hopper, none)
-//   bagnold study NAME [--quick|--full] [--output DIR]   (studies/<name>/run.sh)
+//   bagnold study NAME [--quick|--full|--smoke] [--output DIR]   (studies/<name>/run.sh)
 //   bagnold params shear-cell|sweep
 //   bagnold version
 //
@@ -76,10 +76,11 @@ const char* usage =
     "                      incline, depth profiles of velocity, solid fraction and stress; hopper: a silo\n"
     "                      poured and discharged, the mass flow rate; none: walls, insertion and outflow\n"
     "                      regions from the file); writes DIR/results.h5\n"
-    "  study NAME [--quick|--full] [--output DIR]\n"
-    "                      runs a study of studies/ (demo, kinetic-theory, stability, speed-accuracy): the\n"
-    "                      figure (PNG, PDF), its data (HDF5) and summary.txt in DIR (default out/NAME);\n"
-    "                      --full (default) the figure-quality run, --quick the seconds-long smoke version\n"
+    "  study NAME [--quick|--full|--smoke] [--output DIR]\n"
+    "                      runs a study of studies/ (demo, kinetic-theory, stability, speed-accuracy,\n"
+    "                      fig4, fig5, fig7): the figure (PNG, PDF), its data (HDF5) and summary.txt in\n"
+    "                      DIR (default out/NAME); --full (default) the figure-quality run, --quick a\n"
+    "                      reduced one (seconds; fig4-fig7: minutes), --smoke the seconds-long check\n"
     "  params shear-cell|sweep|fit|chute|hopper|dem\n"
     "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"

@@ -19,6 +19,9 @@ const std::vector<Study>& registered_studies() {
       {"kinetic-theory", "kinetic_theory", "frictionless spheres against Lun (1984) and Garzo-Dufty (1999)"},
       {"stability", "stability", "largest stable time step of the sphere shear cell vs solid fraction"},
       {"speed-accuracy", "speed_accuracy", "error against cost, one chart per numerical knob"},
+      {"fig4", "fig4", "review Fig. 4: shear stress vs solid fraction, cylinders of AR 0.25-6 and spheres, mu = 0, 0.5"},
+      {"fig5", "fig5", "review Fig. 5: dilute shear stress vs A_eff^-2 with the fitted A_eff law"},
+      {"fig7", "fig7", "review Fig. 7: order parameter S vs max(L/d, d/L) at nu = 0.5, mu = 0"},
   };
   return studies;
 }
@@ -45,6 +48,7 @@ int run_study_command(const std::vector<std::string>& args) {
   for (std::size_t k = 0; k < args.size(); ++k) {
     if (args[k] == "--quick") mode = "quick";
     else if (args[k] == "--full") mode = "full";
+    else if (args[k] == "--smoke") mode = "smoke";
     else if (args[k] == "--output") {
       if (k + 1 == args.size()) throw cli::UsageError("study: --output needs a folder");
       output = args[++k];
@@ -62,7 +66,7 @@ int run_study_command(const std::vector<std::string>& args) {
     throw cli::UsageError("study: \"" + name + "\" (a figure of the review) is not built yet (studies: " +
                           known_names() + ")");
   if (!study) throw cli::UsageError("study: unknown study \"" + name + "\" (studies: " + known_names() + ")");
-  if (output.empty()) output = "out/" + study->name + (mode == "quick" ? "-quick" : "");
+  if (output.empty()) output = "out/" + study->name + (mode == "full" ? "" : "-" + mode);
 
   const std::filesystem::path driver = studies_folder() / study->folder / "run.sh";
   if (!std::filesystem::is_regular_file(driver))

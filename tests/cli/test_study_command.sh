@@ -5,12 +5,12 @@ source "$(dirname "$0")/command_test_setup.sh"
 studies=$2
 expect unknown 2 'unknown study "fig9"' 'kinetic-theory' 'stability' 'speed-accuracy' 'demo' -- study fig9
 expect no-name 2 'no study name' 'kinetic-theory' -- study
-expect planned 2 '"fig4" (a figure of the review) is not built yet' 'stability' -- study fig4
+expect planned 2 '"fig6" (a figure of the review) is not built yet' 'stability' -- study fig6
 expect bad-option 2 'unknown option "--fast"' -- study demo --fast
 expect two-names 2 'one study name expected' -- study demo stability
-expect help 0 'study NAME [--quick|--full]' -- --help
+expect help 0 'study NAME [--quick|--full|--smoke]' -- --help
 [ ! -e out ] || { echo "FAIL: bad input wrote output"; fails=$((fails+1)); }
-for folder in demo kinetic_theory stability speed_accuracy; do
+for folder in demo kinetic_theory stability speed_accuracy fig4 fig5 fig7; do
   for f in run.sh README.md base.prm; do
     [ -s "$studies/$folder/$f" ] || { echo "FAIL: $folder/$f missing"; fails=$((fails+1)); }
   done
