@@ -129,28 +129,30 @@ TEST(RigidBodyRotation, RotationAboutTheIntermediateAxisStaysPutUntilRoundOffGro
 }
 
 // Axisymmetric top (I1 = I2): the symmetry axis precesses about the fixed L at the rate |L| / I1
-// (L&L §33), keeping a constant angle to L. The phase error of the splitting is O(dt^2): halving dt
-// divides it by 4.
-double symmetric_top_axis_error(double dt, double duration) {
+// (L&L §33), keeping a constant angle to L, and spins about itself at Ω = L3 (1/I3 - 1/I1).
+// rotate_freely takes the exact solution for this case, so the error is round-off at any time
+// step, also at steps far too coarse for the splitting (0.1 rad per step here), and the whole
+// orientation, not only the axis, matches the closed form.
+double symmetric_top_orientation_error(double dt, double duration) {
   const PrincipalInertia top{{1.0, 1.0, 2.5}};
   Quaternion q = tilted;
   const Vec3 l = angular_momentum_for(q, {0.7, 0.0, 1.1}, top);
-  const Vec3 axis0 = rotate(q, e3), l_hat = (1.0 / norm(l)) * l;
+  const Vec3 l_hat = (1.0 / norm(l)) * l;
+  const double spin = dot(l, rotate(q, e3)) * (1.0 / top.moments.z - 1.0 / top.moments.x);
   const int steps = static_cast<int>(std::lround(duration / dt));
   for (int step = 0; step < steps; ++step) rotate_freely(q, l, top, dt);
-  // Rodrigues rotation of axis0 about l_hat by the precession angle.
-  const double angle = norm(l) / top.moments.x * duration;
-  const Vec3 expected = std::cos(angle) * axis0 + std::sin(angle) * cross(l_hat, axis0) +
-                        (1.0 - std::cos(angle)) * dot(l_hat, axis0) * l_hat;
-  return norm(rotate(q, e3) - expected);
+  const Quaternion expected = quaternion_from_axis_angle(l_hat, norm(l) / top.moments.x * duration) * tilted *
+                              quaternion_from_axis_angle(e3, spin * duration);
+  const Quaternion d = dot(q, expected) < 0.0 ? q + expected : q + (-1.0) * expected;  // q and -q: one orientation
+  return std::sqrt(dot(d, d));
 }
 
-TEST(RigidBodyRotation, SymmetricTopPrecessesAtTheClosedFormRateWithSecondOrderError) {
-  const double coarse = symmetric_top_axis_error(2e-3, 20.0), fine = symmetric_top_axis_error(1e-3, 20.0);
-  RecordProperty("symmetry_axis_error_dt_1e-3", scientific(fine));
-  RecordProperty("error_ratio_dt_halved", scientific(coarse / fine));
-  EXPECT_LT(fine, 1e-5);
-  EXPECT_NEAR(coarse / fine, 4.0, 0.05);
+TEST(RigidBodyRotation, SymmetricTopFollowsTheClosedFormToRoundOffAtAnyTimeStep) {
+  const double fine = symmetric_top_orientation_error(1e-3, 20.0), coarse = symmetric_top_orientation_error(0.1, 20.0);
+  RecordProperty("orientation_error_dt_1e-3", scientific(fine));
+  RecordProperty("orientation_error_dt_0.1", scientific(coarse));
+  EXPECT_LT(fine, 1e-12);
+  EXPECT_LT(coarse, 1e-12);
 }
 
 // A constant torque along a principal axis, from rest: L = T t, the body turns about that axis by

@@ -24,6 +24,16 @@
 // sub-rotations are exact for rotation about a principal axis (that case stays put to round-off),
 // and it is what LAMMPS uses, so results can be compared.
 //
+// Axisymmetric bodies (I1 = I2, every shape of the shear cell) take a cheaper and exact path: the
+// free symmetric top (Landau & Lifshitz, Mechanics §33). With a the world symmetry axis and
+// L3 = L.a (constant: the body-frame Euler equation for L3 reads I3 dω3/dt = (I1 - I2) ω1 ω2 = 0),
+//   ω = L / I1 + Ω a,   Ω = L3 (1/I3 - 1/I1),
+// and R(t) = exp(t [L/I1]x) R(0) exp(t Ω [e3]x) solves dR/dt = [ω]x R, since the body rotation about
+// e3 turns a into R e3 = a: the body precesses rigidly about the fixed L at the rate |L|/I1 while
+// spinning about its own axis at Ω. In quaternions q(t) = p(L, t/I1) q(0) (cos(Ωt/2), sin(Ωt/2) e3),
+// two products instead of the splitting's five sub-rotations, and no splitting error: the energy
+// and |L| of a torque-free top are conserved to round-off, at any time step.
+//
 // Spheres do not use this file: their inertia is isotropic, the gyroscopic term vanishes, and
 // velocity_verlet.h integrates ω directly.
 #include "bagnold/dem/quaternion.h"
@@ -42,7 +52,19 @@ inline Vec3 body_angular_velocity(const Quaternion& q, const Vec3& angular_momen
   return {l.x / inertia.moments.x, l.y / inertia.moments.y, l.z / inertia.moments.z};
 }
 
+inline bool is_symmetric_top(const PrincipalInertia& inertia) { return inertia.moments.x == inertia.moments.y; }
+
+// World symmetry axis q e3 q* (the third column of the rotation matrix).
+constexpr Vec3 symmetry_axis(const Quaternion& q) {
+  return {2.0 * (q.x * q.z + q.w * q.y), 2.0 * (q.y * q.z - q.w * q.x), 1.0 - 2.0 * (q.x * q.x + q.y * q.y)};
+}
+
 inline Vec3 world_angular_velocity(const Quaternion& q, const Vec3& angular_momentum, const PrincipalInertia& inertia) {
+  if (is_symmetric_top(inertia)) {  // ω = L / I1 + L3 (1/I3 - 1/I1) a
+    const Vec3 a = symmetry_axis(q);
+    const double i1 = 1.0 / inertia.moments.x;
+    return i1 * angular_momentum + (dot(angular_momentum, a) * (1.0 / inertia.moments.z - i1)) * a;
+  }
   return rotate(q, body_angular_velocity(q, angular_momentum, inertia));
 }
 
@@ -85,10 +107,47 @@ inline void rotate_about_body_axis(Quaternion& q, const Vec3& angular_momentum, 
   const Quaternion turn{c, axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0};
   q = q * turn;
 }
+
+// cos x and sin(x)/x from x^2, by their Taylor series for x^2 <= 1e-4 (as small_angle_cos_sin):
+// the precession's half-angle |L| t / (2 I1) then needs neither |L| (a square root) nor a division
+// by it, and L = 0 needs no special case.
+inline void small_angle_cos_sinc(double x2, double& c, double& sinc) {
+  if (x2 > 1e-4) {
+    const double x = std::sqrt(x2);
+    c = std::cos(x);
+    sinc = std::sin(x) / x;
+    return;
+  }
+  constexpr double r2 = 1.0 / 2.0, r6 = 1.0 / 6.0, r12 = 1.0 / 12.0, r20 = 1.0 / 20.0, r30 = 1.0 / 30.0,
+                   r42 = 1.0 / 42.0, r56 = 1.0 / 56.0;
+  sinc = 1.0 - x2 * r6 * (1.0 - x2 * r20 * (1.0 - x2 * r42));
+  c = 1.0 - x2 * r2 * (1.0 - x2 * r12 * (1.0 - x2 * r30 * (1.0 - x2 * r56)));
+}
+
+// The free symmetric top over t (above): q <- p q (cos(Ωt/2), sin(Ωt/2) e3), p the rotation by
+// |L| t / I1 about L.
+inline void rotate_symmetric_top(Quaternion& q, const Vec3& angular_momentum, const PrincipalInertia& inertia,
+                                 double t) {
+  const double i1 = 1.0 / inertia.moments.x;
+  const double spin_half_angle = 0.5 * t * dot(angular_momentum, symmetry_axis(q)) * (1.0 / inertia.moments.z - i1);
+  double cs, ss;
+  small_angle_cos_sin(spin_half_angle, cs, ss);
+  const double k = 0.5 * t * i1;  // precession half-angle per unit |L|
+  double cp, sincp;
+  small_angle_cos_sinc(k * k * dot(angular_momentum, angular_momentum), cp, sincp);
+  const Vec3 u = (k * sincp) * angular_momentum;
+  q = Quaternion{cp, u.x, u.y, u.z} * (q * Quaternion{cs, 0.0, 0.0, ss});
+}
 }  // namespace detail
 
-// Torque-free rotation of q over dt under the constant world angular momentum L (NO_SQUISH).
+// Torque-free rotation of q over dt under the constant world angular momentum L: the exact
+// symmetric top for I1 = I2, NO_SQUISH otherwise.
 inline void rotate_freely(Quaternion& q, const Vec3& angular_momentum, const PrincipalInertia& inertia, double dt) {
+  if (is_symmetric_top(inertia)) {
+    detail::rotate_symmetric_top(q, angular_momentum, inertia, dt);
+    q = normalized(q);
+    return;
+  }
   const double half = 0.5 * dt;
   const Vec3 inverse{1.0 / inertia.moments.x, 1.0 / inertia.moments.y, 1.0 / inertia.moments.z};
   detail::rotate_about_body_axis(q, angular_momentum, inverse, 2, half);

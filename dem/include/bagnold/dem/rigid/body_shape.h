@@ -16,8 +16,9 @@
 
 namespace bagnold::dem {
 
-// World-frame symmetry axis of a body with orientation q.
-constexpr Vec3 body_axis(const Quaternion& q) { return rotate(q, Vec3{0, 0, 1}); }
+// World-frame symmetry axis of a body with orientation q (the rotation matrix's third column:
+// a third of the arithmetic of rotate(q, e_z)).
+constexpr Vec3 body_axis(const Quaternion& q) { return symmetry_axis(q); }
 
 // Spherocylinder: the points within `radius` of the axis segment |z| <= half_length.
 struct SpherocylinderBody {

@@ -36,6 +36,16 @@ inline Vec3 inverse_inertia_times(const Quaternion& q, const PrincipalInertia& i
   return rotate(q, {b.x / inertia.moments.x, b.y / inertia.moments.y, b.z / inertia.moments.z});
 }
 
+// v.I^-1 v in the world frame, what an effective mass needs: for a symmetric top (I1 = I2, axis a)
+// |v|^2 / I1 + (1/I3 - 1/I1) (v.a)^2, without the two rotations.
+inline double inverse_inertia_quadratic_form(const Quaternion& q, const PrincipalInertia& inertia, const Vec3& v) {
+  if (is_symmetric_top(inertia)) {
+    const double i1 = 1.0 / inertia.moments.x, va = dot(v, symmetry_axis(q));
+    return i1 * norm2(v) + (1.0 / inertia.moments.z - i1) * va * va;
+  }
+  return dot(v, inverse_inertia_times(q, inertia, v));
+}
+
 // Total translational plus rotational kinetic energy, J.
 double kinetic_energy(const RigidBodyStore& s);
 

@@ -66,8 +66,8 @@ RigidPairContact rigid_pair_contact(const shapes::ShapeContact& sc, const PosedB
   g.normal = sc.normal;
   g.overlap = sc.overlap;
   g.r_eff = std::min(sc.r_eff, r_eff_cap);
-  g.m_eff = 1.0 / (1.0 / i.mass + 1.0 / j.mass + dot(ni, inverse_inertia_times(i.orientation, inertia, ni)) +
-                   dot(nj, inverse_inertia_times(j.orientation, inertia, nj)));
+  g.m_eff = 1.0 / (1.0 / i.mass + 1.0 / j.mass + inverse_inertia_quadratic_form(i.orientation, inertia, ni) +
+                   inverse_inertia_quadratic_form(j.orientation, inertia, nj));
   Vec3 vc = (i.velocity + cross(i.angular_velocity, c.lever_i)) - (j.velocity + cross(j.angular_velocity, c.lever_j));
   vc.x += mim.velocity_shift;
   g.normal_velocity = dot(vc, g.normal);
