@@ -37,6 +37,20 @@ int pair_history_size(const Shape& shape) {
     return Law::history_size + Shape::history_size;
 }
 
+// Ends every contact of a pair whose bounding spheres are apart. A glued pair's free slots are
+// already zero (a slot is zeroed whole when freed), so only the taken ones are written: most pairs
+// of the list are apart, and zeroing all their slots every step was a tenth of a glued step.
+template <class Law, class Shape>
+void clear_pair_history(const Shape& shape, double* pair_history) {
+  if constexpr (HasSubContacts<Shape>) {
+    constexpr int stride = 1 + Law::history_size;
+    for (int slot = 0; slot < shape.sub_contact_slots(); ++slot)
+      if (double* h = pair_history + std::size_t(slot) * stride; h[0] != 0.0) std::fill_n(h, stride, 0.0);
+  } else {
+    std::fill_n(pair_history, pair_history_size<Law>(shape), 0.0);
+  }
+}
+
 // What went wrong in one pair's contacts (both counts are normally 0).
 struct PairContactIssues {
   int without_history = 0;  // glued-sphere sub-contacts applied without a slot
@@ -65,10 +79,8 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
     // Sub-contacts come in the same order every step, so the search starts after the last slot found.
     int hint = 0;
     const auto find = [&](double tag) {
-      for (int k = 0; k < slots; ++k) {
-        const int slot = (hint + k) % slots;
+      for (int k = 0, slot = hint; k < slots; ++k, slot = slot + 1 == slots ? 0 : slot + 1)  // no modulo
         if (slot_history(slot)[0] == tag) return hint = slot;
-      }
       return -1;
     };
     std::bitset<2 * Shape::max_count + 2> seen;  // the slots of this step's sub-contacts
@@ -93,7 +105,7 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
       apply(rigid_pair_contact(c, i, j, mim, inertia, r_eff_cap, dt), slot_history(slot) + 1);
     });
     for (int slot = 0; slot < slots; ++slot)  // sphere pairs that no longer touch: history ends
-      if (!seen.test(std::size_t(slot))) std::fill_n(slot_history(slot), stride, 0.0);
+      if (!seen.test(std::size_t(slot)) && slot_history(slot)[0] != 0.0) std::fill_n(slot_history(slot), stride, 0.0);
     if (deferred == 0) return {};
     // New sub-contacts that found every slot taken: the freed slots, else a fresh history each step.
     int without_slot = 0;

@@ -39,7 +39,7 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const L
       const MinimumImage mim = box.minimum_image(body_i.centre, p.position[j]);
       double* hk = history + std::size_t(k) * h;
       if (norm2(mim.dx) >= reach * reach) {  // bounding spheres apart: no contact, no tracking
-        std::fill_n(hk, h, 0.0);
+        clear_pair_history<Law>(shape, hk);
         continue;
       }
       // j posed at the nearest image of its centre
