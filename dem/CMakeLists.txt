@@ -23,7 +23,6 @@ target_link_libraries(bagnold_dem PUBLIC OpenMP::OpenMP_CXX)
 
 # Rigid non-spherical particles: narrow-phase contact detection, one file per shape pair.
 target_sources(bagnold_dem PRIVATE
-  src/shapes/segment_closest_points.cpp
   src/shapes/sphere_chain_mass.cpp
   src/shapes/superquadric_mass.cpp
   src/shapes/superquadric_superquadric.cpp
