@@ -19,25 +19,57 @@ struct Gauge {
   Tensor3 hessian;
 };
 
+// t^(n-1) and s^(1/n) by multiplications and square roots where n is 2, 4 or 8 (the blockiness
+// of ellipsoids and of the usual rounded boxes): the same values to round-off, without the pow
+// calls that took most of the contact's time.
+double power_n_minus_1(double t, double n, int integer_n) {
+  switch (integer_n) {
+    case 2: return t;
+    case 4: return t * t * t;
+    case 8: { const double t2 = t * t, t4 = t2 * t2; return t4 * t2 * t; }
+    default: return std::pow(t, n - 1.0);
+  }
+}
+double root_n(double s, double n, int integer_n) {
+  switch (integer_n) {
+    case 2: return std::sqrt(s);
+    case 4: return std::sqrt(std::sqrt(s));
+    case 8: return std::sqrt(std::sqrt(std::sqrt(s)));
+    default: return std::pow(s, 1.0 / n);
+  }
+}
+
+// Columns of the rotation matrix of q (body axes in the world frame).
+void rotation_columns(const Quaternion& q, Vec3 r[3]) {
+  const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z, xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z,
+               wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  r[0] = {1.0 - 2.0 * (yy + zz), 2.0 * (xy + wz), 2.0 * (xz - wy)};
+  r[1] = {2.0 * (xy - wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz + wx)};
+  r[2] = {2.0 * (xz + wy), 2.0 * (yz - wx), 1.0 - 2.0 * (xx + yy)};
+}
+
 Gauge gauge(const Superquadric& b, const Vec3& x, bool with_hessian) {
-  const Vec3 u = rotate_inverse(b.orientation, x - b.centre);
+  Vec3 r[3];
+  rotation_columns(b.orientation, r);
+  const Vec3 d = x - b.centre;
+  const Vec3 u{dot(r[0], d), dot(r[1], d), dot(r[2], d)};
   const double n = b.blockiness;
+  const int integer_n = (n == 2.0 || n == 4.0 || n == 8.0) ? int(n) : 0;
   const double t[3] = {std::abs(u.x) / b.half_axes.x, std::abs(u.y) / b.half_axes.y, std::abs(u.z) / b.half_axes.z};
   const double sign[3] = {u.x < 0 ? -1.0 : 1.0, u.y < 0 ? -1.0 : 1.0, u.z < 0 ? -1.0 : 1.0};
   const double axis[3] = {b.half_axes.x, b.half_axes.y, b.half_axes.z};
   double tn1[3], s = 0.0;  // t^(n-1), s = sum t^n
   for (int k = 0; k < 3; ++k) {
-    tn1[k] = std::pow(t[k], n - 1.0);
+    tn1[k] = power_n_minus_1(t[k], n, integer_n);
     s += tn1[k] * t[k];
   }
   Gauge g;
   if (!(s > 0.0)) return g;  // the centre: g = 0, no gradient
-  g.value = std::pow(s, 1.0 / n);
+  g.value = root_n(s, n, integer_n);
   // dg/du_k = s^(1/n - 1) e_k with e_k = t_k^(n-1) sign_k / a_k (body frame)
   const double s1 = g.value / s;
   double e[3];
   for (int k = 0; k < 3; ++k) e[k] = tn1[k] * sign[k] / axis[k];
-  const Vec3 r[3] = {rotate(b.orientation, {1, 0, 0}), rotate(b.orientation, {0, 1, 0}), rotate(b.orientation, {0, 0, 1})};
   g.gradient = s1 * (e[0] * r[0] + e[1] * r[1] + e[2] * r[2]);
   if (!with_hessian) return g;
   // d2g/du_k du_l = (1 - n) s^(1/n - 2) e_k e_l + (n - 1) s^(1/n - 1) delta_kl t_k^(n-2) / a_k^2
