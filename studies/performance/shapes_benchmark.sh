@@ -7,6 +7,11 @@
 #   defaults: 10000 2000 0.3 0.5 -- spherocylinder:2 cylinder:2 cylinder:0.5
 #   SHAPE: sphere, spherocylinder, cylinder, glued (EXTRA: spheres per rod, default 5) or
 #   superquadric (EXTRA: blockiness, default 2).
+# REPEATS=k (environment, default 1) measures each shape k times, each time right after a sphere
+# run of the same solid fraction, so that a loaded machine slows both members of a pair alike; the
+# ratio table at the end gives, per shape and solid fraction, the median cost relative to spheres
+# over the k pairs, its spread (min-max), and the issue's target (issue 3: cylinders <= 4, glued
+# rods of 5 spheres <= 3, superquadrics <= 5).
 # Needs a build of bagnold in ./build and h5py for /usr/bin/python3. The packing time is not part
 # of particle-steps/s (it is printed separately, as the wall time of the whole command).
 set -euo pipefail
@@ -39,15 +44,41 @@ run() {  # OUT NU SHAPE AR [EXTRA] -> prints "rate total_wall_s"
   echo "$(rate_of "$1") $(/usr/bin/python3 -c "print($t1 - $t0)")"
 }
 
-printf "%-20s %6s %12s %10s %12s\n" shape nu "p-steps/s" "cost/sphere" "command s"
-for nu in "${fractions[@]}"; do
-  read -r sphere_rate wall < <(run "$work/sphere_$nu" "$nu" sphere 1)
-  printf "%-20s %6s %12.3g %10.2f %12.1f\n" sphere "$nu" "$sphere_rate" 1 "$wall"
-  for entry in "${shapes[@]}"; do
-    IFS=: read -r shape ar extra <<< "$entry"
-    read -r rate wall < <(run "$work/${shape}_${ar}_${extra}_$nu" "$nu" "$shape" "$ar" "$extra")
-    printf "%-20s %6s %12.3g %10.2f %12.1f\n" "$shape AR $ar${extra:+ ($extra)}" "$nu" "$rate" \
-      "$(/usr/bin/python3 -c "print($sphere_rate / $rate)")" "$wall"
+REPEATS=${REPEATS:-1}
+table=$work/ratios.txt  # shape nu ratio, one line per sphere-shape pair
+printf "%-24s %6s %12s %10s %12s\n" shape nu "p-steps/s" "cost/sphere" "command s"
+for ((rep = 1; rep <= REPEATS; ++rep)); do
+  for nu in "${fractions[@]}"; do
+    for entry in "${shapes[@]}"; do
+      IFS=: read -r shape ar extra <<< "$entry"
+      read -r sphere_rate wall < <(run "$work/sphere_${nu}_$rep" "$nu" sphere 1)
+      printf "%-24s %6s %12.3g %10.2f %12.1f\n" sphere "$nu" "$sphere_rate" 1 "$wall"
+      read -r rate wall < <(run "$work/${shape}_${ar}_${extra}_${nu}_$rep" "$nu" "$shape" "$ar" "$extra")
+      ratio=$(/usr/bin/python3 -c "print($sphere_rate / $rate)")
+      printf "%-24s %6s %12.3g %10.2f %12.1f\n" "$shape AR $ar${extra:+ ($extra)}" "$nu" "$rate" "$ratio" "$wall"
+      echo "$shape:$ar${extra:+:$extra} $nu $ratio" >> "$table"
+    done
   done
 done
+echo
+/usr/bin/python3 - "$table" "$N" <<'PY'
+import statistics, sys
+from collections import defaultdict
+ratios = defaultdict(list)
+for line in open(sys.argv[1]):
+    shape, nu, r = line.split()
+    ratios[(shape, nu)].append(float(r))
+def target(shape):
+    kind, *rest = shape.split(':')
+    if kind == 'cylinder': return 4.0
+    if kind == 'superquadric': return 5.0
+    if kind == 'glued' and (rest[1:] or ['5'])[0] == '5': return 3.0
+    return None
+print(f"cost per particle-step relative to spheres, N = {sys.argv[2]} (median of {len(next(iter(ratios.values())))} pairs)")
+print(f"{'shape':24s} {'nu':>6s} {'median':>8s} {'min':>8s} {'max':>8s} {'target':>8s}")
+for (shape, nu), r in ratios.items():
+    t = target(shape)
+    verdict = '' if t is None else f"{'<=' if statistics.median(r) <= t else '> '} {t:g}"
+    print(f"{shape:24s} {nu:>6s} {statistics.median(r):8.2f} {min(r):8.2f} {max(r):8.2f} {verdict:>8s}")
+PY
 echo "runs: $work"
