@@ -22,6 +22,13 @@ def read_sweep(folder):
     return table
 
 
+def point_overrides(folder, point):
+    """The point's parameter overrides as {"Section/Key": "value"} (points/NNNN/point.json): what the
+    sweep set, where the table's columns hold what the run measured (e.g. the solid fraction)."""
+    with open(os.path.join(folder, "points", "%04d" % point, "point.json")) as f:
+        return dict(o.split("=", 1) for o in json.load(f)["overrides"])
+
+
 def summary_scalar(folder, point, key):
     """A scalar of points/NNNN/results.h5's summary group (NaN when the point has no results)."""
     path = os.path.join(folder, "points", "%04d" % point, "results.h5")
@@ -38,3 +45,14 @@ def write_figure_data(path, datasets, attributes):
             f.create_dataset(name, data=np.asarray(values))
         for name, text in attributes.items():
             f.attrs[name] = text
+
+
+def save_figure(fig, folder, name, lines, dpi=150):
+    """Writes FOLDER/NAME.png and .pdf and FOLDER/summary.txt (the lines), and prints the summary."""
+    for ext in ("png", "pdf"):
+        fig.savefig(os.path.join(folder, name + "." + ext), dpi=dpi)
+    summary = "\n".join(lines) + "\n"
+    with open(os.path.join(folder, "summary.txt"), "w") as f:
+        f.write(summary)
+    print(summary, end="")
+    print("figure  %s/%s.png, .pdf; data %s/%s.h5" % (folder, name, folder, name))

@@ -92,6 +92,11 @@ foreach(study kinetic_theory stability speed_accuracy demo)
   add_test(NAME studies.${study} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_${study}.sh $<TARGET_FILE:bagnold>)
   set_tests_properties(studies.${study} PROPERTIES LABELS studies ENVIRONMENT OMP_WAIT_POLICY=passive)
 endforeach()
+# The review's structure figures (6, 8), glued spheres against cylinders and the stability maps.
+foreach(study fig6 fig8 glued_spheres stability_maps)
+  add_test(NAME studies.${study} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_${study}.sh $<TARGET_FILE:bagnold>)
+  set_tests_properties(studies.${study} PROPERTIES LABELS studies ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
 add_test(NAME studies.continuum_stability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_continuum_stability.sh
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/studies/continuum_stability)
 set_tests_properties(studies.continuum_stability PROPERTIES LABELS studies)

@@ -6,7 +6,7 @@ target_link_libraries(bagnold_shear_cell PUBLIC bagnold_dem bagnold_homogenizati
 
 add_library(bagnold_app_io hdf5_file.cpp homogenization_output.cpp coarse_grained_output.cpp hdf5_reader.cpp durable_file.cpp checkpoint.cpp particle_snapshots.cpp
             shear_cell_output.cpp shear_cell_parameters.cpp shear_cell_command.cpp sweep_definition.cpp
-            sweep_table.cpp sweep_runner.cpp scene_advice.cpp material_parameters.cpp output_folder.cpp
+            sweep_table.cpp sweep_runner.cpp scene_advice.cpp shape_advice.cpp material_parameters.cpp output_folder.cpp
              dem_chute_parameters.cpp dem_chute_output.cpp dem_command.cpp dem_scene_parameters.cpp
              dem_scene_output.cpp shape_report.cpp)
 target_include_directories(bagnold_app_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

@@ -6,6 +6,7 @@
 
 #include "bagnold/dem/contact/presets.h"
 #include "bagnold/fitting/kinetic_theory.h"
+#include "shape_advice.h"
 
 namespace bagnold::app {
 
@@ -106,6 +107,7 @@ SceneAdvice advise_shear_cell(const ShearCellSettings& s) {
   if (I < 1e-3)
     out.advice.push_back("Quasi-static flow needs long runs (correlation strains of order 1): raise Run/Max "
                          "strain, or raise the shear rate while I stays below 1e-3 to save steps.");
+  add_shape_advice(s, out);
   return out;
 }
 

@@ -19,6 +19,11 @@ const std::vector<Study>& registered_studies() {
       {"kinetic-theory", "kinetic_theory", "frictionless spheres against Lun (1984) and Garzo-Dufty (1999)"},
       {"stability", "stability", "largest stable time step of the sphere shear cell vs solid fraction"},
       {"speed-accuracy", "speed_accuracy", "error against cost, one chart per numerical knob"},
+      {"fig6", "fig6", "the review's Fig. 6: snapshots of aligned disks and rods at nu = 0.5"},
+      {"fig8", "fig8", "the review's Fig. 8: branch-length fabric of flatter particles in quasi-static shear"},
+      {"glued-spheres", "glued_spheres", "glued spheres per rod against true cylinders: error against cost"},
+      {"stability-maps", "stability/maps", "largest stable step vs shape, restitution, stiffness; superquadric "
+                                           "failures; Lees-Edwards at high I"},
   };
   return studies;
 }

@@ -10,10 +10,11 @@ expect bad-option 2 'unknown option "--fast"' -- study demo --fast
 expect two-names 2 'one study name expected' -- study demo stability
 expect help 0 'study NAME [--quick|--full]' -- --help
 [ ! -e out ] || { echo "FAIL: bad input wrote output"; fails=$((fails+1)); }
-for folder in demo kinetic_theory stability speed_accuracy; do
-  for f in run.sh README.md base.prm; do
+for folder in demo kinetic_theory stability speed_accuracy fig6 fig8 glued_spheres stability/maps; do
+  for f in run.sh base.prm; do
     [ -s "$studies/$folder/$f" ] || { echo "FAIL: $folder/$f missing"; fails=$((fails+1)); }
   done
+  [ -s "$studies/${folder%%/*}/README.md" ] || { echo "FAIL: ${folder%%/*}/README.md missing"; fails=$((fails+1)); }
   ls "$studies/$folder"/*.py > /dev/null 2>&1 || { echo "FAIL: $folder has no plot script"; fails=$((fails+1)); }
 done
 [ $fails = 0 ] && echo "study command checks passed" || exit 1

@@ -19,6 +19,7 @@ bagnold_add_test(unit_kinetic_theory LABEL unit SOURCES test_kinetic_theory.cpp 
 bagnold_add_test(unit_closure_file LABEL unit SOURCES test_closure_file.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_shape_contacts LABEL unit SOURCES test_shape_contacts.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_scene_advice LABEL unit SOURCES test_scene_advice.cpp LIBS bagnold_app_io)
+bagnold_add_test(unit_shape_advice LABEL unit SOURCES test_shape_advice.cpp LIBS bagnold_app_io)
 bagnold_add_test(unit_fit_laws LABEL unit SOURCES test_fit_laws.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_fit_errors LABEL unit SOURCES test_fit_errors.cpp LIBS bagnold_fitting)
 bagnold_add_test(unit_cylinder_contact_tracking LABEL unit SOURCES test_cylinder_contact_tracking.cpp LIBS bagnold_dem)
