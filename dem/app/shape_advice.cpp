@@ -10,9 +10,9 @@ namespace bagnold::app {
 
 namespace {
 
-std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0, double e = 0.0) {
+std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, pattern, a, b, c, e);
+  std::snprintf(buf, sizeof buf, pattern, a, b, c);
   return buf;
 }
 
@@ -105,13 +105,13 @@ void add_shape_advice(const ShearCellSettings& s, SceneAdvice& out) {
                                                      m.normal);
   out.groups.push_back({"stiffest contact mode / translational t_c", shortest,
                         shortest < 0.999 ? mode : "the translational contact is the stiffest mode"});
-  // Stable below about 0.3 of the stiffest mode's duration (studies/stability: 0.29-0.30 t_c for
-  // spheres), resolved with 20 steps per contact below 0.05 of it.
+  // Resolved with 20 steps per contact below 0.05 of the stiffest mode's duration (the blow-up
+  // comes later: 0.3 t_c for spheres, 0.5-1 of the engine's t_c for cylinders, studies/stability).
   if (s.time_step == 0.0 && s.time_step_factor > 0.05 * shortest)
     out.advice.push_back("The stiffest contact mode (" + mode + ") lasts " +
                          format("%.2g of the translational contact time: Run/Time step factor = %.3g resolves it in "
-                                "fewer than 20 steps; use at most %.2g (stable up to about %.2g).",
-                                shortest, s.time_step_factor, 0.05 * shortest, 0.3 * shortest));
+                                "fewer than 20 steps; use at most %.2g.",
+                                shortest, s.time_step_factor, 0.05 * shortest));
 
   // Shape model: glued spheres are bumpy spherocylinders.
   if (s.shape == ParticleShape::glued_spheres)

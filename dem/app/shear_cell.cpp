@@ -155,11 +155,22 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
         m << "an overlap reached " << 100.0 * c.max_overlap_ratio << "% of a diameter (limit 5%)";
       m << ". The time step " << dt << " s resolves the contact time " << result.contact_time
         << " s at the impact speed scale " << result.impact_speed_scale << " m/s in "
-        << result.contact_time / dt << " steps; the fastest impact seen was " << c.max_approach_speed
-        << " m/s. Keep at least 20 steps per contact: lower Run/Time step factor (now " << dt / result.contact_time
-        << ") or Run/Time step";
-      if (s.normal_model == dem::contact::NormalModel::linear) m << ", or stiffen Material/Normal stiffness";
-      m << ".";
+        << result.contact_time / dt << " steps; the fastest impact seen was " << c.max_approach_speed << " m/s. ";
+      // A Hertz contact lasts t_c ~ v^(-1/5): resolved in 10 or more steps even at the fastest impact,
+      // a deep overlap is the grains' softness, delta/d ~ (rho v^2 / E*)^(2/5), not the integrator's.
+      const double fastest_steps =
+          result.contact_time / dt * std::pow(result.impact_speed_scale / std::max(c.max_approach_speed, 1e-300), 0.2);
+      if (std::isfinite(p) && std::isfinite(tau) && s.normal_model == dem::contact::NormalModel::hertz &&
+          fastest_steps >= 10.0)
+        m << "That contact is resolved in " << fastest_steps << " steps: the grains are too soft for such impacts "
+          << "(a Hertz impact at speed v presses them by delta/d ~ (rho v^2 / E*)^(2/5)): raise Material/Young "
+          << "modulus (now " << s.material.young_modulus << " Pa) or lower Shear cell/Shear rate.";
+      else {
+        m << "Keep at least 20 steps per contact: lower Run/Time step factor (now " << dt / result.contact_time
+          << ") or Run/Time step";
+        if (s.normal_model == dem::contact::NormalModel::linear) m << ", or stiffen Material/Normal stiffness";
+        m << ".";
+      }
       throw NumericalInstability(m.str());
     }
     if (c.unresolved_contacts > 0) {

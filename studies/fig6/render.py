@@ -124,7 +124,7 @@ def main():
         folder = os.path.join(out, "points", "%04d" % k)
         snap, strain = last_snapshot(folder)
         s, s_err = float(t["order_parameter"][k]), summary_scalar(out, k, "order_parameter_stderr")
-        director = float(t["director_angle"][k])
+        director = float(np.degrees(t["director_angle"][k]))  # the table holds radians
         ax = fig.add_subplot(1, len(points), j + 1, projection="3d")
         kind = "disks" if ar < 1 else "rods"
         angle = draw_panel(ax, snap, ar, "(%s) %s, AR = L/d = %g\nS = %.2f, strain %.1f" % (

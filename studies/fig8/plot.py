@@ -9,8 +9,9 @@ full circle by symmetry, theta + pi. Lengths are in equivalent diameters. The cu
 second-order Fourier forms whose amplitudes the engine fits (Azema & Radjai 2010):
 <l_n> = <l> [1 + a_ln cos 2(theta - theta_ln)] and <l_t> = -<l> a_lt sin 2(theta - theta_lt);
 a polar plot draws |<l_t>|, as the review's figure does (a four-leaved rose).
-Writes DIR/fig8.png/.pdf, DIR/fig8.h5 (distributions, a_ln, a_lt per shape) and DIR/summary.txt.
-Usage: plot.py DIR"""
+Writes DIR/fig8.png/.pdf, DIR/fig8.h5 (distributions, a_ln, a_lt per shape) and DIR/summary.txt;
+the finished points of further sweep folders (e.g. a point rerun with other settings) join DIR's.
+Usage: plot.py DIR [MORE_SWEEP_DIRS...]"""
 import os
 import re
 import sys
@@ -43,6 +44,9 @@ def point_data(out, k):
         parameters = f.attrs["parameters"]
         parameters = parameters.decode() if isinstance(parameters, bytes) else str(parameters)
         d["sphere"] = re.search(r"set Shape\s*=\s*sphere\b", parameters) is not None
+        modulus = float(re.search(r"set Young modulus\s*=\s*([0-9.eE+-]+)", parameters).group(1))
+        pressure = float(re.search(r"set Pressure\s*=\s*([0-9.eE+-]+)", parameters).group(1))
+        d["stiffness"] = modulus / pressure
     d["a_ln"], d["a_lt"], d["a_ln_stderr"], d["a_lt_stderr"] = a[3], a[4], a_err[3], a_err[4]
     d["theta_ln"], d["theta_lt"] = directions[3], directions[4]
     return d
@@ -50,21 +54,21 @@ def point_data(out, k):
 
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/fig8"
-    t = read_sweep(out)
-    n = len(t["status"])
-    points = [k for k in range(n) if t["status"][k] == 0]
+    sweeps = [(folder, read_sweep(folder)) for folder in [out] + sys.argv[2:]]
+    points = [(folder, t, k) for folder, t in sweeps for k in range(len(t["status"])) if t["status"][k] == 0]
+    failed = [(folder, t, k) for folder, t in sweeps for k in range(len(t["status"])) if t["status"][k] != 0]
     if not points:
         raise SystemExit("plot.py: no finished point in %s" % out)
-    diameter = float(t["diameter"][points[0]])
+    diameter = float(points[0][1]["diameter"][points[0][2]])
     fig, axes = plt.subplots(1, len(points), subplot_kw={"projection": "polar"},
                              figsize=(3.1 * len(points), 3.8), squeeze=False)
-    lines = ["Fig. 8: branch-length fabric in quasi-static shear (mu = %.2f, fixed pressure)" % t["friction"][points[0]],
-             "shape          L/d    eta=1-L/d   I        nu      a_ln            a_lt            <l>/d"]
+    lines = ["Fig. 8: branch-length fabric in quasi-static shear (mu = %.2f, fixed pressure)" % points[0][1]["friction"][points[0][2]],
+             "shape          L/d    eta=1-L/d   I        nu      a_ln            a_lt            <l>/d   E/p"]
     rows = {k: [] for k in ("aspect_ratio", "platyness", "is_sphere", "inertial_number", "solid_fraction", "a_ln",
-                            "a_ln_stderr", "a_lt", "a_lt_stderr", "mean_branch", "angle", "normal_branch",
+                            "a_ln_stderr", "a_lt", "a_lt_stderr", "mean_branch", "E_over_p", "angle", "normal_branch",
                             "tangential_branch")}
-    for j, k in enumerate(points):
-        d = point_data(out, k)
+    for j, (folder, t, k) in enumerate(points):
+        d = point_data(folder, k)
         ar = float(t["aspect_ratio"][k])
         sphere = d["sphere"]
         eta = 0.0 if sphere else 1 - ar
@@ -87,13 +91,13 @@ def main():
         name = "spheres" if sphere else "disks L/d = %g" % ar
         ax.set_title("%s\n$\\eta$ = %.2f: $a_{ln}$ = %.3f, $a_{lt}$ = %.3f" % (name, eta, d["a_ln"], d["a_lt"]),
                      fontsize=8)
-        lines.append("%-14s %-6g %-10.2f  %-8.3g %-7.3f %.3f +- %.3f   %.3f +- %.3f   %.3f" % (
+        lines.append("%-14s %-6g %-10.2f  %-8.3g %-7.3f %.3f +- %.3f   %.3f +- %.3f   %.3f   %.0e" % (
             "sphere" if sphere else "cylinder", ar, eta, d["inertial_number"], t["solid_fraction"][k], d["a_ln"],
-            d["a_ln_stderr"], d["a_lt"], d["a_lt_stderr"], mean_l))
+            d["a_ln_stderr"], d["a_lt"], d["a_lt_stderr"], mean_l, d["stiffness"]))
         for key, value in (("aspect_ratio", ar), ("platyness", eta), ("is_sphere", int(sphere)),
                            ("inertial_number", d["inertial_number"]), ("solid_fraction", t["solid_fraction"][k]),
                            ("a_ln", d["a_ln"]), ("a_ln_stderr", d["a_ln_stderr"]), ("a_lt", d["a_lt"]),
-                           ("a_lt_stderr", d["a_lt_stderr"]), ("mean_branch", mean_l), ("angle", d["angle"]),
+                           ("a_lt_stderr", d["a_lt_stderr"]), ("mean_branch", mean_l), ("E_over_p", d["stiffness"]), ("angle", d["angle"]),
                            ("normal_branch", d["mean_normal_branch"] / diameter),
                            ("tangential_branch", d["mean_tangential_branch"] / diameter)):
             rows[key].append(value)
@@ -101,9 +105,10 @@ def main():
     fig.suptitle("branch-length fabric, quasi-static shear (I = %.2g): flatter particles, larger anisotropy"
                  % np.median(rows["inertial_number"]), fontsize=9)
     fig.tight_layout()
-    failed = [k for k in range(n) if t["status"][k] != 0]
-    for k in failed:
-        lines.append("point %d (L/d %g) failed: %s" % (k, t["aspect_ratio"][k], t["error"][k][:80]))
+    for folder, t, k in failed:
+        reason = re.search(r"bagnold: (.*?)\. The time step", t["error"][k])
+        lines.append("%s point %d (L/d %g) failed: %s" % (folder, k, t["aspect_ratio"][k],
+                                                          reason.group(1) if reason else t["error"][k][:80]))
     write_figure_data(os.path.join(out, "fig8.h5"), rows,
                       {"platyness": "eta = 1 - L/d for disks (flat cylinders), 0 for spheres",
                        "normal_branch": "<l_n>(angle) / d_eq, angle of the contact normal from x in [0, pi)",

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Driver of `bagnold study fig8`: branch-length fabric of increasingly flat particles in quasi-static
-# shear (the review's Fig. 8).
+# shear (the review's Fig. 8). A point that fails (exit 3) is listed in the summary, not drawn.
 source "$(dirname "$0")/../study_driver.sh"
 if [ "$mode" = quick ]; then
   # Minutes: 150 particles at I = 0.05 (shear rate 932.5 /s at the same pressure), spheres and disks
@@ -10,9 +10,9 @@ if [ "$mode" = quick ]; then
 Run/Max strain = 3 & Run/Min steady strain = 1.5"
   points="Particles/Shape = sphere & Particles/Aspect ratio = 1 & $small"
   for ar in 1 0.5 0.2; do points+="; Particles/Aspect ratio = $ar & $small"; done
-  "$bagnold" sweep "$here/sweep.prm" --output "$out" --set "Sweep/Points=$points"
+  sweep_allowing_failures "$here/sweep.prm" --output "$out" --set "Sweep/Points=$points"
 else
-  "$bagnold" sweep "$here/sweep.prm" --output "$out"
+  sweep_allowing_failures "$here/sweep.prm" --output "$out"
 fi
 "$python" "$here/plot.py" "$out"
 finish

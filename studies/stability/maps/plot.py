@@ -120,7 +120,8 @@ def lees_edwards(folder):
     out = []
     for k in range(len(state)):
         o = point_overrides(folder, k)
-        row = dict(rate=float(o["Shear cell/Shear rate"]), state=int(state[k]), error=t["error"][k])
+        row = dict(rate=float(o["Shear cell/Shear rate"]), modulus=float(o.get("Material/Young modulus", 8.7e9)),
+                   state=int(state[k]), error=t["error"][k])
         if state[k] == 0:
             with h5py.File(os.path.join(folder, "points", "%04d" % k, "results.h5"), "r") as f:
                 v = f["distributions/velocity_profile"]
@@ -145,7 +146,7 @@ def main():
     data, attrs = {}, {"source": os.path.abspath(out), "state": "0 stable, 1 blow-up detected (exit 3), 2 crashed"}
     fig, axes = plt.subplots(2, 3, figsize=(15, 8.5))
     maps = (("shape", lambda o: "%s %s" % (o.get("Particles/Shape", "sphere"), o.get("Particles/Aspect ratio", "1")),
-             "(a) shape (frictionless, e = 0.95, nu = 0.3)", "shape, L/d"),
+             "(a) shape (frictionless, e = 0.95, nu = 0.2)", "shape, L/d"),
             ("restitution", lambda o: "e = %s" % o["Material/Restitution"], "(b) restitution (spheres)", "restitution"),
             ("stiffness", lambda o: "E = %s Pa" % o["Material/Young modulus"], "(c) stiffness (spheres)", "Young's modulus"))
     for ax, (name, key, title, label) in zip(axes[0], maps):
@@ -181,6 +182,7 @@ def main():
         ax.errorbar(n_list[seen], rate[seen], yerr=err[seen], fmt="o-", color="C3", label="failures seen")
         ax.plot(n_list[~seen], err[~seen], "v", color="C2", label="none seen: 68% upper bound")
         ax.set_yscale("log")
+        ax.set_ylim(np.nanmin(err) / 30, np.nanmax(np.concatenate([rate, err])) * 3)
         ax.set_xlabel("blockiness n")
         ax.set_ylabel("unresolved contacts per particle per strain unit")
         ax.set_title("(d) superquadric narrow-phase failures (first one stops a run)", fontsize=9)
@@ -193,37 +195,51 @@ def main():
     ax, ax2 = axes[1][1], axes[1][2]
     if os.path.exists(os.path.join(folder, "sweep.h5")):
         rows = lees_edwards(folder)
-        lines.append("Lees-Edwards shear, fixed pressure (mu = 0.5, e = 0.7): shear rate, I, mu, nu, profile rms "
+        lines.append("Lees-Edwards shear, fixed pressure (mu = 0.5, e = 0.7): shear rate, E, I, mu, nu, profile rms "
                      "deviation / (rate L_y), shear-banded, max overlap / d")
-        ok = [r for r in rows if r["state"] == 0]
         for r in rows:
             if r["state"] == 0:
-                lines.append("  %-8.4g  I %.3f  mu %.3f +- %.3f  nu %.3f  dev %.3f  banded %d  overlap %.4f" % (
-                    r["rate"], r["I"], r["mu"], r["mu_err"], r["nu"], r["deviation"], r["banded"], r["max_overlap"]))
+                lines.append("  %-9.4g E %-7.2g I %.3f  mu %.3f +- %.3f  nu %.3f  dev %.3f  banded %d  overlap %.4f" % (
+                    r["rate"], r["modulus"], r["I"], r["mu"], r["mu_err"], r["nu"], r["deviation"], r["banded"],
+                    r["max_overlap"]))
             else:
-                lines.append("  %-8.4g  failed: %s" % (r["rate"], r["error"][:90]))
-        if ok:
-            I = np.array([r["I"] for r in ok])
-            ax.plot(I, [r["deviation"] for r in ok], "o-", color="C0")
-            for r in ok:
-                if r["banded"]:
-                    ax.plot([r["I"]], [r["deviation"]], "s", mfc="none", mec="C3", ms=10)
-            ax.plot([], [], "s", mfc="none", mec="C3", label="flagged shear-banded")
-            ax.set_xscale("log")
-            ax.set_xlabel("inertial number I (measured)")
-            ax.set_ylabel("rms deviation from $\\dot\\gamma y$ / ($\\dot\\gamma L_y$)")
-            ax.set_title("(e) Lees-Edwards: does the imposed linear profile hold?", fontsize=9)
-            ax.legend(fontsize=7)
-            ax2.errorbar(I, [r["mu"] for r in ok], yerr=[r["mu_err"] for r in ok], fmt="o-", color="C1",
-                         label="$\\mu = \\tau/p$")
-            ax2.plot(I, [r["nu"] for r in ok], "s--", color="C4", label="solid fraction")
-            ax2.set_xscale("log")
-            ax2.set_xlabel("inertial number I (measured)")
-            ax2.set_title("(f) Lees-Edwards at fixed pressure: friction and dilation", fontsize=9)
-            ax2.legend(fontsize=7)
-            data.update(lees_edwards_inertial_number=I, lees_edwards_profile_deviation=[r["deviation"] for r in ok],
-                        lees_edwards_friction=[r["mu"] for r in ok], lees_edwards_solid_fraction=[r["nu"] for r in ok],
-                        lees_edwards_shear_banded=[r["banded"] for r in ok])
+                reason = re.search(r"bagnold: (.*?)\. The time step", r["error"])
+                lines.append("  %-9.4g E %-7.2g failed: %s" % (r["rate"], r["modulus"],
+                                                              reason.group(1) if reason else r["error"][:90]))
+        for j, modulus in enumerate(sorted({r["modulus"] for r in rows})):
+            ok = [r for r in rows if r["state"] == 0 and r["modulus"] == modulus]
+            failed = [r for r in rows if r["state"] != 0 and r["modulus"] == modulus]
+            label = "E = %.2g Pa (E/p = %.0e)" % (modulus, modulus / 8.7e5)
+            if ok:
+                I = np.array([r["I"] for r in ok])
+                ax.plot(I, [r["deviation"] for r in ok], "o-", color="C%d" % j, label=label)
+                ax2.errorbar(I, [r["mu"] for r in ok], yerr=[r["mu_err"] for r in ok], fmt="o-", color="C%d" % j,
+                             label="$\\mu = \\tau/p$, " + label)
+                ax2.plot(I, [r["nu"] for r in ok], "s--", color="C%d" % j, mfc="none", label="solid fraction, " + label)
+                for r in ok:
+                    if r["banded"]:
+                        ax.plot([r["I"]], [r["deviation"]], "s", mfc="none", mec="C3", ms=10)
+            # A failed point has no measured I: it is drawn at its imposed one, rate d / sqrt(p / rho).
+            for r in failed:
+                ax.plot([r["rate"] * 1e-3 / np.sqrt(8.7e5 / 2500)], [ax.get_ylim()[0] if ok else 1e-3], "x", ms=9,
+                        color="C%d" % j)
+            data["lees_edwards_modulus_%d" % j] = [modulus]
+            data["lees_edwards_inertial_number_%d" % j] = [r["I"] for r in ok]
+            data["lees_edwards_profile_deviation_%d" % j] = [r["deviation"] for r in ok]
+            data["lees_edwards_friction_%d" % j] = [r["mu"] for r in ok]
+            data["lees_edwards_solid_fraction_%d" % j] = [r["nu"] for r in ok]
+            data["lees_edwards_failed_shear_rate_%d" % j] = [r["rate"] for r in failed]
+        ax.plot([], [], "x", color="k", label="overlap beyond 5% (exit 3), at the imposed I")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("inertial number I")
+        ax.set_ylabel("rms deviation from $\\dot\\gamma y$ / ($\\dot\\gamma L_y$)")
+        ax.set_title("(e) Lees-Edwards: does the imposed linear profile hold?", fontsize=9)
+        ax.legend(fontsize=6)
+        ax2.set_xscale("log")
+        ax2.set_xlabel("inertial number I (measured)")
+        ax2.set_title("(f) Lees-Edwards at fixed pressure: friction and dilation", fontsize=9)
+        ax2.legend(fontsize=6)
     else:
         ax.set_axis_off()
         ax2.set_axis_off()

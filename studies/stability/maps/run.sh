@@ -10,11 +10,11 @@ t_c=5.41e-6
 if [ "$mode" = quick ]; then
   # One strain unit per point, the references at factor 0.05: a step of a whole contact time blows
   # up within it, 0.2 t_c survives it.
-  ratios="0 0.2 0.5 1"; e_ratios="0 0.3 0.6 1"; k_ratios="0 0.3 1"
+  ratios="0 0.2 0.3 0.4 0.5 0.7 1"; e_ratios="0 0.2 0.3 0.4 0.5 0.7 1"; k_ratios="0 0.3 1"
   run="Run/Max strain = 1 & Run/Min steady strain = 0.5 & Run/Time step factor = 0.05"
   shapes="cylinder:0.25 cylinder:0.1 cylinder:6"; restitutions="0.5 1"; moduli="8.7e7 8.7e10"
   blockiness="2 6 10"; seeds="1"; sq="Particles/Number = 100 & Run/Max strain = 0.3 & Run/Min steady strain = 0.1"
-  inertial="0.3 1 3"; le="Particles/Number = 150 & Run/Time step factor = 0.05 & Run/Max strain = 3 & Run/Min steady strain = 1.5"
+  inertial="0.3 0.6 1 3"; le="Particles/Number = 150 & Run/Time step factor = 0.05 & Run/Max strain = 3 & Run/Min steady strain = 1.5"
 else
   ratios="0 0.05 0.1 0.15 0.2 0.25 0.3 0.4 0.5 0.6 0.8 1"; e_ratios="0 0.2 0.25 0.3 0.35 0.4 0.5 0.6 0.8"
   k_ratios="0 0.2 0.3 0.4 0.5 0.6 0.8"
@@ -80,12 +80,18 @@ echo "==== stability maps: superquadric blockiness ===="
 sweep_allowing_failures "$here/sweep.prm" --output "$out/superquadric" --set "Sweep/Points=$(join "${p[@]}")"
 
 # Lees-Edwards shear of frictional spheres (mu = 0.5, e = 0.7) at fixed pressure p = 8.7e5 Pa
-# (E/p = 1e4): shear rate = I sqrt(p/rho) / d = I * 18655 /s.
+# (E/p = 1e4): shear rate = I sqrt(p/rho) / d = I * 18655 /s. Impacts at about the shear speed
+# across a grain, v ~ I sqrt(p/rho), press Hertz grains by delta/d ~ (rho v^2 / E*)^(2/5): at I >~ 1 the
+# glass-like grains reach the 5% overlap limit, so the inertial numbers from 1 up are run again
+# 100 times stiffer (E = 8.7e11 Pa, E/p = 1e6).
 p=()
 for I in $inertial; do
   rate=$(awk -v I="$I" 'BEGIN { printf "%.6g", I * sqrt(8.7e5 / 2500) / 1e-3 }')
-  p+=("Shear cell/Control = fixed pressure & Shear cell/Pressure = 8.7e5 & Shear cell/Solid fraction = 0.5 & \
-Shear cell/Shear rate = $rate & Material/Friction = 0.5 & Material/Restitution = 0.7 & $le")
+  for E in 8.7e9 8.7e11; do
+    [ "$E" = 8.7e9 ] || awk -v I="$I" 'BEGIN { exit !(I >= 1) }' || continue
+    p+=("Shear cell/Control = fixed pressure & Shear cell/Pressure = 8.7e5 & Shear cell/Solid fraction = 0.5 & \
+Shear cell/Shear rate = $rate & Material/Young modulus = $E & Material/Friction = 0.5 & Material/Restitution = 0.7 & $le")
+  done
 done
 echo "==== stability maps: Lees-Edwards shear rate ===="
 sweep_allowing_failures "$here/sweep.prm" --output "$out/shear_rate" --set "Sweep/Points=$(join "${p[@]}")"
