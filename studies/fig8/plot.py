@@ -60,8 +60,8 @@ def main():
     if not points:
         raise SystemExit("plot.py: no finished point in %s" % out)
     diameter = float(points[0][1]["diameter"][points[0][2]])
-    fig, axes = plt.subplots(1, len(points), subplot_kw={"projection": "polar"},
-                             figsize=(3.1 * len(points), 3.8), squeeze=False)
+    fig, axes = plt.subplots(2, len(points), subplot_kw={"projection": "polar"},
+                             figsize=(3.1 * len(points), 6.6), squeeze=False)
     lines = ["Fig. 8: branch-length fabric in quasi-static shear (mu = %.2f, fixed pressure)" % points[0][1]["friction"][points[0][2]],
              "shape          L/d    eta=1-L/d   I        nu      a_ln            a_lt            <l>/d   E/p"]
     rows = {k: [] for k in ("aspect_ratio", "platyness", "is_sphere", "inertial_number", "solid_fraction", "a_ln",
@@ -77,17 +77,24 @@ def main():
         lt = np.tile(d["mean_tangential_branch"], 2) / diameter
         mean_l = float(np.mean(d["mean_normal_branch"])) / diameter
         fine = np.linspace(0, 2 * np.pi, 361)
+        # Top row <l_n>, bottom row |<l_t>|, each on its own radial scale (|<l_t>| is a few per cent of d).
+        for ax, values, fit, style, color, label in (
+                (axes[0][j], ln, mean_l * (1 + d["a_ln"] * np.cos(2 * (fine - d["theta_ln"]))), "o", "C0",
+                 r"$\langle\ell_n\rangle/d$"),
+                (axes[1][j], np.abs(lt), np.abs(mean_l * d["a_lt"] * np.sin(2 * (fine - d["theta_lt"]))), "s", "C3",
+                 r"$|\langle\ell_t\rangle|/d$")):
+            ax.plot(np.append(theta, theta[0]), np.append(values, values[0]), style, ms=2.5, color=color)
+            ax.plot(fine, fit, "-", color=color, label=label)
+            top = max(values.max(), fit.max())
+            if top < 1e-6:  # a sphere's <l_t>: zero up to round-off, drawn at the centre
+                top = 0.0
+                ax.set_title("(zero: branch along the normal)", fontsize=7, y=-0.12)
+            ax.set_rmax(1.2 * top if top > 0 else 1.0)
+            ax.set_rticks([round(0.5 * top, 3)] if top > 0 else [])
+            ax.tick_params(axis="y", labelsize=6)
+            ax.set_xticks(np.radians([0, 90, 180, 270]))
+            ax.set_xticklabels(["x", "y", "", ""], fontsize=8)
         ax = axes[0][j]
-        ax.plot(np.append(theta, theta[0]), np.append(ln, ln[0]), "o", ms=2.5, color="C0")
-        ax.plot(fine, mean_l * (1 + d["a_ln"] * np.cos(2 * (fine - d["theta_ln"]))), "-", color="C0",
-                label=r"$\langle\ell_n\rangle/d$")
-        ax.plot(np.append(theta, theta[0]), np.abs(np.append(lt, lt[0])), "s", ms=2.5, color="C3")
-        ax.plot(fine, np.abs(mean_l * d["a_lt"] * np.sin(2 * (fine - d["theta_lt"]))), "--", color="C3",
-                label=r"$|\langle\ell_t\rangle|/d$")
-        ax.set_rmax(1.25 * max(ln.max(), 1e-9))
-        ax.set_rticks([])
-        ax.set_xticks(np.radians([0, 90, 180, 270]))
-        ax.set_xticklabels(["x", "y", "", ""], fontsize=8)
         name = "spheres" if sphere else "disks L/d = %g" % ar
         ax.set_title("%s\n$\\eta$ = %.2f: $a_{ln}$ = %.3f, $a_{lt}$ = %.3f" % (name, eta, d["a_ln"], d["a_lt"]),
                      fontsize=8)
@@ -101,7 +108,8 @@ def main():
                            ("normal_branch", d["mean_normal_branch"] / diameter),
                            ("tangential_branch", d["mean_tangential_branch"] / diameter)):
             rows[key].append(value)
-    axes[0][0].legend(fontsize=7, loc="lower left", bbox_to_anchor=(-0.25, -0.3))
+    for row in axes:
+        row[0].legend(fontsize=7, loc="upper left", bbox_to_anchor=(-0.3, 1.12))
     fig.suptitle("branch-length fabric, quasi-static shear (I = %.2g): flatter particles, larger anisotropy"
                  % np.median(rows["inertial_number"]), fontsize=9)
     fig.tight_layout()

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Smoke version of studies/stability/maps: a thin-disk (L/d = 0.25) time-step map of two points, the
 # reference and a step of two contact times, which must blow up and be detected (exit 3, not a
-# crash), and one superquadric point (blockiness 10), through the maps' sweep and plot.py.
+# crash), and one superquadric point (blockiness 10), through the maps' sweep and plot.py. And the
+# Lees-Edwards failure at I ~ 3: glass-like grains at E/p = 1e4 overlap by more than 5% although the
+# contacts are resolved in 20 steps, and the message says the grains are too soft, not the step too long.
 here=$(cd "$(dirname "$0")/../../studies/stability/maps" && pwd)
 source "$(dirname "$0")/command_test_setup.sh"
 disk="Particles/Shape = cylinder & Particles/Aspect ratio = 0.25 & Particles/Number = 60 & Shear cell/Solid fraction = 0.2 \
@@ -27,4 +29,8 @@ print("thin disks: largest stable dt/t_c %.3f, first unstable %.3f; superquadric
 assert 0 < largest < first, (largest, first)
 assert list(n) == [10.0] and rate[0] >= 0, (n, rate)
 PY
+expect too-soft 3 "the grains are too soft" "raise Material/Young modulus" -- shear-cell "$here/base.prm" \
+  --set "Shear cell/Control=fixed pressure" --set "Shear cell/Pressure=8.7e5" --set "Shear cell/Solid fraction=0.5" \
+  --set "Shear cell/Shear rate=55964" --set "Material/Friction=0.5" --set "Material/Restitution=0.7" \
+  --set "Run/Time step factor=0.05" --set "Run/Max strain=1" --set "Run/Min steady strain=0.5" --output soft
 [ $fails = 0 ] && echo "stability-maps study smoke run passed" || exit 1
