@@ -22,6 +22,11 @@ const std::vector<Study>& registered_studies() {
       {"fig4", "fig4", "review Fig. 4: shear stress vs solid fraction, cylinders of AR 0.25-6 and spheres, mu = 0, 0.5"},
       {"fig5", "fig5", "review Fig. 5: dilute shear stress vs A_eff^-2 with the fitted A_eff law"},
       {"fig7", "fig7", "review Fig. 7: order parameter S vs max(L/d, d/L) at nu = 0.5, mu = 0"},
+      {"fig6", "fig6", "the review's Fig. 6: snapshots of aligned disks and rods at nu = 0.5"},
+      {"fig8", "fig8", "the review's Fig. 8: branch-length fabric of flatter particles in quasi-static shear"},
+      {"glued-spheres", "glued_spheres", "glued spheres per rod against true cylinders: error against cost"},
+      {"stability-maps", "stability/maps", "largest stable step vs shape, restitution, stiffness; superquadric "
+                                           "failures; Lees-Edwards at high I"},
   };
   return studies;
 }
@@ -60,11 +65,6 @@ int run_study_command(const std::vector<std::string>& args) {
   const Study* study = nullptr;
   for (const Study& s : registered_studies())
     if (s.name == name) study = &s;
-  // The review's figures of issue 8 that have no study yet get a message saying so.
-  const bool planned = name.size() == 4 && name.starts_with("fig") && name[3] >= '4' && name[3] <= '8';
-  if (!study && planned)
-    throw cli::UsageError("study: \"" + name + "\" (a figure of the review) is not built yet (studies: " +
-                          known_names() + ")");
   if (!study) throw cli::UsageError("study: unknown study \"" + name + "\" (studies: " + known_names() + ")");
   if (output.empty()) output = "out/" + study->name + (mode == "full" ? "" : "-" + mode);
 
