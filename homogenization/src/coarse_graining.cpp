@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
+#include <utility>
 #include <stdexcept>
 
 namespace bagnold::homogenization {
@@ -51,14 +53,36 @@ struct NodeWeight {
   int image;
 };
 
+// Gauss-Legendre nodes and weights on [-1, 1]: the roots of P_n by Newton's method from
+// Tricomi's estimate cos(pi (k - 1/4) / (n + 1/2)), the weights 2 / ((1 - x^2) P_n'(x)^2).
+struct GaussLegendreRule {
+  std::vector<double> node, weight;
+  explicit GaussLegendreRule(int n) {
+    for (int k = 1; k <= n; ++k) {
+      double x = std::cos(std::numbers::pi * (k - 0.25) / (n + 0.5)), derivative = 0.0;
+      for (int iteration = 0; iteration < 100; ++iteration) {
+        double p = 1.0, previous = 0.0;  // P_m(x) by the three-term recurrence
+        for (int m = 1; m <= n; ++m) {
+          const double next = ((2.0 * m - 1.0) * x * p - (m - 1.0) * previous) / m;
+          previous = p;
+          p = next;
+        }
+        derivative = n * (x * p - previous) / (x * x - 1.0);
+        const double step = p / derivative;
+        x -= step;
+        if (std::abs(step) < 1e-16) break;
+      }
+      node.push_back(x);
+      weight.push_back(2.0 / ((1.0 - x * x) * derivative * derivative));
+    }
+  }
+};
+
 class Deposition {
  public:
   explicit Deposition(const CoarseGraining& cg) : cg_(cg), kernel_(cg.kernel) {
     for (std::size_t a = 0; a < cg.grid.axes.size(); ++a)
       if (cg.grid.axes[a].axis == 1 && cg.grid.axes[a].periodic) sheared_ = int(a);
-    double finest = kernel_.width();
-    for (const GridAxis& a : cg.grid.axes) finest = std::min(finest, a.spacing());
-    quadrature_piece_ = 0.25 * finest;
   }
 
   // The weights of a point (l = 0) or, on a 1D grid, of the leg from x along l.
@@ -68,21 +92,48 @@ class Deposition {
     return out_;
   }
 
-  // The weights of the leg from x along l on any grid: exact on a 1D grid, Gauss-Legendre points
-  // on pieces of the leg otherwise.
+  // The weights of the leg from x along l on any grid: exact on a 1D grid; on 2D and 3D grids
+  // Gauss-Legendre sums over the pieces of the leg on which the integrand, the product of the
+  // cell averages of the kernel along each grid axis, is smooth. The cell average
+  // (F(b - x) - F(a - x)) / h of a cell [a, b] is smooth in x except where an end of the kernel's
+  // support crosses a cell edge, x = e -+ c (the cut Gaussian jumps there, so the average has a
+  // kink), and for Lucy's kernel also at x = e (its |x|^3 term): the leg is split at every such
+  // crossing (through every Lees-Edwards image, whose x is shifted). Between them Lucy's averages
+  // are polynomials of degree 5 per axis, whose product of degree 5 x axes the rule of
+  // (5 axes + 1) / 2 points integrates exactly; the Gaussian's are analytic on the scale w, and
+  // pieces no longer than w/2 (w/4) with 5 (4) points leave an error near 1e-13 of the integral
+  // (the Gauss-Legendre remainder with the Gaussian's 2n-th derivative, ~(2n-1)!! / w^2n).
   const std::vector<NodeWeight>& of_leg(const Vec3& x, const Vec3& l) {
-    if (cg_.grid.axes.size() == 1) return of(x, l);
+    const std::vector<GridAxis>& axes = cg_.grid.axes;
+    if (axes.size() == 1) return of(x, l);
     out_.clear();
+    breaks_.assign({0.0, 1.0});
+    const auto [lowest, highest] = images(x, l);
     double longest = 0.0;
-    for (const GridAxis& a : cg_.grid.axes) longest = std::max(longest, std::abs(component(l, a.axis)));
-    const int pieces = std::max(1, int(std::ceil(longest / quadrature_piece_)));
-    static constexpr std::array<double, 3> node{-0.7745966692414834, 0.0, 0.7745966692414834},
-        weight{5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
-    for (int p = 0; p < pieces; ++p)
-      for (int q = 0; q < 3; ++q) {
-        const double s = (double(p) + 0.5 * (1.0 + node[q])) / double(pieces);
-        deposit(x + s * l, Vec3{}, 0.5 * weight[q] / double(pieces));
-      }
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const int axis = axes[a].axis;
+      longest = std::max(longest, std::abs(component(l, axis)));
+      const bool shifted = axis == 0 && sheared_ >= 0;
+      for (int m = shifted ? lowest : 0; m <= (shifted ? highest : 0); ++m)
+        add_breaks(axes[a], component(x, axis) + m * cg_.sheared_images.offset * double(shifted), component(l, axis));
+    }
+    std::sort(breaks_.begin(), breaks_.end());
+    const bool gaussian = kernel_.shape() == KernelShape::gaussian;
+    static const GaussLegendreRule four(4), five(5), six(6), eight(8);
+    const GaussLegendreRule& lucy_rule = axes.size() == 2 ? six : eight;
+    const double w = kernel_.width();
+    for (std::size_t b = 0; b + 1 < breaks_.size(); ++b) {
+      const double s0 = breaks_[b], s1 = breaks_[b + 1];
+      if (!(s1 > s0)) continue;
+      const int pieces = gaussian ? std::max(1, int(std::ceil((s1 - s0) * longest / (0.5 * w)))) : 1;
+      const double piece = (s1 - s0) / double(pieces);
+      const GaussLegendreRule& rule = !gaussian ? lucy_rule : (piece * longest <= 0.25 * w ? four : five);
+      for (int p = 0; p < pieces; ++p)
+        for (std::size_t q = 0; q < rule.node.size(); ++q) {
+          const double s = s0 + piece * (double(p) + 0.5 * (1.0 + rule.node[q]));
+          deposit(x + s * l, Vec3{}, 0.5 * piece * rule.weight[q]);
+        }
+    }
     return out_;
   }
 
@@ -91,6 +142,32 @@ class Deposition {
     std::size_t index;
     double weight;
   };
+
+  // The leg parameters s in (0, 1) where the coordinate x + s l along `axis` meets a cell edge
+  // shifted by -c, +c (and 0 for Lucy's kernel): the kinks of the cell averages.
+  void add_breaks(const GridAxis& axis, double x, double l) {
+    if (l == 0.0) return;
+    const double h = axis.spacing(), c = kernel_.cutoff();
+    const double lo = std::min(x, x + l), hi = std::max(x, x + l);
+    for (const double shift : {-c, 0.0, c}) {
+      if (shift == 0.0 && kernel_.shape() == KernelShape::gaussian) continue;
+      double first = std::ceil((lo - shift - axis.lower) / h), last = std::floor((hi - shift - axis.lower) / h);
+      if (!axis.periodic) first = std::max(first, 0.0), last = std::min(last, double(axis.points));
+      for (double k = first; k <= last; ++k) {
+        const double s = (axis.lower + k * h + shift - x) / l;
+        if (s > 0.0 && s < 1.0) breaks_.push_back(s);
+      }
+    }
+  }
+
+  // The Lees-Edwards images (periods up along y) that a point or leg from x along l reaches.
+  std::pair<int, int> images(const Vec3& x, const Vec3& l) const {
+    if (sheared_ < 0) return {0, 0};
+    const GridAxis& y = cg_.grid.axes[std::size_t(sheared_)];
+    const double period = y.upper - y.lower, c = kernel_.cutoff();
+    return {int(std::floor((y.lower - std::max(x.y, x.y + l.y) - c) / period)),
+            int(std::ceil((y.upper - std::min(x.y, x.y + l.y) + c) / period))};
+  }
 
   // Cells of grid axis `a` reached from x along l in one image (no wrapping).
   void cells(std::size_t a, double x, double l, std::vector<AxisWeight>& list) {
@@ -130,15 +207,8 @@ class Deposition {
 
   void deposit(const Vec3& x, const Vec3& l, double scale) {
     const std::vector<GridAxis>& axes = cg_.grid.axes;
-    int lowest = 0, highest = 0;
-    double period = 0.0;
-    if (sheared_ >= 0) {
-      const GridAxis& y = axes[std::size_t(sheared_)];
-      period = y.upper - y.lower;
-      const double c = kernel_.cutoff();
-      lowest = int(std::floor((y.lower - std::max(x.y, x.y + l.y) - c) / period));
-      highest = int(std::ceil((y.upper - std::min(x.y, x.y + l.y) + c) / period));
-    }
+    const auto [lowest, highest] = images(x, l);
+    const double period = sheared_ >= 0 ? axes[std::size_t(sheared_)].upper - axes[std::size_t(sheared_)].lower : 0.0;
     for (int m = lowest; m <= highest; ++m) {
       const Vec3 image{x.x + m * cg_.sheared_images.offset, x.y + m * period, x.z};
       bool reached = true;
@@ -167,7 +237,7 @@ class Deposition {
   const CoarseGraining& cg_;
   const CoarseGrainingKernel& kernel_;
   int sheared_ = -1;  // the grid axis of a periodic y, where the Lees-Edwards images enter
-  double quadrature_piece_;
+  std::vector<double> breaks_;  // of the leg being integrated
   std::array<std::vector<AxisWeight>, 3> lists_;
   std::vector<NodeWeight> out_;
 };

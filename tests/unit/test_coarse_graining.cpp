@@ -199,6 +199,44 @@ TEST(CoarseGraining, TwoBodyContactIntegratesToItsLoveWeberTensor) {
     }
 }
 
+TEST(CoarseGraining, LegAlongAGridAxisMatchesTheClosedForm) {
+  // A contact whose leg runs along x, on the x-y grid, deposits the product of its exact 1D line
+  // integral along x and the kernel's cell average along y: the 1D grids' closed forms. The
+  // quadrature, split at every kink the cut Gaussian's cell averages have (|x - edge| = 3w) and
+  // Lucy's (also x = edge), meets them to 1e-13 of the largest node value (measured: 1.1e-14
+  // Gaussian, 3.9e-15 Lucy); the same rules without the splits miss by 1.9e-5 and 2.6e-2.
+  std::vector<ParticleSample> bodies(2);
+  bodies[0].position = {2.9, 1.3, 0.5};
+  bodies[1].position = {0.2, 1.3, 0.5};
+  bodies[0].mass = bodies[1].mass = 1.0;
+  ContactSample c;
+  c.i = 0;
+  c.j = 1;
+  c.branch = c.branch_j = bodies[0].position - bodies[1].position;
+  c.force = {1.0, 0.0, 0.0};
+  const std::vector<ContactSample> contacts{c};
+  for (const KernelShape shape : shapes) {
+    const std::vector<CoarseGraining> cg = grids(RandomSnapshot::length, 24, shape, 0.3);
+    SCOPED_TRACE(describe(cg[1]));
+    CoarseGraining along_x = cg[0];
+    along_x.grid.axes[0].axis = 0;
+    const CoarseGrainedSample x = coarse_grain_sample(bodies, contacts, along_x);
+    const CoarseGrainedSample y = coarse_grain_sample(bodies, contacts, cg[0]);
+    const CoarseGrainedSample plane = coarse_grain_sample(bodies, contacts, cg[1]);
+    // sigma_xx = f_x l_x I_x(k_x) A_y(k_y) / L_z on the plane; on the 1D grids over L^2 each.
+    const double l = c.branch.x, area = RandomSnapshot::length * RandomSnapshot::length;
+    double largest = 0.0, worst = 0.0;
+    for (std::size_t kx = 0; kx < 24; ++kx)
+      for (std::size_t ky = 0; ky < 24; ++ky) {
+        const double expected = x.contact_stress[kx](0, 0) * y.contact_stress[ky](0, 0) * area * area /
+                                (l * RandomSnapshot::length);
+        largest = std::max(largest, std::abs(expected));
+        worst = std::max(worst, std::abs(plane.contact_stress[kx + 24 * ky](0, 0) - expected));
+      }
+    EXPECT_LT(worst, 1e-13 * largest);
+  }
+}
+
 TEST(CoarseGraining, ShearFlowOfALatticeIsLinearThroughTheLeesEdwardsImages) {
   // A 6^3 lattice in the mean flow u = gamma (y - 3) e_x, nodes on its planes: the momentum the
   // images across y = 0 and y = 6 bring moves faster or slower by gamma L_y, so V(y) = u(y) at
@@ -265,13 +303,16 @@ TEST(CoarseGraining, ContactStressDivergenceBalancesTheContactForces) {
   // Momentum balance of the line-integral definition: -div sigma^c equals the coarse-grained
   // density of the contact forces on the particles, b(r) = sum_p F_p phi(r - r_p), node by node
   // (cell averages commute with derivatives). b is the momentum density of the particles given
-  // unit mass and velocity F_p. Each derivative is a central difference over +-delta = 1e-6 w
-  // (grids shifted along the axis): truncation ~ (delta/w)^2, rounding ~ 1e-16 / 1e-6 relative.
-  // On the 1D grid the line integrals are exact (measured: 3.0e-9 and 3.2e-9 of the largest force
-  // density for the Gaussian and Lucy kernels, the rounding of the differences); on the 2D grid
-  // they are Gauss-Legendre sums, whose error comes from the kinks where a leg leaves the support:
-  // measured 8.2e-4 for the cut Gaussian (its jump at 3w makes them kinks of the cell averages)
-  // and 9.9e-8 for Lucy's kernel (smooth there).
+  // unit mass and velocity F_p. Each derivative is the fourth-order central difference over
+  // +-delta, +-2 delta (grids shifted along the axis). On the 1D grid the line integrals are
+  // closed forms; on 2D and 3D grids Gauss-Legendre sums over the leg's smooth pieces, which
+  // leave ~1e-13 (LegAlongAGridAxisMatchesTheClosedForm), so what the check sees is its own
+  // floor. Lucy's fields are smooth in the shift: delta = 1e-3 w, measured 2.6e-12 (1D),
+  // 1.4e-11 (2D), 1.5e-11 (3D) of the largest force density, rounding (it grows like 1/delta).
+  // The cut Gaussian's fields have kinks wherever a particle sits 3w from a cell edge, and a
+  // stencil that straddles one fails (at delta = 1e-3 w: 2e-9 even on the exact 1D grid, 1.6e-7
+  // on the 3D one), so delta = 1e-5 w, where rounding leaves 2.0e-10 (1D), 8.7e-10 (2D),
+  // 1.6e-9 (3D). Before the legs were split at the kinks the Gaussian balanced to 8.2e-4 only.
   const RandomSnapshot snapshot;
   std::vector<ParticleSample> forces(snapshot.particles.size());
   for (std::size_t p = 0; p < forces.size(); ++p) {
@@ -283,22 +324,25 @@ TEST(CoarseGraining, ContactStressDivergenceBalancesTheContactForces) {
     forces[c.j].velocity -= c.force;
   }
   for (const KernelShape shape : shapes)
-    for (const CoarseGraining& cg : grids(RandomSnapshot::length, 24, shape, 0.3)) {
-      if (cg.grid.axes.size() == 3) continue;
+    for (const CoarseGraining& cg : grids(RandomSnapshot::length, 12, shape, 0.3)) {
       SCOPED_TRACE(describe(cg));
-      const double delta = 1e-6 * cg.kernel.width();
+      const bool lucy = shape == KernelShape::lucy;
+      const double delta = (lucy ? 1e-3 : 1e-5) * cg.kernel.width();
       std::vector<Eigen::Vector3d> divergence(cg.grid.nodes(), Eigen::Vector3d::Zero());
       for (std::size_t a = 0; a < cg.grid.axes.size(); ++a) {
-        CoarseGraining above = cg, below = cg;
-        above.grid.axes[a].lower += delta;
-        above.grid.axes[a].upper += delta;
-        below.grid.axes[a].lower -= delta;
-        below.grid.axes[a].upper -= delta;
-        const CoarseGrainedSample up = coarse_grain_sample(snapshot.particles, snapshot.contacts, above);
-        const CoarseGrainedSample down = coarse_grain_sample(snapshot.particles, snapshot.contacts, below);
+        const auto shifted = [&](double by) {
+          CoarseGraining moved = cg;
+          moved.grid.axes[a].lower += by;
+          moved.grid.axes[a].upper += by;
+          return coarse_grain_sample(snapshot.particles, snapshot.contacts, moved);
+        };
+        const CoarseGrainedSample up2 = shifted(2 * delta), up = shifted(delta), down = shifted(-delta),
+                                  down2 = shifted(-2 * delta);
         const int axis = cg.grid.axes[a].axis;
         for (std::size_t k = 0; k < cg.grid.nodes(); ++k)
-          divergence[k] += (up.contact_stress[k].col(axis) - down.contact_stress[k].col(axis)) / (2 * delta);
+          divergence[k] += (8 * (up.contact_stress[k].col(axis) - down.contact_stress[k].col(axis)) -
+                            (up2.contact_stress[k].col(axis) - down2.contact_stress[k].col(axis))) /
+                           (12 * delta);
       }
       const CoarseGrainedSample force_density = coarse_grain_sample(forces, {}, cg);
       double largest = 0.0, worst = 0.0;
@@ -306,8 +350,7 @@ TEST(CoarseGraining, ContactStressDivergenceBalancesTheContactForces) {
         worst = std::max(worst, (divergence[k] + force_density.momentum_density[k]).norm());
         largest = std::max(largest, force_density.momentum_density[k].norm());
       }
-      const double tolerance = cg.grid.axes.size() == 1 ? 1e-8 : (shape == KernelShape::gaussian ? 2e-3 : 3e-7);
-      EXPECT_LT(worst, tolerance * largest);
+      EXPECT_LT(worst, (lucy ? 5e-11 : 5e-9) * largest);
     }
 }
 

@@ -28,13 +28,13 @@
 // leg the line integral is the exact difference of G (F and G the kernel's antiderivatives):
 //   int_0^1 (F(b - x - s l) - F(a - x - s l)) ds / h
 //     = (G(b - x) - G(b - x - l) - G(a - x) + G(a - x - l)) / (l h).
-// On 2D and 3D grids the product of such factors has no closed line integral: legs are integrated
-// by 3-point Gauss-Legendre quadrature on pieces shorter than a quarter of the smaller of w and the
-// node spacing along every axis. The grid sum of sigma^c stays exact (each point deposits the unit
-// integral); the momentum balance holds to the quadrature error, which the kinks where a leg leaves
-// the kernel's support dominate: measured 1e-7 of the largest force density with Lucy's kernel,
-// 1e-3 with the cut Gaussian, whose jump at 3w makes those kinks sharp (test_coarse_graining.cpp):
-// prefer Lucy's kernel on 2D and 3D grids where the balance matters.
+// On 2D and 3D grids the product of such factors has no closed line integral: legs are split at
+// every point where a factor is not smooth (where an end of the kernel's support, or for Lucy's
+// kernel its centre, crosses a cell edge) and each piece is integrated by Gauss-Legendre
+// quadrature, exactly for Lucy's piecewise-polynomial kernel and to ~1e-13 for the Gaussian. The
+// grid sum of sigma^c is exact (each point deposits the unit integral), and the momentum balance
+// holds to round-off with either kernel (test_coarse_graining.cpp). The splits cost: a leg
+// crosses a few kinks per cell it passes, each piece takes 4 to 8 points.
 //
 // Images: a particle reaches every node within the kernel's cutoff through every periodic image.
 // In a Lees-Edwards box (sheared_images) the image one period up along y is displaced along x by
