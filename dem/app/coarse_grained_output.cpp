@@ -39,6 +39,17 @@ constexpr FieldKind field_kinds[] = {
     {"stress", 9, "Pa", "kinetic_stress + contact_stress"},
 };
 
+void put_tensor(const Eigen::Matrix3d& t, std::vector<double>& v) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) v.push_back(t(i, j));
+}
+
+std::vector<double> flatten_tensors(const std::vector<Eigen::Matrix3d>& tensors) {
+  std::vector<double> v;
+  for (const Eigen::Matrix3d& t : tensors) put_tensor(t, v);
+  return v;
+}
+
 // The values of one field at every node, flattened (node fastest over components).
 std::vector<double> flatten(const hom::CoarseGrainedFields& f, const std::string& name) {
   std::vector<double> v;
@@ -46,16 +57,12 @@ std::vector<double> flatten(const hom::CoarseGrainedFields& f, const std::string
   for (std::size_t k = 0; k < nodes; ++k) {
     if (name == "density") v.push_back(f.density[k]);
     const auto put_vector = [&](const Eigen::Vector3d& x) { v.insert(v.end(), {x(0), x(1), x(2)}); };
-    const auto put_tensor = [&](const Eigen::Matrix3d& t) {
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) v.push_back(t(i, j));
-    };
     if (name == "position") put_vector(f.position[k]);
     if (name == "momentum_density") put_vector(f.momentum_density[k]);
     if (name == "velocity") put_vector(f.velocity[k]);
-    if (name == "kinetic_stress") put_tensor(f.kinetic_stress[k]);
-    if (name == "contact_stress") put_tensor(f.contact_stress[k]);
-    if (name == "stress") put_tensor(f.kinetic_stress[k] + f.contact_stress[k]);
+    if (name == "kinetic_stress") put_tensor(f.kinetic_stress[k], v);
+    if (name == "contact_stress") put_tensor(f.contact_stress[k], v);
+    if (name == "stress") put_tensor(f.kinetic_stress[k] + f.contact_stress[k], v);
   }
   return v;
 }
@@ -81,11 +88,12 @@ void write_coarse_grained_fields(Hdf5File& f, const hom::CoarseGrainedAverage& a
     const std::string path = g + kind.name;
     f.write_array(path, flatten(a.mean, kind.name).data(), shape_of(grid, kind.components), kind.unit);
     f.attribute(path, "definition", std::string(kind.definition) + "; each node the average over its cell");
-    if (std::string(kind.name) == "stress") continue;  // its error needs the covariance of its parts
-    f.write_array(path + "_stderr", flatten(a.standard_error, kind.name).data(), shape_of(grid, kind.components),
-                  kind.unit);
+    const bool total = std::string(kind.name) == "stress";
+    f.write_array(path + "_stderr", total ? flatten_tensors(a.stress_standard_error).data() : flatten(a.standard_error, kind.name).data(),
+                  shape_of(grid, kind.components), kind.unit);
     f.attribute(path + "_stderr", "definition",
-                std::string("standard error of ") + kind.name + " by blocking of each node's series");
+                std::string("standard error of ") + kind.name + " by blocking of each node's series" +
+                    (total ? " of kinetic + contact stress (so it carries their covariance)" : ""));
   }
   std::string axes;
   for (const hom::GridAxis& axis : grid.axes) axes += std::string(axes.empty() ? "" : " ") + axis_name(axis.axis);
@@ -131,7 +139,7 @@ void write_coarse_grained_xdmf(const std::string& xdmf_path, const std::string& 
   };
   for (const FieldKind& kind : field_kinds) {
     attribute(kind.name, kind.components);
-    if (std::string(kind.name) != "stress") attribute(std::string(kind.name) + "_stderr", kind.components);
+    attribute(std::string(kind.name) + "_stderr", kind.components);
   }
   x << "</Grid>\n</Domain>\n</Xdmf>\n";
   write_text_durably(xdmf_path, x.str());  // atomic; a full disk leaves no half-written sidecar

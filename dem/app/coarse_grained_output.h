@@ -4,7 +4,7 @@
 // reader) as a structured grid: a 3DCoRectMesh of the grid's nodes, one node thick along the
 // directions averaged over.
 //   GROUP/{density, momentum_density, velocity, kinetic_stress, contact_stress, stress} and
-//   GROUP/*_stderr (not for stress) and GROUP/position, each shaped [n_z, n_y, n_x] or
+//   GROUP/*_stderr (stress_stderr: blocking of the total's series) and GROUP/position, each shaped [n_z, n_y, n_x] or
 //   [n_z, n_y, n_x, 3 | 9] (x fastest; tensors as row-major sigma_ij), with unit and definition
 //   attributes; the group carries the kernel, its width and cutoff, the grid and the window.
 #include <array>

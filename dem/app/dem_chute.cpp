@@ -119,6 +119,7 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
                                 std::size_t(std::ceil(layout.box.y / (0.5 * s.kernel_width * d))), false}};
   cg.grid.extent = layout.box.x * layout.box.z;
   cg.kernel = hom::CoarseGrainingKernel(s.kernel, s.kernel_width * d);
+  cg.threads = s.threads;
   std::vector<hom::CoarseGrainedSample> samples;
   const double profile_top = layout.lid;
   const std::size_t bins = std::max<std::size_t>(2, std::size_t((profile_top - layout.base_surface) / (s.bin_width * d)));

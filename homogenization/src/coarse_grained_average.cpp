@@ -27,6 +27,7 @@ CoarseGrainedAverage average_coarse_grained(std::span<const CoarseGrainedSample>
     f->kinetic_stress.assign(nodes, Eigen::Matrix3d::Zero());
     f->contact_stress.assign(nodes, Eigen::Matrix3d::Zero());
   }
+  a.stress_standard_error.assign(nodes, Eigen::Matrix3d::Zero());
   std::vector<double> series(n);
   // Blocking error of the series x(t) for t in the window.
   const auto error = [&](auto&& x) {
@@ -61,12 +62,15 @@ CoarseGrainedAverage average_coarse_grained(std::span<const CoarseGrainedSample>
       for (int j = 0; j < 3; ++j) {
         e.contact_stress[k](i, j) =
             error([&](const CoarseGrainedSample& s) { return s.contact_stress[k](i, j); }).standard_error;
-        e.kinetic_stress[k](i, j) = error([&](const CoarseGrainedSample& s) {
-                                      const Eigen::Vector3d& p = s.momentum_density[k];
-                                      double x = s.momentum_flux[k](i, j);
-                                      if (!about_mean_flow) x += -p(i) * V(j) - V(i) * p(j) + s.density[k] * V(i) * V(j);
-                                      return x;
-                                    }).standard_error;
+        const auto kinetic = [&](const CoarseGrainedSample& s) {
+          const Eigen::Vector3d& p = s.momentum_density[k];
+          double x = s.momentum_flux[k](i, j);
+          if (!about_mean_flow) x += -p(i) * V(j) - V(i) * p(j) + s.density[k] * V(i) * V(j);
+          return x;
+        };
+        e.kinetic_stress[k](i, j) = error(kinetic).standard_error;
+        a.stress_standard_error[k](i, j) =
+            error([&](const CoarseGrainedSample& s) { return kinetic(s) + s.contact_stress[k](i, j); }).standard_error;
       }
     }
   }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <omp.h>
 #include <utility>
 #include <stdexcept>
 
@@ -244,20 +245,26 @@ class Deposition {
 
 }  // namespace
 
-CoarseGrainedSample coarse_grain_sample(std::span<const ParticleSample> particles,
-                                        std::span<const ContactSample> contacts, const CoarseGraining& cg) {
-  check(cg.grid);
-  const std::size_t nodes = cg.grid.nodes();
-  const double per_volume = 1.0 / cg.grid.extent;  // the kernel's spread over the directions averaged out
+namespace {
+
+CoarseGrainedSample empty_sample(std::size_t nodes, bool about_mean_flow) {
   CoarseGrainedSample s;
   s.density.assign(nodes, 0.0);
   s.momentum_density.assign(nodes, Eigen::Vector3d::Zero());
   s.momentum_flux.assign(nodes, Eigen::Matrix3d::Zero());
   s.contact_stress.assign(nodes, Eigen::Matrix3d::Zero());
-  s.about_mean_flow = cg.mean_flow.has_value();
+  s.about_mean_flow = about_mean_flow;
+  return s;
+}
+
+// Deposits the particles [p0, p1) and the contacts [c0, c1) into s.
+void deposit_block(std::span<const ParticleSample> particles, std::span<const ContactSample> contacts,
+                   const CoarseGraining& cg, std::size_t p0, std::size_t p1, std::size_t c0, std::size_t c1,
+                   CoarseGrainedSample& s) {
+  const double per_volume = 1.0 / cg.grid.extent;  // the kernel's spread over the directions averaged out
   Deposition deposition(cg);
   const Eigen::Vector3d jump(cg.sheared_images.velocity, 0.0, 0.0);
-  for (const ParticleSample& p : particles) {
+  for (const ParticleSample& p : particles.subspan(p0, p1 - p0)) {
     const Eigen::Vector3d v = to_eigen(p.velocity);
     const Eigen::Vector3d fluctuation = cg.mean_flow ? Eigen::Vector3d(to_eigen(p.velocity - cg.mean_flow->velocity(p.position))) : v;
     const Eigen::Matrix3d flux = p.mass * fluctuation * fluctuation.transpose();
@@ -270,7 +277,7 @@ CoarseGrainedSample coarse_grain_sample(std::span<const ParticleSample> particle
                                               : Eigen::Matrix3d(mass * image_velocity * image_velocity.transpose());
     }
   }
-  for (const ContactSample& c : contacts) {
+  for (const ContactSample& c : contacts.subspan(c0, c1 - c0)) {
     if (c.kind != InteractionKind::contact) continue;
     const Eigen::Vector3d f = to_eigen(c.force);
     const Vec3& start = particles[c.j].position;
@@ -291,7 +298,38 @@ CoarseGrainedSample coarse_grain_sample(std::span<const ParticleSample> particle
       deposit(start + c.branch_j, -1.0 * c.branch_i);
     }
   }
-  return s;
+}
+
+}  // namespace
+
+// Block b of `threads` deposits the b-th contiguous share of the particles and of the contacts
+// into its own node buffer; the buffers are then summed node by node in block order. The result
+// depends on the number of blocks only, not on which OpenMP thread ran which block.
+CoarseGrainedSample coarse_grain_sample(std::span<const ParticleSample> particles,
+                                        std::span<const ContactSample> contacts, const CoarseGraining& cg) {
+  check(cg.grid);
+  const std::size_t nodes = cg.grid.nodes(), blocks = std::size_t(std::max(1, cg.threads));
+  std::vector<CoarseGrainedSample> part(blocks);
+  const auto share = [blocks](std::size_t n, std::size_t b) { return n * b / blocks; };
+#pragma omp parallel num_threads(int(blocks))
+  {
+    const std::size_t stride = std::size_t(omp_get_num_threads());
+    for (std::size_t b = std::size_t(omp_get_thread_num()); b < blocks; b += stride) {
+      part[b] = empty_sample(nodes, cg.mean_flow.has_value());
+      deposit_block(particles, contacts, cg, share(particles.size(), b), share(particles.size(), b + 1),
+                    share(contacts.size(), b), share(contacts.size(), b + 1), part[b]);
+    }
+  }
+  CoarseGrainedSample& s = part[0];
+#pragma omp parallel for num_threads(int(blocks)) schedule(static)
+  for (std::size_t k = 0; k < nodes; ++k)
+    for (std::size_t b = 1; b < blocks; ++b) {
+      s.density[k] += part[b].density[k];
+      s.momentum_density[k] += part[b].momentum_density[k];
+      s.momentum_flux[k] += part[b].momentum_flux[k];
+      s.contact_stress[k] += part[b].contact_stress[k];
+    }
+  return std::move(s);
 }
 
 CoarseGrainedFields fields_of(const CoarseGrainedSample& s, const CoarseGrainingGrid& grid) {

@@ -77,6 +77,23 @@ TEST(CoarseGrainedAverage, AboutAMeanFlowTheKineticStressIsTheMeanFlux) {
   EXPECT_NEAR(a.mean.kinetic_stress[1](2, 2), mean_flux, 1e-12);
 }
 
+TEST(CoarseGrainedAverage, TotalStressErrorCarriesTheCovarianceOfItsParts) {
+  // Kinetic and contact stress that fluctuate against each other (sigma^c_xx = 7 - sigma^k_xx):
+  // each part has an error, their sum none; and parts that fluctuate together (the yy
+  // components, sigma^c_yy = sigma^k_yy) give the sum twice the error of either, not sqrt 2 times.
+  std::vector<CoarseGrainedSample> window = samples(true);
+  for (CoarseGrainedSample& s : window) {
+    s.contact_stress[0](0, 0) = 7.0 - s.momentum_flux[0](0, 0);
+    s.contact_stress[0](1, 1) = s.momentum_flux[0](1, 1);
+  }
+  const CoarseGrainedAverage a = average_coarse_grained(window, {.axes = {{.axis = 1, .points = 2}}});
+  const Eigen::Matrix3d& kinetic = a.standard_error.kinetic_stress[0];
+  EXPECT_GT(kinetic(0, 0), 0.0);
+  EXPECT_NEAR(a.standard_error.contact_stress[0](0, 0), kinetic(0, 0), 1e-13);
+  EXPECT_LT(a.stress_standard_error[0](0, 0), 1e-13);
+  EXPECT_NEAR(a.stress_standard_error[0](1, 1), 2.0 * kinetic(1, 1), 1e-12);
+}
+
 TEST(CoarseGrainedAverage, RejectsAnEmptyWindowAndMixedGrids) {
   EXPECT_THROW(average_coarse_grained({}, {}), std::invalid_argument);
   std::vector<CoarseGrainedSample> window = samples(false);

@@ -237,6 +237,34 @@ TEST(CoarseGraining, LegAlongAGridAxisMatchesTheClosedForm) {
   }
 }
 
+TEST(CoarseGraining, ThreadsShareTheWorkAndRepeatBitwise) {
+  // Blocks of particles and contacts deposit into their own node buffers, summed in block order:
+  // a given thread count gives the same bits every time, and any count the one-thread fields up
+  // to the rounding of the reordered sums.
+  const RandomSnapshot snapshot;
+  for (CoarseGraining cg : grids(RandomSnapshot::length, 12, KernelShape::gaussian, 0.3)) {
+    SCOPED_TRACE(describe(cg));
+    cg.sheared_images = {1.3, 0.4};
+    const CoarseGrainedSample one = coarse_grain_sample(snapshot.particles, snapshot.contacts, cg);
+    for (const int threads : {2, 3}) {
+      cg.threads = threads;
+      const CoarseGrainedSample a = coarse_grain_sample(snapshot.particles, snapshot.contacts, cg);
+      const CoarseGrainedSample b = coarse_grain_sample(snapshot.particles, snapshot.contacts, cg);
+      double largest = 0.0, worst = 0.0;
+      for (std::size_t k = 0; k < cg.grid.nodes(); ++k) {
+        EXPECT_EQ(a.density[k], b.density[k]);
+        EXPECT_EQ(a.momentum_flux[k], b.momentum_flux[k]);
+        EXPECT_EQ(a.contact_stress[k], b.contact_stress[k]);
+        largest = std::max(largest, one.contact_stress[k].norm());
+        worst = std::max({worst, std::abs(a.density[k] - one.density[k]),
+                          (a.momentum_density[k] - one.momentum_density[k]).norm(),
+                          (a.contact_stress[k] - one.contact_stress[k]).norm()});
+      }
+      EXPECT_LT(worst, rounding * largest);
+    }
+  }
+}
+
 TEST(CoarseGraining, ShearFlowOfALatticeIsLinearThroughTheLeesEdwardsImages) {
   // A 6^3 lattice in the mean flow u = gamma (y - 3) e_x, nodes on its planes: the momentum the
   // images across y = 0 and y = 6 bring moves faster or slower by gamma L_y, so V(y) = u(y) at

@@ -82,6 +82,9 @@ struct CoarseGraining {
   CoarseGrainingKernel kernel;
   ShearedImages sheared_images;               // used when y is a periodic grid axis
   std::optional<SimpleShearFlow> mean_flow;   // v' about u(r_p); none: about the local velocity
+  // OpenMP threads: the particles and contacts are shared out in this many blocks, each with its
+  // own node buffer, summed in block order (the fields are the same for the same count).
+  int threads = 1;
 };
 
 // What one snapshot deposits on the nodes: every field linear in the particles and contacts, so
