@@ -62,6 +62,10 @@ add_test(NAME cli.coarse_grained_fields COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}
          $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.coarse_grained_fields PROPERTIES LABELS invariants)
 
+# `bagnold homogenize` of a run's snapshots gives its on-the-fly results (spheres, cylinders).
+add_test(NAME cli.homogenize COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_homogenize.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.homogenize PROPERTIES LABELS invariants)
+
 # `bagnold fit` end to end on synthetic sweep tables written by the test (HDF5 and CSV).
 bagnold_add_test(cli_fit_command LABEL unit SOURCES cli/test_fit_command.cpp LIBS bagnold_fit_app bagnold_app_io)
 target_compile_definitions(cli_fit_command PRIVATE BAGNOLD_EXE="$<TARGET_FILE:bagnold>")

@@ -6,7 +6,8 @@
 //   bagnold shape FILE.prm [--set "Section/Key=value"]...
 //   bagnold dem FILE.prm [--set "Section/Key=value"]... [--output DIR]   (Scene/Preset = chute, hopper, none)
 //   bagnold study NAME [--quick|--full] [--output DIR]   (studies/<name>/run.sh)
-//   bagnold params shear-cell|sweep
+//   bagnold homogenize RUN_DIR|SNAPSHOT.h5 [--set "Section/Key=value"]... [--output DIR]
+//   bagnold params shear-cell|sweep|homogenize|...
 //   bagnold version
 //
 // Exit codes: 0 success, 2 bad input (parameters, command line), 3 numerical failure (the run went
@@ -29,6 +30,7 @@
 #include "dem_chute_parameters.h"
 #include "dem_scene_parameters.h"
 #include "fit_command.h"
+#include "homogenize_command.h"
 #include "shear_cell.h"
 #include "shear_cell_command.h"
 #include "shear_cell_parameters.h"
@@ -76,11 +78,16 @@ const char* usage =
     "                      incline, depth profiles of velocity, solid fraction and stress; hopper: a silo\n"
     "                      poured and discharged, the mass flow rate; none: walls, insertion and outflow\n"
     "                      regions from the file); writes DIR/results.h5\n"
+    "  homogenize RUN_DIR|SNAPSHOT.h5 [--set \"Section/Key=value\"]... [--output DIR]\n"
+    "                      the homogenization of a shear-cell run's saved particle snapshots (taken with\n"
+    "                      Output/Snapshot contacts = true): stresses, fabric, S, A_eff, fields and their\n"
+    "                      errors as the run computes them on the fly; writes DIR/results.h5 (DIR defaults\n"
+    "                      to RUN_DIR/homogenized)\n"
     "  study NAME [--quick|--full] [--output DIR]\n"
     "                      runs a study of studies/ (demo, kinetic-theory, stability, speed-accuracy): the\n"
     "                      figure (PNG, PDF), its data (HDF5) and summary.txt in DIR (default out/NAME);\n"
     "                      --full (default) the figure-quality run, --quick the seconds-long smoke version\n"
-    "  params shear-cell|sweep|fit|chute|hopper|dem\n"
+    "  params shear-cell|sweep|fit|chute|hopper|dem|homogenize\n"
     "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
@@ -173,13 +180,14 @@ int params(const std::vector<std::string>& args) {
     std::cout << usage;
     return ok;
   }
-  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute, hopper, dem");
+  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute, hopper, dem, homogenize");
   cli::ParameterHandler prm;
   if (args[0] == "shear-cell") app::declare_shear_cell_parameters(prm);
   else if (args[0] == "sweep") app::declare_sweep_parameters(prm);
   else if (args[0] == "fit") app::declare_fit_parameters(prm);
+  else if (args[0] == "homogenize") app::declare_homogenize_parameters(prm);
   else if (args[0] == "dem") app::declare_dem_parameters(prm), app::declare_scene_parameters(prm);
-  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit, chute, hopper, dem)");
+  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit, chute, hopper, dem, homogenize)");
   std::cout << prm.print_declarations();
   return ok;
 }
@@ -219,6 +227,7 @@ int main(int argc, char** argv) {
       if (command == "shape") return shape(args);
       if (command == "fit") return app::run_fit_command(args, command_line);
       if (command == "dem") return app::run_dem_command(args, command_line);
+      if (command == "homogenize") return app::run_homogenize_command(args, command_line);
       if (command == "params") return params(args);
       if (command == "study") return app::run_study_command(args);
     } catch (const dem::NumericalFailure& e) {  // app::NumericalInstability included

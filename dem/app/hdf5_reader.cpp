@@ -78,4 +78,19 @@ std::string Hdf5Reader::string_attribute(const std::string& object_path, const s
   return value;
 }
 
+double Hdf5Reader::number_attribute(const std::string& object_path, const std::string& name) const {
+  const hid_t attr = H5Aexists_by_name(file_, object_path.c_str(), name.c_str(), H5P_DEFAULT) > 0
+                         ? H5Aopen_by_name(file_, object_path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT)
+                         : -1;
+  if (attr < 0) throw std::runtime_error(path_ + ": no attribute " + name + " on " + object_path);
+  double value = 0.0;
+  const hid_t space = H5Aget_space(attr);
+  const bool scalar = H5Sget_simple_extent_npoints(space) == 1;
+  H5Sclose(space);
+  const herr_t status = scalar ? H5Aread(attr, H5T_NATIVE_DOUBLE, &value) : -1;
+  H5Aclose(attr);
+  if (status < 0) throw std::runtime_error(path_ + ": attribute " + name + " on " + object_path + " is not a number");
+  return value;
+}
+
 }  // namespace bagnold::app

@@ -23,6 +23,7 @@ class Hdf5Reader {
   std::vector<std::uint32_t> uint32s(const std::string& path) const;
   double scalar(const std::string& path) const;
   std::string string_attribute(const std::string& object_path, const std::string& name) const;
+  double number_attribute(const std::string& object_path, const std::string& name) const;
 
  private:
   void read(const std::string& path, hid_t memory_type, std::size_t element_size, std::vector<char>& out) const;

@@ -45,8 +45,10 @@ std::string snapshot_file_name(std::size_t index) {
   return name;
 }
 
-ParticleSnapshotWriter::ParticleSnapshotWriter(fs::path folder, SnapshotShape shape, Provenance provenance)
-    : folder_(std::move(folder)), shape_(std::move(shape)), provenance_(std::move(provenance)) {
+ParticleSnapshotWriter::ParticleSnapshotWriter(fs::path folder, SnapshotShape shape, Provenance provenance,
+                                               bool with_contacts)
+    : folder_(std::move(folder)), shape_(std::move(shape)), provenance_(std::move(provenance)),
+      with_contacts_(with_contacts) {
   fs::create_directories(folder_ / "particles");
 }
 
@@ -74,6 +76,7 @@ void ParticleSnapshotWriter::write_snapshot_file(const ShearCellState& st, std::
     f.write("/diameter", diameter, "m");
     f.write("/tag", p.tag);
     f.write("/type", p.type);
+    f.write("/mass", p.mass, "kg");
     if (st.rigid()) {
       std::vector<double> q;
       std::vector<Vec3> axis;
@@ -86,7 +89,12 @@ void ParticleSnapshotWriter::write_snapshot_file(const ShearCellState& st, std::
       f.write_matrix("/axis", flatten(axis).data(), n, 3, "1");
       f.attribute("/axis", "definition", "symmetry axis (body e_z) in the world frame: rod axis or disk normal");
       f.write("/length", std::vector<double>(n, shape_.length), "m");
+      f.write_matrix("/principal_moments", &st.principal_moments.x, 3, 1, "kg m^2");
+      f.attribute("/principal_moments", "definition", "moments of inertia about the body axes x, y, z (z the symmetry axis)");
+    } else {
+      f.write("/moment_of_inertia", p.inertia, "kg m^2");
     }
+    if (with_contacts_) write_contacts(f, st);
     const SnapshotRecord& r = st.snapshots[index];
     f.attribute("/", "step", double(r.step));
     f.attribute("/", "strain", r.strain);
@@ -96,6 +104,41 @@ void ParticleSnapshotWriter::write_snapshot_file(const ShearCellState& st, std::
     f.attribute("/", "shape", shape_.name);
     write_provenance(f, "bagnold shear-cell (particle snapshot)", provenance_);
   });
+}
+
+// /contacts/{tags, point, normal, force, branch_i, branch_j, branch}: one row per contact as the
+// sampler takes it (homogenization/snapshot.h), the pair by its particles' tags; /contacts/count.
+void ParticleSnapshotWriter::write_contacts(Hdf5File& f, const ShearCellState& st) const {
+  const std::vector<homogenization::ContactSample>& contacts = st.snapshot_contacts;
+  const std::size_t n = contacts.size();
+  f.write("/contacts/count", double(n), "1");
+  f.attribute("/contacts", "definition",
+              "the contacts of the step the snapshot follows, with the forces that step applies (normal + "
+              "tangential, on the particle of tags[:, 0] from that of tags[:, 1])");
+  if (n == 0) return;
+  std::vector<std::uint64_t> tags;
+  std::vector<Vec3> point, normal, force, branch_i, branch_j, branch;
+  for (const homogenization::ContactSample& c : contacts) {
+    tags.insert(tags.end(), {st.particles.tag[c.i], st.particles.tag[c.j]});
+    point.push_back(c.point);
+    normal.push_back(c.normal);
+    force.push_back(c.force);
+    branch_i.push_back(c.branch_i);
+    branch_j.push_back(c.branch_j);
+    branch.push_back(c.branch);
+  }
+  f.write("/contacts/tags", tags);
+  f.attribute("/contacts/tags", "shape", std::to_string(n) + " x 2: tags of i and j");
+  f.write_matrix("/contacts/point", flatten(point).data(), n, 3, "m");
+  f.write_matrix("/contacts/normal", flatten(normal).data(), n, 3, "1");
+  f.attribute("/contacts/normal", "definition", "unit, from j to i");
+  f.write_matrix("/contacts/force", flatten(force).data(), n, 3, "N");
+  f.write_matrix("/contacts/branch_i", flatten(branch_i).data(), n, 3, "m");
+  f.attribute("/contacts/branch_i", "definition", "contact point minus the centre of mass of i");
+  f.write_matrix("/contacts/branch_j", flatten(branch_j).data(), n, 3, "m");
+  f.attribute("/contacts/branch_j", "definition", "contact point minus the centre of mass of j (its nearest image)");
+  f.write_matrix("/contacts/branch", flatten(branch).data(), n, 3, "m");
+  f.attribute("/contacts/branch", "definition", "x_i - x_j through the nearest (Lees-Edwards) image");
 }
 
 void ParticleSnapshotWriter::write_index(const ShearCellState& st) const {

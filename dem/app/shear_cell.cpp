@@ -19,6 +19,7 @@
 #include "bagnold/homogenization/engine_particle_samples.h"
 #include "bagnold/homogenization/snapshot_stress.h"
 #include "bagnold/homogenization/time_series_statistics.h"
+#include "shear_cell_averages.h"
 #include "shear_cell_state.h"
 
 namespace bagnold::app {
@@ -61,13 +62,6 @@ std::vector<hom::ContactSample> contact_samples(const Simulation& sim) {
     return hom::rigid_contact_samples(sim.state(), sim.shape(), sim.box(), sim.neighbors(), sim.law(), sim.time_step());
   else
     return hom::sphere_contact_samples(sim.particles(), sim.box(), sim.neighbors(), sim.law(), sim.time_step());
-}
-
-Tensor3 to_tensor(const Eigen::Matrix3d& m) {
-  Tensor3 t;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) t.a[i][j] = m(i, j);
-  return t;
 }
 
 double sum_volume(const dem::ParticleStore& p) {
@@ -130,7 +124,9 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   const std::uint64_t servo_interval = std::min<std::uint64_t>(steps_per_sample, 10);
   const std::size_t samples_per_check = std::max<std::size_t>(1, std::llround(1.0 / s.sample_strain));
 
-  MicrostructureSampler microstructure(s.diameter, s.material.friction > 0.0, s.microstructure, run.microstructure);
+  MicrostructureSettings sampling = s.microstructure;
+  sampling.threads = s.threads;
+  MicrostructureSampler microstructure(s.diameter, s.material.friction > 0.0, sampling, run.microstructure);
   std::vector<hom::ContactSample> contacts;  // of the sampling step, taken where its forces are computed
   ShearCellTimeSeries& ts = run.series;
   Clock::time_point last_report = start, last_checkpoint = start;
@@ -169,42 +165,30 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
         << "Particles/Blockiness (now " << s.blockiness << ")";
       throw NumericalInstability(m.str());
     }
-    run.stress_kinetic.push_back(to_tensor(m.kinetic_stress));
-    run.stress_collisional.push_back(to_tensor(m.contact_stress));
-    ts.strain.push_back(box.strain());
-    ts.pressure.push_back(p);
-    ts.shear_stress.push_back(tau);
-    ts.pressure_kinetic.push_back(hom::pressure(m.kinetic_stress));
-    ts.shear_stress_kinetic.push_back(hom::shear_stress(m.kinetic_stress));
-    ts.granular_temperature.push_back(m.translational_temperature);
-    ts.rotational_temperature.push_back(m.rotational_temperature);
-    ts.coordination_number.push_back(m.microstructure.coordination.mean_contacts);
-    ts.rattler_fraction.push_back(m.microstructure.coordination.rattler_fraction);
-    ts.solid_fraction.push_back(solid_volume / box.volume());
-    ts.box_height.push_back(box.lengths().y);
-    ts.max_overlap.push_back(c.max_overlap_ratio);
-    if (m.microstructure.oriented_particles > 0) {
-      ts.order_parameter.push_back(m.microstructure.order.order_parameter);
-      ts.director_angle.push_back(m.microstructure.order.director_angle);
-      ts.a_eff.push_back(m.microstructure.effective_projected_area);
-    }
+    record_sample(m, box, solid_volume, c.max_overlap_ratio, run);
   };
-  const auto take_contacts = [&](const Simulation& at_forces) { contacts = contact_samples(at_forces); };
 
-  // Snapshots at the first step past each multiple of the strain interval and every so many steps.
+  // Snapshots at the first step past each multiple of the strain interval and every so many steps,
+  // with (settings' snapshot_contacts) the contacts of that step, taken where it computes its
+  // forces as the sampler's are; the first snapshot's are those of the state as it starts.
+  const bool snapshot_contacts = hooks.snapshot && s.snapshot_contacts;
+  std::vector<hom::ContactSample> contacts_of_snapshot;
   const auto snapshot = [&]() {
     run.snapshots.push_back({sim.steps(), sim.box().strain(), sim.box().strain() / s.shear_rate});
     run.wall_time = wall_time();
     capture_simulation(sim, false, run);
+    if (snapshot_contacts) run.snapshot_contacts = std::move(contacts_of_snapshot);
     hooks.snapshot(run);
     release_simulation(run);
+    run.snapshot_contacts = {};
   };
-  const auto snapshot_due = [&]() {
+  // Due after the step that ends at `steps` (the box's strain is that step's from its start).
+  const auto snapshot_due = [&](std::uint64_t steps) {
     if (!hooks.snapshot) return false;
     if (run.snapshots.empty()) return true;
     const SnapshotRecord& last = run.snapshots.back();
     const double w = s.snapshot_interval_strain;
-    return (s.snapshot_interval_steps > 0 && sim.steps() - last.step >= s.snapshot_interval_steps) ||
+    return (s.snapshot_interval_steps > 0 && steps - last.step >= s.snapshot_interval_steps) ||
            (w > 0 && std::floor(sim.box().strain() / w) > std::floor(last.strain / w));
   };
   const auto checkpoint_due = [&]() {
@@ -214,12 +198,20 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
             Clock::now() - last_checkpoint > std::chrono::duration<double>(60.0 * s.checkpoint_interval_minutes));
   };
 
-  if (snapshot_due()) snapshot();
+  if (snapshot_due(sim.steps())) {
+    if (snapshot_contacts) contacts_of_snapshot = contact_samples(sim);
+    snapshot();
+  }
   while (true) {
     for (std::uint64_t k = 1; k <= steps_per_sample; ++k) {
-      const bool servo_step = servo && k % servo_interval == 0;
-      if (k == steps_per_sample)
-        sim.step(true, take_contacts);
+      const bool servo_step = servo && k % servo_interval == 0, sample_step = k == steps_per_sample;
+      const auto take_contacts = [&](const Simulation& at_forces) {
+        if (sample_step) contacts = contact_samples(at_forces);
+        if (snapshot_contacts && snapshot_due(at_forces.steps() + 1))
+          contacts_of_snapshot = sample_step ? contacts : contact_samples(at_forces);
+      };
+      if (sample_step || snapshot_contacts)
+        sim.step(sample_step || servo_step, take_contacts);
       else
         sim.step(servo_step);
       if (servo_step) {
@@ -232,7 +224,7 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
         const double rate = s.servo_gain * s.shear_rate * (syy - s.pressure) / s.pressure;
         sim.scale_height(1.0 + std::clamp(rate * dt * double(servo_interval), -1e-3, 1e-3));
       }
-      if (snapshot_due()) snapshot();
+      if (snapshot_due(sim.steps())) snapshot();
     }
     sample_now();
     const double strain = sim.box().strain();
@@ -266,48 +258,12 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
       last_checkpoint_step = sim.steps();
     }
   }
-  if (hooks.snapshot && run.snapshots.back().step != sim.steps()) snapshot();
-
-  // ---- steady-state averages ----
-  // One window for every average: after the transients of the stresses (MSER-5 on p and tau) and
-  // of the microstructure (on Z and S, microstructure_summary.h), whichever ends last.
-  p_avg = hom::steady_state_average(ts.pressure);
-  tau_avg = hom::steady_state_average(ts.shear_stress);
-  const hom::SteadyStateDetection micro = microstructure.steady_state();
-  const std::size_t first = std::max({p_avg.detection.first_steady_sample, tau_avg.detection.first_steady_sample,
-                                      micro.first_steady_sample});
-  result.microstructure =
-      microstructure.summarize({first, p_avg.detection.steady && tau_avg.detection.steady && micro.steady});
-  result.first_steady_sample = first;
-  std::vector<double> mu(ts.pressure.size());
-  for (std::size_t k = 0; k < mu.size(); ++k) mu[k] = ts.shear_stress[k] / ts.pressure[k];
-  const auto steady = [&](const std::vector<double>& x) {
-    return hom::block_average(std::span<const double>(x).subspan(first));
-  };
-  const auto est = [](const hom::BlockAverage& b) { return Estimate{b.mean, b.standard_error}; };
-  const double stress_unit = s.material.density * s.diameter * s.diameter * s.shear_rate * s.shear_rate;
-  result.pressure = est(steady(ts.pressure));
-  result.shear_stress = est(steady(ts.shear_stress));
-  result.normalized_pressure = {result.pressure.mean / stress_unit, result.pressure.standard_error / stress_unit};
-  result.normalized_shear_stress = {result.shear_stress.mean / stress_unit,
-                                    result.shear_stress.standard_error / stress_unit};
-  result.friction_coefficient = est(steady(mu));
-  result.granular_temperature = est(steady(ts.granular_temperature));
-  result.solid_fraction = est(steady(ts.solid_fraction));
-  const double inertial = s.shear_rate * s.diameter / std::sqrt(result.pressure.mean / s.material.density);
-  result.inertial_number = {inertial, 0.5 * inertial * result.pressure.standard_error / result.pressure.mean};
-  const hom::BlockAverage tau_block = steady(ts.shear_stress);
-  result.correlation_strain = tau_block.correlation_time_samples * s.sample_strain;
-  for (std::size_t k = first; k < ts.strain.size(); ++k) {
-    result.stress_kinetic += run.stress_kinetic[k];
-    result.stress_collisional += run.stress_collisional[k];
+  if (hooks.snapshot && run.snapshots.back().step != sim.steps()) {
+    contacts_of_snapshot = contacts;  // the run ends on a sample
+    snapshot();
   }
-  const double n_steady = double(ts.strain.size() - first);
-  result.stress_kinetic *= 1.0 / n_steady;
-  result.stress_collisional *= 1.0 / n_steady;
-  result.stress = result.stress_kinetic;
-  result.stress += result.stress_collisional;
-  result.steady_from_strain = ts.strain[first];
+
+  average_steady_state(s, run, microstructure, result);
   result.stop_reason = stop_reason;
   result.strain = sim.box().strain();
   result.steps = sim.steps();
@@ -315,7 +271,6 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   result.box_lengths = sim.box().lengths();
   result.max_overlap = run.max_overlap;
   result.max_approach_speed = run.max_approach_speed;
-  result.series = ts;
   result.wall_time = wall_time();
   result.particle_steps_per_second = double(result.steps) * double(s.number) / result.wall_time;
   return result;

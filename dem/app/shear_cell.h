@@ -61,6 +61,10 @@ struct ShearCellSettings {
   double checkpoint_interval_minutes = 0.0;   // of wall time
   double snapshot_interval_strain = 0.0;
   std::uint64_t snapshot_interval_steps = 0;
+  // Snapshots also carry the contacts (pair tags, point, normal, force, branch vectors) of the
+  // step they follow, as the sampler sees them: what `bagnold homogenize` needs for the
+  // collisional stress, the fabric and the coordination (tangential history is not in positions).
+  bool snapshot_contacts = false;
   // Output: the range of g(r) and the coarse-grained fields.
   MicrostructureSettings microstructure;
 };
@@ -68,6 +72,7 @@ struct ShearCellSettings {
 struct Estimate {
   double mean = 0.0;
   double standard_error = 0.0;
+  double effective_samples = 0.0;  // n / (2 tau) of the blocking: independent samples the window is worth
 };
 
 struct ShearCellTimeSeries {
@@ -82,6 +87,8 @@ struct ShearCellTimeSeries {
 struct ShearCellResult {
   // Averages over the steady part
   Tensor3 stress, stress_kinetic, stress_collisional;  // Pa, compressive positive
+  // Their blocking standard errors, component by component; the total's from its own series.
+  Tensor3 stress_stderr, stress_kinetic_stderr, stress_collisional_stderr;
   Estimate pressure, shear_stress, normalized_pressure, normalized_shear_stress, friction_coefficient,
       granular_temperature, solid_fraction, inertial_number;
   // Over the same window: coordination and rattlers, fabrics and anisotropies, orientation order

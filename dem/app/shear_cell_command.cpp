@@ -198,7 +198,7 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
     hooks.checkpoint = [&](const ShearCellState& state) { write_checkpoint(checkpoint, state, prov); };
   std::optional<ParticleSnapshotWriter> snapshots;
   if (settings.snapshot_interval_strain > 0 || settings.snapshot_interval_steps > 0) {
-    snapshots.emplace(output, snapshot_shape(settings), prov);
+    snapshots.emplace(output, snapshot_shape(settings), prov, settings.snapshot_contacts);
     hooks.snapshot = [&](const ShearCellState& state) { snapshots->write(state); };
   }
   const ShearCellResult r = run_shear_cell(settings, hooks, resumed ? &resumed->state : nullptr);

@@ -67,6 +67,7 @@ hom::CoarseGraining MicrostructureSampler::coarse_graining(const dem::Vec3& L, d
   }
   cg.sheared_images = {offset, shear_rate * L.y};
   cg.mean_flow = hom::SimpleShearFlow{shear_rate, 0.5 * L.y};
+  cg.threads = settings_.threads;
   return cg;
 }
 

@@ -19,6 +19,7 @@ void describe(Hdf5File& f, const std::string& path, const std::string& definitio
 void write_estimate(Hdf5File& f, const std::string& name, const Estimate& e, const std::string& unit) {
   f.write("/summary/" + name, e.mean, unit);
   f.write("/summary/" + name + "_stderr", e.standard_error, unit);
+  f.attribute("/summary/" + name, "effective_samples", e.effective_samples);
 }
 
 // The homogenization library's summaries and distributions (homogenization_output.h), and what the
@@ -81,6 +82,12 @@ void write_shear_cell_results(const std::string& path, const ShearCellResult& r,
     write_tensor(f, "/summary/stress", r.stress);
     write_tensor(f, "/summary/stress_kinetic", r.stress_kinetic);
     write_tensor(f, "/summary/stress_collisional", r.stress_collisional);
+    write_tensor(f, "/summary/stress_stderr", r.stress_stderr);
+    write_tensor(f, "/summary/stress_kinetic_stderr", r.stress_kinetic_stderr);
+    write_tensor(f, "/summary/stress_collisional_stderr", r.stress_collisional_stderr);
+    describe(f, "/summary/stress_stderr",
+             "blocking standard error of each component of the total stress, blocked as one series (so it carries "
+             "the covariance of the kinetic and collisional parts)");
     f.write("/summary/shear_rate", r.shear_rate, "1/s");
     f.write("/summary/strain", r.strain, "1");
     f.write("/summary/steady_from_strain", r.steady_from_strain, "1");

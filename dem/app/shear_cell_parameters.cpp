@@ -1,6 +1,7 @@
 #include "shear_cell_parameters.h"
 
 #include "material_parameters.h"
+#include "microstructure_parameters.h"
 
 #include <cmath>
 #include <limits>
@@ -101,24 +102,11 @@ void declare_shear_cell_parameters(cli::ParameterHandler& prm) {
                     "the first step past every multiple of this strain, and at the end; 0: not by strain.");
   prm.declare_entry("Snapshot interval steps", "0", Pattern::integer(0, std::numeric_limits<long long>::max()),
                     "Write a particle snapshot every this many steps (and at the start and the end); 0: not by steps.");
-  prm.declare_entry("Radial distribution range", "1.5", Pattern::real(1.1, 100),
-                    "Outer radius of g(r) (/distributions/radial), in equivalent diameters; capped at half the "
-                    "shortest box side. g is measured on every 10th sample, by a cell search whose cost grows like "
-                    "the cube of the range.");
-  prm.enter_subsection("Coarse graining");
-  prm.declare_entry("Grid", "y", Pattern::selection({"none", "x", "y", "z", "x y", "x z", "y z", "x y z"}),
-                    "Directions the coarse-grained fields (/fields in results.h5, DIR/fields.xmf for ParaView) vary "
-                    "along, averaged over the others: y (the gradient) shows whether the shear is homogeneous; none "
-                    "switches them off.");
-  prm.declare_entry("Kernel", "gaussian", Pattern::selection({"gaussian", "lucy"}),
-                    "Coarse-graining kernel along each grid direction: the Gaussian of standard deviation w cut at "
-                    "3w, or Lucy's quartic of standard deviation w (cutoff 3.24 w).");
-  prm.declare_entry("Kernel width", "1", Pattern::real(0, 100, true),
-                    "Width w of the kernel, in equivalent diameters.");
-  prm.declare_entry("Node spacing", "0.5", Pattern::real(0, 10, true),
-                    "Distance between grid nodes in kernel widths, rounded to whole cells per box side (nodes hold "
-                    "the average of the field over their cell).");
-  prm.leave_subsection();
+  prm.declare_entry("Snapshot contacts", "false", Pattern::boolean(),
+                    "Particle snapshots also hold their step's contacts (/contacts: pair tags, contact point, "
+                    "normal, force, branch vectors), which `bagnold homogenize` needs for the collisional stress, "
+                    "fabric and coordination of saved snapshots; about 150 bytes per contact.");
+  declare_microstructure_parameters(prm);
   prm.leave_subsection();
 }
 
@@ -191,16 +179,8 @@ ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) 
   s.checkpoint_interval_minutes = prm.get_double("Run/Checkpoint interval minutes");
   s.snapshot_interval_strain = prm.get_double("Output/Snapshot interval");
   s.snapshot_interval_steps = std::uint64_t(prm.get_integer("Output/Snapshot interval steps"));
-  s.microstructure.radial_range = prm.get_double("Output/Radial distribution range");
-  CoarseGrainingSettings& cg = s.microstructure.coarse_graining;
-  const std::string grid = prm.get("Output/Coarse graining/Grid");
-  cg.axes.clear();
-  for (int axis = 0; axis < 3; ++axis)
-    if (grid.find("xyz"[axis]) != std::string::npos) cg.axes.push_back(axis);
-  cg.kernel = prm.get("Output/Coarse graining/Kernel") == "lucy" ? homogenization::KernelShape::lucy
-                                                                   : homogenization::KernelShape::gaussian;
-  cg.kernel_width = prm.get_double("Output/Coarse graining/Kernel width");
-  cg.node_spacing = prm.get_double("Output/Coarse graining/Node spacing");
+  s.snapshot_contacts = prm.get_bool("Output/Snapshot contacts");
+  s.microstructure = parse_microstructure_parameters(prm);
 
   // The periodic box must exceed twice the pair range 2 d_max + skin in every direction, so that
   // each pair has one nearest image.

@@ -38,6 +38,9 @@ struct ShearCellState {
   double max_overlap = 0, max_approach_speed = 0;
   double wall_time = 0;                        // s, summed over the sessions so far
   std::vector<SnapshotRecord> snapshots;
+  // The contacts of the snapshot being written (settings' snapshot_contacts), indices into
+  // `particles`; empty otherwise, and between snapshots.
+  std::vector<homogenization::ContactSample> snapshot_contacts;
 
   bool rigid() const { return !orientation.empty(); }
 };

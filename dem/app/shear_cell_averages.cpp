@@ -1,0 +1,109 @@
+#include "shear_cell_averages.h"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "bagnold/homogenization/snapshot_stress.h"
+#include "bagnold/homogenization/time_series_statistics.h"
+
+namespace bagnold::app {
+
+namespace hom = bagnold::homogenization;
+
+namespace {
+
+Tensor3 to_tensor(const Eigen::Matrix3d& m) {
+  Tensor3 t;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.a[i][j] = m(i, j);
+  return t;
+}
+
+Estimate estimate(const hom::BlockAverage& b) {
+  return {b.mean, b.standard_error, double(b.samples) / (2.0 * b.correlation_time_samples)};
+}
+
+}  // namespace
+
+void record_sample(const MicrostructureSampler::Sample& m, const dem::LeesEdwardsBox& box, double solid_volume,
+                   double max_overlap, ShearCellState& run) {
+  const Eigen::Matrix3d total = m.kinetic_stress + m.contact_stress;
+  ShearCellTimeSeries& ts = run.series;
+  run.stress_kinetic.push_back(to_tensor(m.kinetic_stress));
+  run.stress_collisional.push_back(to_tensor(m.contact_stress));
+  ts.strain.push_back(box.strain());
+  ts.pressure.push_back(hom::pressure(total));
+  ts.shear_stress.push_back(hom::shear_stress(total));
+  ts.pressure_kinetic.push_back(hom::pressure(m.kinetic_stress));
+  ts.shear_stress_kinetic.push_back(hom::shear_stress(m.kinetic_stress));
+  ts.granular_temperature.push_back(m.translational_temperature);
+  ts.rotational_temperature.push_back(m.rotational_temperature);
+  ts.coordination_number.push_back(m.microstructure.coordination.mean_contacts);
+  ts.rattler_fraction.push_back(m.microstructure.coordination.rattler_fraction);
+  ts.solid_fraction.push_back(solid_volume / box.volume());
+  ts.box_height.push_back(box.lengths().y);
+  ts.max_overlap.push_back(max_overlap);
+  if (m.microstructure.oriented_particles > 0) {
+    ts.order_parameter.push_back(m.microstructure.order.order_parameter);
+    ts.director_angle.push_back(m.microstructure.order.director_angle);
+    ts.a_eff.push_back(m.microstructure.effective_projected_area);
+  }
+}
+
+void average_steady_state(const ShearCellSettings& s, const ShearCellState& run, const MicrostructureSampler& sampler,
+                          ShearCellResult& result) {
+  const ShearCellTimeSeries& ts = run.series;
+  const hom::SteadyStateAverage p_avg = hom::steady_state_average(ts.pressure);
+  const hom::SteadyStateAverage tau_avg = hom::steady_state_average(ts.shear_stress);
+  const hom::SteadyStateDetection micro = sampler.steady_state();
+  const std::size_t first = std::max({p_avg.detection.first_steady_sample, tau_avg.detection.first_steady_sample,
+                                      micro.first_steady_sample});
+  result.microstructure = sampler.summarize({first, p_avg.detection.steady && tau_avg.detection.steady && micro.steady});
+  result.first_steady_sample = first;
+  std::vector<double> mu(ts.pressure.size());
+  for (std::size_t k = 0; k < mu.size(); ++k) mu[k] = ts.shear_stress[k] / ts.pressure[k];
+  const auto steady = [&](const std::vector<double>& x) {
+    return hom::block_average(std::span<const double>(x).subspan(first));
+  };
+  const double stress_unit = s.material.density * s.diameter * s.diameter * s.shear_rate * s.shear_rate;
+  result.pressure = estimate(steady(ts.pressure));
+  result.shear_stress = estimate(steady(ts.shear_stress));
+  result.normalized_pressure = {result.pressure.mean / stress_unit, result.pressure.standard_error / stress_unit,
+                                result.pressure.effective_samples};
+  result.normalized_shear_stress = {result.shear_stress.mean / stress_unit,
+                                    result.shear_stress.standard_error / stress_unit,
+                                    result.shear_stress.effective_samples};
+  result.friction_coefficient = estimate(steady(mu));
+  result.granular_temperature = estimate(steady(ts.granular_temperature));
+  result.solid_fraction = estimate(steady(ts.solid_fraction));
+  const double inertial = s.shear_rate * s.diameter / std::sqrt(result.pressure.mean / s.material.density);
+  result.inertial_number = {inertial, 0.5 * inertial * result.pressure.standard_error / result.pressure.mean,
+                            result.pressure.effective_samples};
+  result.correlation_strain = steady(ts.shear_stress).correlation_time_samples * s.sample_strain;
+  // The stress tensors component by component; the total as its own series.
+  std::vector<double> kinetic, collisional, total;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      kinetic.clear();
+      collisional.clear();
+      total.clear();
+      for (std::size_t k = first; k < ts.strain.size(); ++k) {
+        kinetic.push_back(run.stress_kinetic[k].a[i][j]);
+        collisional.push_back(run.stress_collisional[k].a[i][j]);
+        total.push_back(kinetic.back() + collisional.back());
+      }
+      const hom::BlockAverage k = hom::block_average(kinetic), c = hom::block_average(collisional),
+                              t = hom::block_average(total);
+      result.stress_kinetic.a[i][j] = k.mean;
+      result.stress_collisional.a[i][j] = c.mean;
+      result.stress.a[i][j] = k.mean + c.mean;
+      result.stress_kinetic_stderr.a[i][j] = k.standard_error;
+      result.stress_collisional_stderr.a[i][j] = c.standard_error;
+      result.stress_stderr.a[i][j] = t.standard_error;
+    }
+  result.steady_from_strain = ts.strain[first];
+  result.series = ts;
+}
+
+}  // namespace bagnold::app
