@@ -48,7 +48,7 @@ with h5py.File(os.path.join(folder, "results.h5"), "r") as f:
         assert (item.get("NumberType"), item.get("Precision")) == ("Float", "8") and f[dataset].dtype == np.float64
         assert f[dataset].attrs["unit"], dataset
         items += 1
-    assert items == 11, items
+    assert items == 12, items  # six fields and their standard errors
 
     # Node averages against the bulk values of the same window.
     def mean(name):

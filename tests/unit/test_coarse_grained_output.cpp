@@ -82,7 +82,7 @@ std::string check_xdmf(const hom::CoarseGraining& cg, const std::string& mesh_di
     EXPECT_EQ(dataset_shape(file, (*m)[3].str()), declared);
     EXPECT_EQ(std::vector<hsize_t>(declared.begin(), declared.begin() + 3), numbers(mesh_dimensions));
   }
-  EXPECT_EQ(items, 11);  // density, momentum density, velocity, the two stresses with their errors, stress
+  EXPECT_EQ(items, 12);  // density, momentum density, velocity, the three stresses, each with its error
   H5Fclose(file);
   return xml;
 }
@@ -122,6 +122,7 @@ TEST(CoarseGrainedOutput, ValuesSitOnTheirNodesAndComponents) {
   EXPECT_EQ(contact[9 * 5 + 3], 0.0);  // node 5, sigma_yx
   EXPECT_EQ(read_doubles(file, "/fields/density")[7], 7.0);
   EXPECT_EQ(read_doubles(file, "/fields/density_stderr")[7], 0.0);  // two equal samples
+  EXPECT_EQ(read_doubles(file, "/fields/stress_stderr")[7], 0.0);
   EXPECT_EQ(read_doubles(file, "/fields/position")[3 * 7 + 1], 3.75);  // node 7, y
   EXPECT_EQ(read_doubles(file, "/fields/velocity")[3 * 7], 1.0);
   EXPECT_EQ(read_text_attribute(file, "/fields/density", "unit"), "kg/m^3");
