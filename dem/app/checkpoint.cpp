@@ -148,8 +148,10 @@ void read_column(const Hdf5Reader& f, const std::string& path, std::vector<Recor
   for (std::size_t k = 0; k < records.size(); ++k) records[k].*field = T(column[k]);
 }
 
-// The coarse-grained samples, one row per sample of each field's node values (vectors and tensors
-// as consecutive components), with the grid's node counts and the box they were laid out on.
+// The coarse-grained samples (sample_chunks.h): one row per complete chunk's mean, then, if a chunk
+// is open, a row of its sum, each row the field's node values (vectors and tensors as consecutive
+// components); with the chunk size, the open chunk's sample count, the grid's node counts and the box
+// the nodes were laid out on.
 std::size_t field_nodes(const MicrostructureRecords& r) {
   std::size_t n = 1;
   for (std::size_t p : r.field_points) n *= p;
@@ -159,19 +161,24 @@ std::size_t field_nodes(const MicrostructureRecords& r) {
 void write_fields(Hdf5File& f, const std::string& g, const MicrostructureRecords& r) {
   f.write(g + "points", std::vector<std::uint64_t>(r.field_points.begin(), r.field_points.end()));
   f.write(g + "box", std::vector<double>{r.field_box.x, r.field_box.y, r.field_box.z}, "m");
+  f.write(g + "chunk_size", std::vector<std::uint64_t>{r.fields.chunk_size()});
+  f.write(g + "open_samples", std::vector<std::uint64_t>{r.fields.open_samples()});
   const std::size_t nodes = r.field_points.empty() ? 0 : field_nodes(r);
+  std::vector<const hom::CoarseGrainedSample*> rows;
+  for (const hom::CoarseGrainedSample& s : r.fields.chunks()) rows.push_back(&s);
+  if (r.fields.open_samples() > 0) rows.push_back(&r.fields.open_sum());
   std::vector<double> density, momentum, flux, contact;
-  for (const hom::CoarseGrainedSample& s : r.fields)
+  for (const hom::CoarseGrainedSample* s : rows)
     for (std::size_t k = 0; k < nodes; ++k) {
-      density.push_back(s.density[k]);
-      momentum.insert(momentum.end(), s.momentum_density[k].data(), s.momentum_density[k].data() + 3);
-      flux.insert(flux.end(), s.momentum_flux[k].data(), s.momentum_flux[k].data() + 9);
-      contact.insert(contact.end(), s.contact_stress[k].data(), s.contact_stress[k].data() + 9);
+      density.push_back(s->density[k]);
+      momentum.insert(momentum.end(), s->momentum_density[k].data(), s->momentum_density[k].data() + 3);
+      flux.insert(flux.end(), s->momentum_flux[k].data(), s->momentum_flux[k].data() + 9);
+      contact.insert(contact.end(), s->contact_stress[k].data(), s->contact_stress[k].data() + 9);
     }
-  f.write_matrix(g + "density", density.data(), r.fields.size(), nodes);
-  f.write_matrix(g + "momentum_density", momentum.data(), r.fields.size(), 3 * nodes);
-  f.write_matrix(g + "momentum_flux", flux.data(), r.fields.size(), 9 * nodes);
-  f.write_matrix(g + "contact_stress", contact.data(), r.fields.size(), 9 * nodes);
+  f.write_matrix(g + "density", density.data(), rows.size(), nodes);
+  f.write_matrix(g + "momentum_density", momentum.data(), rows.size(), 3 * nodes);
+  f.write_matrix(g + "momentum_flux", flux.data(), rows.size(), 9 * nodes);
+  f.write_matrix(g + "contact_stress", contact.data(), rows.size(), 9 * nodes);
 }
 
 void read_fields(const Hdf5Reader& f, const std::string& g, std::size_t samples, const std::string& where,
@@ -183,15 +190,20 @@ void read_fields(const Hdf5Reader& f, const std::string& g, std::size_t samples,
   r.field_box = {box[0], box[1], box[2]};
   if (r.field_points.empty()) return;
   const std::size_t nodes = field_nodes(r);
+  const std::uint64_t chunk_size = f.uint64s(g + "chunk_size").at(0), open = f.uint64s(g + "open_samples").at(0);
+  if (chunk_size == 0 || open >= chunk_size || samples % chunk_size != open % chunk_size)
+    throw std::runtime_error(where + g + " chunks of " + std::to_string(chunk_size) + " samples with " +
+                             std::to_string(open) + " open do not make up " + std::to_string(samples) + " samples");
+  const std::size_t rows = samples / chunk_size + (open > 0 ? 1 : 0);
   const std::vector<double> density = f.doubles(g + "density"), momentum = f.doubles(g + "momentum_density"),
                             flux = f.doubles(g + "momentum_flux"), contact = f.doubles(g + "contact_stress");
-  if (density.size() != samples * nodes || momentum.size() != 3 * density.size() || flux.size() != 9 * density.size() ||
+  if (density.size() != rows * nodes || momentum.size() != 3 * density.size() || flux.size() != 9 * density.size() ||
       contact.size() != 9 * density.size())
-    throw std::runtime_error(where + g + " does not hold " + std::to_string(samples) + " samples of " +
+    throw std::runtime_error(where + g + " does not hold " + std::to_string(rows) + " chunks of " +
                              std::to_string(nodes) + " nodes");
-  r.fields.resize(samples);
-  for (std::size_t t = 0; t < samples; ++t) {
-    hom::CoarseGrainedSample& s = r.fields[t];
+  std::vector<hom::CoarseGrainedSample> chunks(rows);
+  for (std::size_t t = 0; t < rows; ++t) {
+    hom::CoarseGrainedSample& s = chunks[t];
     s.about_mean_flow = true;  // the shear cell's fluctuations are about the imposed shear
     for (std::size_t k = 0; k < nodes; ++k) {
       const std::size_t at = t * nodes + k;
@@ -201,6 +213,12 @@ void read_fields(const Hdf5Reader& f, const std::string& g, std::size_t samples,
       s.contact_stress.push_back(Eigen::Map<const Eigen::Matrix3d>(contact.data() + 9 * at));
     }
   }
+  hom::CoarseGrainedSample open_sum;
+  if (open > 0) {
+    open_sum = std::move(chunks.back());
+    chunks.pop_back();
+  }
+  r.fields.restore(std::move(chunks), std::move(open_sum), open, chunk_size);
 }
 
 void write_microstructure(Hdf5File& f, const MicrostructureRecords& r) {

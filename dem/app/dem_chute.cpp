@@ -16,6 +16,7 @@
 #include "bagnold/homogenization/coarse_graining.h"
 #include "bagnold/homogenization/velocity_profile.h"
 #include "shear_cell.h"
+#include "sample_chunks.h"
 #include "sphere_contact_samples.h"
 
 namespace bagnold::app {
@@ -120,7 +121,7 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
   cg.grid.extent = layout.box.x * layout.box.z;
   cg.kernel = hom::CoarseGrainingKernel(s.kernel, s.kernel_width * d);
   cg.threads = s.threads;
-  std::vector<hom::CoarseGrainedSample> samples;
+  SampleChunks<hom::CoarseGrainedSample> samples;  // bounded memory however long the run
   const double profile_top = layout.lid;
   const std::size_t bins = std::max<std::size_t>(2, std::size_t((profile_top - layout.base_surface) / (s.bin_width * d)));
   BinSums sums{std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0)};
@@ -160,7 +161,7 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
     if (step > average_from) {
       const std::vector<hom::ParticleSample> particles = sphere_samples(p, s.material.density);
       const std::vector<hom::ContactSample> contacts = sphere_contact_samples(sim);
-      samples.push_back(hom::coarse_grain_sample(particles, contacts, cg));
+      samples.add(hom::coarse_grain_sample(particles, contacts, cg));
       std::vector<hom::ParticleSample> flowing;
       for (std::size_t i = 0; i < p.size(); ++i)
         if (!dem::is_fixed(p, i)) flowing.push_back(particles[i]);
@@ -181,8 +182,8 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
   }
 
   // Time averages (coarse_grained_average.h): velocity as averaged momentum over averaged density.
-  const double n = double(std::max<std::size_t>(1, samples.size()));
-  result.fields = hom::average_coarse_grained(samples, cg.grid);
+  const double n = double(std::max<std::size_t>(1, samples.samples()));
+  result.fields = hom::average_coarse_grained(samples.window(0), cg.grid);
   const hom::CoarseGrainedFields& mean = result.fields.mean;
   for (std::size_t k = 0; k < mean.density.size(); ++k) {
     result.height.push_back(mean.position[k].y() - layout.base_surface);
@@ -203,7 +204,7 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
     result.bin_particles.push_back(count / n);
   }
   // Steadiness: change of the mean kinetic energy between the halves of the averaging window.
-  const std::size_t window = std::min(result.kinetic_energy.size(), samples.size());
+  const std::size_t window = std::min(result.kinetic_energy.size(), samples.samples());
   if (window >= 2) {
     const auto first = result.kinetic_energy.end() - std::ptrdiff_t(window);
     const auto half = first + std::ptrdiff_t(window / 2);
@@ -215,7 +216,7 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
     result.kinetic_energy_relative_change = (b - a) / (0.5 * (a + b));
     result.mean_velocity = v;
   }
-  result.samples = samples.size();
+  result.samples = samples.samples();
   result.flowing = layout.flowing;
   result.base = layout.base;
   result.base_surface = layout.base_surface;

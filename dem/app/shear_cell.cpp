@@ -268,6 +268,7 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
       last_checkpoint = Clock::now();
       last_checkpoint_step = sim.steps();
     }
+    contacts = std::vector<hom::ContactSample>();  // 13 MB at 40k spheres: not held until the next sample
   }
   if (hooks.snapshot && run.snapshots.back().step != sim.steps()) {
     contacts_of_snapshot = contacts;  // the run ends on a sample

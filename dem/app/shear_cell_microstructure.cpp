@@ -121,7 +121,7 @@ MicrostructureSampler::Sample MicrostructureSampler::add(std::span<const hom::Pa
         records_.field_points.push_back(std::max<std::size_t>(1, std::size_t(std::lround(side[axis] / spacing))));
       records_.field_box = L;
     }
-    records_.fields.push_back(
+    records_.fields.add(
         hom::coarse_grain_sample(particles, contacts, coarse_graining(L, box.offset(), box.shear_rate())));
   }
   return s;
@@ -190,7 +190,7 @@ ShearCellMicrostructure MicrostructureSampler::summarize(const hom::SteadyStateD
     // Positions on the window's mean box (its height changes under the pressure servo).
     const dem::Vec3 box{records_.field_box.x, height, records_.field_box.z};
     m.coarse_graining = coarse_graining(box, 0.0, 0.0);  // images and shear rate do not enter the averages
-    m.fields = hom::average_coarse_grained(std::span(records_.fields).subspan(first), m.coarse_graining.grid);
+    m.fields = hom::average_coarse_grained(records_.fields.window(first), m.coarse_graining.grid);
   }
   return m;
 }

@@ -27,6 +27,7 @@
 #include "bagnold/homogenization/radial_distribution.h"
 #include "bagnold/homogenization/snapshot.h"
 #include "bagnold/homogenization/velocity_profile.h"
+#include "sample_chunks.h"
 
 namespace bagnold::app {
 
@@ -90,10 +91,11 @@ struct MicrostructureRecords {
   // Non-spherical bodies only (empty for spheres).
   std::vector<homogenization::AngleDensity> flow_plane_angle, flow_polar_angle;
   // Coarse-grained fields: nodes per grid axis and the box's sides, both from the first sample
-  // (the nodes then keep their fractions of the sides), and each sample's deposit.
+  // (the nodes then keep their fractions of the sides), and the samples' deposits in chunks (the one
+  // record whose size grows with the box: bounded memory in long runs, sample_chunks.h).
   std::vector<std::size_t> field_points;
   dem::Vec3 field_box;
-  std::vector<homogenization::CoarseGrainedSample> fields;
+  SampleChunks<homogenization::CoarseGrainedSample> fields;
 };
 
 class MicrostructureSampler {

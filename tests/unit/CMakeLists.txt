@@ -31,3 +31,4 @@ bagnold_add_test(unit_segregation_index LABEL unit SOURCES test_segregation_inde
 bagnold_add_test(unit_glued_sphere_rods LABEL unit SOURCES test_glued_sphere_rods.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_superquadrics LABEL unit SOURCES test_superquadrics.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_shape_descriptors LABEL unit SOURCES test_shape_descriptors.cpp LIBS bagnold_dem)
+bagnold_add_test(unit_sample_chunks LABEL unit SOURCES test_sample_chunks.cpp LIBS bagnold_app_io)

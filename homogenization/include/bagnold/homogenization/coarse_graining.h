@@ -96,6 +96,26 @@ struct CoarseGrainedSample {
   std::vector<Eigen::Matrix3d> momentum_flux;
   std::vector<Eigen::Matrix3d> contact_stress;    // Pa
   bool about_mean_flow = false;
+
+  // Node-wise sums and scaling, for averages over runs of samples (the same grid and flow).
+  CoarseGrainedSample& operator+=(const CoarseGrainedSample& o) {
+    for (std::size_t k = 0; k < density.size(); ++k) {
+      density[k] += o.density[k];
+      momentum_density[k] += o.momentum_density[k];
+      momentum_flux[k] += o.momentum_flux[k];
+      contact_stress[k] += o.contact_stress[k];
+    }
+    return *this;
+  }
+  CoarseGrainedSample& operator*=(double f) {
+    for (std::size_t k = 0; k < density.size(); ++k) {
+      density[k] *= f;
+      momentum_density[k] *= f;
+      momentum_flux[k] *= f;
+      contact_stress[k] *= f;
+    }
+    return *this;
+  }
 };
 
 struct CoarseGrainedFields {
