@@ -43,14 +43,27 @@ double damping_for_restitution(double e, ElasticExponent kind) {
   if (!(e > 0.0 && e <= 1.0))
     throw std::invalid_argument("coefficient of restitution " + std::to_string(e) + " is outside (0, 1]");
   if (e == 1.0) return 0.0;
-  // e(alpha) decreases monotonically from 1; bracket, then bisect.
+  // e(alpha) decreases monotonically from 1: bracket, then regula falsi with the Illinois
+  // modification (superlinear, about 8 evaluations where bisection took 40; each evaluation
+  // integrates one impact, which made this the set-up cost of short runs).
   double lo = 0.0, hi = 1.0;
-  while (restitution_for_damping(hi, kind) > e) hi *= 2.0;
-  for (int it = 0; it < 60 && hi - lo > 1e-10 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (restitution_for_damping(mid, kind) > e ? lo : hi) = mid;
+  double f_lo = 1.0 - e, f_hi = restitution_for_damping(hi, kind) - e;
+  while (f_hi > 0.0) {
+    lo = hi, f_lo = f_hi;
+    hi *= 2.0;
+    f_hi = restitution_for_damping(hi, kind) - e;
   }
-  return 0.5 * (lo + hi);
+  for (int it = 0; it < 100 && std::abs(hi - lo) > 1e-10 * hi && std::abs(f_hi) > 1e-14; ++it) {
+    const double mid = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    const double f_mid = restitution_for_damping(mid, kind) - e;
+    if ((f_mid > 0.0) == (f_hi > 0.0)) {
+      f_lo *= 0.5;  // the retained end point's weight halves, so that both ends move
+    } else {
+      lo = hi, f_lo = f_hi;
+    }
+    hi = mid, f_hi = f_mid;
+  }
+  return hi;
 }
 
 }  // namespace bagnold::dem::contact
