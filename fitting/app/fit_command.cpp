@@ -356,11 +356,18 @@ int fit_groups(const FitSetup& s, const bf::SelectionOptions& selection, const s
                const fs::path& dir) {
   std::vector<const std::vector<double>*> values;
   for (const auto& c : columns) values.push_back(&s.table.column(c));
+  // Rows whose group columns are equal in the filter's sense (to 1e-9 relative: a measured mean
+  // that is constant by construction still varies in its last digits) form one group.
   std::set<std::vector<double>> groups;
   for (std::size_t row : bf::select_points(s.table, s.law, selection).data.rows) {
     std::vector<double> key;
     for (const auto* v : values) key.push_back((*v)[row]);
-    groups.insert(key);
+    const bool known = std::any_of(groups.begin(), groups.end(), [&](const std::vector<double>& g) {
+      for (std::size_t k = 0; k < key.size(); ++k)
+        if (!bf::RowCondition{columns[k], "=", g[k]}.accepts(key[k])) return false;
+      return true;
+    });
+    if (!known) groups.insert(key);
   }
   if (groups.empty()) throw bf::FitInputError("no rows to group: the filter and the skipped rows leave none");
   const std::string base_filter = s.prm.get("Fit/Filter");

@@ -1,6 +1,7 @@
 // `bagnold fit` end to end: synthetic sweep.h5 and sweep.csv written here in the sweep's format,
 // fitted by the executable; closure.json read back and checked against the truth, provenance,
 // exit codes and messages of bad input. Also the pieces: SHA-256 and the HDF5 table reader.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -259,6 +260,9 @@ TEST_F(FitCommand, GroupByFrictionThenFitTheExponentAgainstFriction) {
       for (std::size_t k = 0; k < t.names.size(); ++k)
         t.columns[k].insert(t.columns[k].end(), part.column(t.names[k]).begin(), part.column(t.names[k]).end());
   }
+  // Measured group values vary in their last digits (a mean of a constant): they still make one group.
+  std::vector<double>& friction_column = t.columns[std::size_t(std::find(t.names.begin(), t.names.end(), "friction") - t.names.begin())];
+  for (std::size_t row = 1; row < friction_column.size(); row += 2) friction_column[row] *= 1.0 + 1e-12;
   bf::write_csv_table(t, work_dir() / "sweep.csv");
   std::ofstream(work_dir() / "g.prm") << "subsection Fit\n  set Sweep file = sweep.csv\n  set Law = aeff-dilute\n"
                                          "  set Group by = friction\n  set Plot = false\n  set Bootstrap samples = 0\nend\n";
