@@ -104,6 +104,10 @@ set_tests_properties(studies.chute_dem PROPERTIES LABELS studies)
 add_test(NAME cli.dem_hopper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_hopper.sh $<TARGET_FILE:bagnold>
          ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)
 set_tests_properties(cli.dem_hopper PROPERTIES LABELS invariants)
+# The flat-bottomed and conical cylindrical silos discharge with overlaps under 3% of d (seconds).
+add_test(NAME cli.dem_cylinder_silo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_cylinder_silo.sh
+         $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)
+set_tests_properties(cli.dem_cylinder_silo PROPERTIES LABELS invariants)
 add_test(NAME studies.hopper_dem COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_hopper_dem.sh
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/studies/hopper_dem)
 set_tests_properties(studies.hopper_dem PROPERTIES LABELS studies)
