@@ -4,7 +4,8 @@
 // vertices exactly as on the plane, bouncing on a mesh ridge and apex as on the plane, rolling
 // and sliding down an incline (5/7 g sin(theta) below tan(theta) = 7 mu / 2, g (sin - mu cos) above),
 // restitution of a wall impact and of an impact on a fixed sphere equal to the pair law's, and a belt
-// (a wall sliding in its own plane) dragging a sphere up to 2/7 of its speed.
+// (a wall sliding in its own plane) dragging a sphere up to 2/7 of its speed, and a rotating drum
+// dragging it by its turning surface.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -317,6 +318,17 @@ TEST(Walls, BounceOnMeshRidgeAndApexAsOnThePlane) {
   EXPECT_GT(on_plane.y, 0.4 * v);  // it did bounce (e = 0.5 at this speed)
 }
 
+// Runs a sphere dragged by a moving wall for `steps` steps (twice the time it takes to stick,
+// t_roll = 2 U / (7 mu g)) and returns its x velocity after a quarter of them, while it slides.
+double quarter_way_speed(SphereOnWalls<HertzMindlin>& s, int steps) {
+  double v = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    s.sim.step();
+    if (k == steps / 4) v = s.sim.particles().velocity[0].x;
+  }
+  return v;
+}
+
 // A belt: the floor slides in its own plane at U. The sphere at rest slides on it, friction
 // mu m g accelerating it and spinning it up until the contact point moves with the belt; angular
 // momentum about the contact point, conserved since the friction acts there, gives then
@@ -332,18 +344,43 @@ TEST(Walls, MovingWallDragsSphereToTwoSeventhsOfItsSpeed) {
   std::vector<Wall> belt = floor_plane();
   belt[0].motion.velocity = {U, 0, 0};
   SphereOnWalls<HertzMindlin> s(law, std::move(belt), {0, -g, 0}, delta, dt);
-  const double t_roll = 2.0 * U / (7.0 * mu * g);
-  const int steps = int(2.0 * t_roll / dt);
-  double v_half = 0.0;
-  for (int k = 1; k <= steps; ++k) {
-    s.sim.step();
-    if (k == steps / 4) v_half = s.sim.particles().velocity[0].x;
-  }
+  const int steps = int(2.0 * (2.0 * U / (7.0 * mu * g)) / dt);
+  const double v_half = quarter_way_speed(s, steps);
   // While sliding (t = t_roll / 2): v = mu g t.
   EXPECT_NEAR(v_half, mu * g * (steps / 4) * dt, 1e-4 * U);
   const ParticleStore& p = s.sim.particles();
   EXPECT_NEAR(p.velocity[0].x, 2.0 / 7.0 * U, 1e-4 * U);
   EXPECT_NEAR(p.velocity[0].x + p.angular_velocity[0].z * (r - 0.5 * delta), U, 1e-4 * U);  // no slip on the belt
+}
+
+// A rotating drum: the sphere rests on the inside of a cylinder of radius R_d = 100 r whose lowest
+// generatrix runs through floor_point, the drum turning about its axis at Omega, so the surface
+// under the sphere moves at U = Omega R_d along x, as the belt above does. The wall's motion enters
+// the contact through the surface velocity Omega x (x - axis), so the sphere first slides,
+// v = mu g t, and then sticks to the wall: the contact point moves with the drum's surface. The
+// curvature tilts the normal by x / R_d (below 1e-3 over the run), which bounds the tolerances.
+TEST(Walls, RotatingDrumDragsSphereAsItsSurfaceMoves) {
+  const double mu = 0.3, U = 0.05, radius = 100.0 * r;
+  const Material mat = glass(0.5, mu);
+  const HertzMindlin law = std::get<HertzMindlin>(make_contact_law(NormalModel::hertz, mat, 0));
+  const double e_star = effective_modulus(mat);
+  const double delta = hertz_static_overlap(e_star, m * g);
+  const double dt = normal_period(e_star, delta) / 50.0;
+  const Vec3 centre = floor_point + Vec3{0, radius, 0};
+  Wall drum{cylinder_wall(centre - Vec3{0, 0, 2 * r}, {0, 0, 1}, radius, 4 * r)};
+  drum.motion.angular_velocity = {0, 0, U / radius};  // Omega z x (-R_d y) = U x at the bottom
+  drum.motion.pivot = centre;
+  SphereOnWalls<HertzMindlin> s(law, {drum}, {0, -g, 0}, delta, dt);
+  const int steps = int(2.0 * (2.0 * U / (7.0 * mu * g)) / dt);
+  const double v_half = quarter_way_speed(s, steps);
+  EXPECT_NEAR(v_half, mu * g * (steps / 4) * dt, 1e-3 * U);
+  const ParticleStore& p = s.sim.particles();
+  const Vec3 n = (1.0 / norm(centre - p.position[0])) * (centre - p.position[0]);  // from the wall inwards
+  const Vec3 contact = p.position[0] - (r - 0.5 * delta) * n;
+  const Vec3 surface = cross(drum.motion.angular_velocity, contact - centre);
+  const Vec3 vc = p.velocity[0] - cross((r - 0.5 * delta) * p.angular_velocity[0], n);
+  EXPECT_NEAR(vc.x, surface.x, 1e-3 * U);  // stuck: no slip on the turning surface
+  EXPECT_NEAR(p.velocity[0].x, 2.0 / 7.0 * U, 5e-3 * U);  // the belt's speed, less the climb (~1e-3)
 }
 
 }  // namespace
