@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regression test of the flat-bottomed cylindrical silo (issue 7): tiny_hopper.prm as a cylinder of
-# 10 d with a round orifice of 4 d in a flat ring (half-angle 90), about 620 spheres. A report had
-# it stop with an overlap of 10% of d about 10 sqrt(d/g) into the discharge; it must discharge for
+# 10 d with a round orifice of 4 d in a flat ring (half-angle 90), about 620 spheres. With the ring
+# a half-space (before edca3cf), spheres that spread under the orifice's rim were pushed back up
+# through it and the run stopped with an overlap of 10.4% of d; it must discharge for
 # 25 sqrt(d/g) with every overlap (pairs and walls) under 3% of d, as the slot silo does, and keep
 # its mass balance. The conical bottom (half-angle 30) runs the same check.
 source "$(dirname "$0")/command_test_setup.sh"
