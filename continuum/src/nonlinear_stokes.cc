@@ -20,11 +20,13 @@
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/numerics/vector_tools_boundary.h>
+#include <deal.II/numerics/vector_tools_constraints.h>
 #include <deal.II/numerics/vector_tools_interpolate.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "bagnold/continuum/parallel_environment.h"
@@ -93,6 +95,13 @@ void NonlinearStokesSolver<dim>::setup_dofs() {
       VectorTools::interpolate_boundary_values(dof_handler_, boundary,
                                                constraints == &nonzero_constraints_ ? *velocity : zero, *constraints,
                                                velocity_mask);
+    // Friction walls: u . n = 0, a linear constraint among the velocity components of each boundary node
+    // (step-31's no-normal-flux constraints; where two walls meet at a corner both components vanish).
+    if (!boundary_conditions_.friction.empty()) {
+      std::set<types::boundary_id> friction_walls;
+      for (const auto& [boundary, wall] : boundary_conditions_.friction) friction_walls.insert(boundary);
+      VectorTools::compute_no_normal_flux_constraints(dof_handler_, 0, friction_walls, *constraints);
+    }
     for (const auto& pair : boundary_conditions_.periodic)
       DoFTools::make_periodicity_constraints(dof_handler_, pair.first, pair.second, pair.direction, *constraints);
     constraints->close();
@@ -160,6 +169,13 @@ void NonlinearStokesSolver<dim>::setup_matrices() {
 // rho (u . grad) phi_j with the current u as the transporting velocity, Newton adds the other half of the
 // derivative, rho (phi_j . grad) u.
 //
+// Friction walls (coulomb_wall.h) add int_wall beta u_t . v ds to R_v, beta = mu_w p_+ / s(|u_t|): Picard
+// freezes beta (a Navier slip wall), Newton adds its derivatives in u_t and p. Only the tangential part of a
+// test function enters, since u_t . v = u_t . v_t, and the constraints keep v . n = 0 on the wall anyway.
+// The Newtonian start has no pressure to scale the friction with; it makes the walls nearly sticking
+// (beta = eta_0 / h, h the face's length), not free-slip, which would leave a periodic channel without
+// anything to hold the material.
+//
 // Each process integrates over its own cells only, reading the state through a ghosted copy; compress()
 // then adds the contributions to rows owned by other processes.
 template <int dim>
@@ -178,6 +194,9 @@ void NonlinearStokesSolver<dim>::assemble(const TrilinosWrappers::MPI::BlockVect
   FEValues<dim> fe_values(fe_, quadrature,
                           update_values | update_gradients | update_quadrature_points | update_JxW_values);
   FEFaceValues<dim> fe_face_values(fe_, face_quadrature, update_values | update_quadrature_points | update_JxW_values);
+  FEFaceValues<dim> fe_wall_values(fe_, face_quadrature, update_values | update_normal_vectors | update_JxW_values);
+  std::vector<Tensor<1, dim>> wall_velocities(face_quadrature.size());
+  std::vector<double> wall_pressures(face_quadrature.size());
   const FEValuesExtractors::Vector velocities(0);
   const FEValuesExtractors::Scalar pressure(dim);
 
@@ -273,6 +292,34 @@ void NonlinearStokesSolver<dim>::assemble(const TrilinosWrappers::MPI::BlockVect
 
     for (const auto& face : cell->face_iterators()) {
       if (!face->at_boundary()) continue;
+      const auto friction = boundary_conditions_.friction.find(face->boundary_id());
+      if (friction != boundary_conditions_.friction.end()) {
+        fe_wall_values.reinit(cell, face);
+        fe_wall_values[velocities].get_function_values(evaluation_point_, wall_velocities);
+        fe_wall_values[pressure].get_function_values(evaluation_point_, wall_pressures);
+        for (unsigned int q = 0; q < face_quadrature.size(); ++q) {
+          const Tensor<1, dim> n = fe_wall_values.normal_vector(q);
+          const Tensor<1, dim> slip = wall_velocities[q] - (wall_velocities[q] * n) * n;
+          CoulombWallResponse wall = coulomb_wall_response(friction->second, slip.norm(), wall_pressures[q]);
+          if (linearization == Linearization::newtonian_start) wall.slip_coefficient = initial_viscosity_ / face->measure();
+          const double s = wall.regularised_slip_speed, JxW = fe_wall_values.JxW(q);
+          const bool newton = linearization == Linearization::newton;
+          for (unsigned int i = 0; i < dofs_per_cell; ++i) {
+            const Tensor<1, dim> v = fe_wall_values[velocities].value(i, q);
+            cell_rhs(i) -= wall.slip_coefficient * (slip * v) * JxW;
+            if (!with_matrix) continue;
+            for (unsigned int j = 0; j < dofs_per_cell; ++j) {
+              const Tensor<1, dim> w = fe_wall_values[velocities].value(j, q);
+              const Tensor<1, dim> w_t = w - (w * n) * n;
+              double entry = wall.slip_coefficient * (w_t * v);
+              if (newton)
+                entry += -wall.slip_coefficient * (slip * w_t) * (slip * v) / (s * s) +
+                         wall.pressure_derivative * fe_wall_values[pressure].value(j, q) * (slip * v);
+              cell_matrix(i, j) += entry * JxW;
+            }
+          }
+        }
+      }
       const auto traction = boundary_conditions_.traction.find(face->boundary_id());
       if (traction == boundary_conditions_.traction.end()) continue;
       fe_face_values.reinit(cell, face);

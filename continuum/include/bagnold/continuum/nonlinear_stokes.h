@@ -33,6 +33,7 @@
 #include <optional>
 #include <vector>
 
+#include "bagnold/continuum/coulomb_wall.h"
 #include "bagnold/continuum/nonlinear_solver_control.h"
 #include "bagnold/continuum/rheology.h"
 
@@ -45,6 +46,8 @@ struct StokesBoundaryConditions {
   std::map<dealii::types::boundary_id, const dealii::Function<dim>*> velocity;
   /// Prescribed traction sigma n (Pa) on these boundaries.
   std::map<dealii::types::boundary_id, const dealii::TensorFunction<1, dim>*> traction;
+  /// Coulomb friction walls (coulomb_wall.h): no normal flow, and a tangential traction opposing the slip.
+  std::map<dealii::types::boundary_id, CoulombWall> friction;
   /// Pairs of boundaries identified by periodicity, and the coordinate direction that maps one onto the other.
   struct PeriodicPair {
     dealii::types::boundary_id first;
