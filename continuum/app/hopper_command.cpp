@@ -26,7 +26,7 @@ using enum cli::ExitCode;
 
 const char* hopper_usage =
     "usage: bagnold hopper FILE.prm [--set \"Section/Key=value\"]... [--output DIR]\n"
-    "  steady mu(I) discharge of a 2D silo or wedge hopper kept full; writes the discharge rate to\n"
+    "  steady mu(I) discharge of a silo or wedge hopper kept full (2D or 3D); writes the discharge rate to\n"
     "  DIR/summary.h5 and the fields to DIR/hopper.vtu and DIR/hopper.pvd (DIR defaults to the parameter\n"
     "  file's name without .prm)\n";
 
@@ -40,6 +40,7 @@ struct HopperRun {
 HopperRun parse_hopper_parameters(const cli::ParameterHandler& prm) {
   HopperRun run;
   continuum::HopperSettings& s = run.settings;
+  s.dimension = unsigned(prm.get_integer("Dimension"));
   s.grains = parse_grains(prm);
   s.solid_fraction = prm.get_double("Granular material/Solid fraction");
   s.width = prm.get_double("Hopper/Width");
@@ -50,6 +51,8 @@ HopperRun parse_hopper_parameters(const cli::ParameterHandler& prm) {
   s.gravity = prm.get_double("Hopper/Gravity");
   s.refinement = unsigned(prm.get_integer("Mesh/Refinement"));
   s.orifice_refinement = unsigned(prm.get_integer("Mesh/Orifice refinement"));
+  s.adaptive_refinement_steps = unsigned(prm.get_integer("Mesh/Adaptive refinement steps"));
+  s.adaptive_refinement_fraction = prm.get_double("Mesh/Adaptive refinement fraction");
   s.solver = parse_solver_settings(prm);
   if (s.orifice_width >= s.width) fail_parameter(prm, "Hopper/Orifice width", "must be below Hopper/Width");
   if (continuum::hopper_wedge_height(s) + 0.5 * s.orifice_width > s.height)
@@ -59,7 +62,15 @@ HopperRun parse_hopper_parameters(const cli::ParameterHandler& prm) {
   if (s.orifice_width < 2.0 * s.grains.diameter)
     fail_parameter(prm, "Hopper/Orifice width", "must be at least two particle diameters");
 
-  run.rheology.emplace(parse_rheology(prm, s.gravity, s.solid_fraction * s.grains.density * s.gravity * s.orifice_width));
+  const double pressure_scale = s.solid_fraction * s.grains.density * s.gravity * s.orifice_width;
+  run.rheology.emplace(parse_rheology(prm, s.gravity, pressure_scale));
+  // The wall's slip scale and pressure floor are the rheology's regularisation carried to the wall:
+  // u_r = gamma_r d (one grain diameter per 1/gamma_r) and the same p_min.
+  if (prm.get("Hopper/Wall friction") == "coulomb")
+    s.wall_friction = continuum::CoulombWall{
+        prm.get_double("Hopper/Wall friction coefficient"),
+        prm.get_double("Rheology/Regularization strain rate") * std::sqrt(s.gravity * s.grains.diameter),
+        prm.get_double("Rheology/Pressure floor") * pressure_scale};
   return run;
 }
 
@@ -67,17 +78,23 @@ void write_summary(const std::string& path, const continuum::HopperResult& r, co
                    const std::string& parameters, const std::string& command_line, const std::string& start_time) {
   const continuum::HopperSettings& s = run.settings;
   const double bulk_density = s.solid_fraction * s.grains.density;
+  const bool plane = s.dimension == 2;
+  const std::string rate_unit = plane ? "kg/(m s)" : "kg/s";
   const std::string tmp = path + ".tmp";
   {
     Hdf5File f(tmp);
-    f.write("/summary/discharge_rate", r.discharge_rate, "kg/(m s)");
+    f.write("/summary/discharge_rate", r.discharge_rate, rate_unit);
     f.attribute("/summary/discharge_rate", "description",
-                "W = rho_b int_orifice u . n ds, per metre of depth (2D); rho_b = phi rho_s");
-    f.write("/summary/inflow_rate", r.inflow_rate, "kg/(m s)");
+                plane ? "W = rho_b int_orifice u . n ds, per metre of depth (2D); rho_b = phi rho_s"
+                      : "W = rho_b int_orifice u . n ds through the D x D orifice (3D); rho_b = phi rho_s");
+    f.write("/summary/inflow_rate", r.inflow_rate, rate_unit);
+    f.write("/summary/dimension", double(s.dimension), "1");
+    // Beverloo: W = C rho_b sqrt(g) D^{dim - 1/2} for k = 0.
     f.write("/summary/discharge_coefficient",
-            r.discharge_rate / (bulk_density * std::sqrt(s.gravity) * std::pow(s.orifice_width, 1.5)), "1");
+            r.discharge_rate / (bulk_density * std::sqrt(s.gravity) * std::pow(s.orifice_width, s.dimension - 0.5)), "1");
     f.attribute("/summary/discharge_coefficient", "description",
-                "W / (rho_b sqrt(g) D^{3/2}), Beverloo's C for k = 0 (2D)");
+                plane ? "W / (rho_b sqrt(g) D^{3/2}), Beverloo's C for k = 0 (2D)"
+                      : "W / (rho_b sqrt(g) D^{5/2}), Beverloo's C for k = 0 (3D, square orifice)");
     f.write("/summary/orifice_width", s.orifice_width, "m");
     f.write("/summary/particle_diameter", s.grains.diameter, "m");
     f.write("/summary/bulk_density", bulk_density, "kg/m^3");
@@ -102,6 +119,10 @@ void write_summary(const std::string& path, const continuum::HopperResult& r, co
 }  // namespace
 
 void declare_hopper_parameters(cli::ParameterHandler& prm) {
+  prm.declare_entry("Dimension", "2", Pattern::integer(2, 3),
+                    "2: a plane silo (x across, y up; W per metre of depth); 3: a silo of square cross-section "
+                    "Width x Width with a square orifice (W in kg/s).");
+
   // The standard curve is ill-posed at the low I of the dead zones, and Newton's method then stalls on fine
   // meshes; the Barker-Gray curve is well-posed there and Newton converges (studies/continuum_hopper).
   declare_material_parameters(prm, "the pressure phi rho_s g D of a column one orifice width high",
@@ -116,10 +137,16 @@ void declare_hopper_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Hopper half-angle", "90", Pattern::real(0, 90, true, false),
                     "Angle between a hopper wall and the vertical. 90: a flat-bottomed silo; below 90: a wedge hopper "
                     "whose walls run from the orifice edges up to the vertical walls.", "degrees");
-  prm.declare_entry("Wall friction", "no-slip", Pattern::selection({"no-slip"}),
-                    "The wall law. no-slip: the material sticks to the walls and the bottom, as at walls roughened "
-                    "with glued grains; the material shears next to the wall instead of sliding along it, so the "
-                    "wall acts with the internal friction mu(I).");
+  prm.declare_entry("Wall friction", "no-slip", Pattern::selection({"no-slip", "coulomb"}),
+                    "The wall law of the walls and the bottom. no-slip: the material sticks to them, as at walls "
+                    "roughened with glued grains; the material shears next to the wall instead of sliding along "
+                    "it, so the wall acts with the internal friction mu(I). coulomb: no flow through the wall, and "
+                    "a tangential traction mu_w p opposing the slip (Wall friction coefficient), regularised below "
+                    "the slip speed Rheology/Regularization strain rate times d (a Navier slip wall there).");
+  prm.declare_entry("Wall friction coefficient", "0.3", Pattern::real(0, inf),
+                    "mu_w of Wall friction = coulomb: the ratio of the tangential to the normal traction of a "
+                    "sliding wall (0: free slip). Where the material's friction mu(I) at the wall exceeds it, the "
+                    "material slides.");
   prm.declare_entry("Top pressure", "0", Pattern::real(0, inf),
                     "Overburden p_top of the traction -p_top n at the top (0: a level free surface kept in place).",
                     "Pa");
@@ -133,6 +160,13 @@ void declare_hopper_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Orifice refinement", "3", Pattern::integer(0, 12),
                     "Further refinements around each orifice corner, where the stress is singular (each level "
                     "halves the cells within 1.5 cell diameters of the corner).");
+  prm.declare_entry("Adaptive refinement steps", "0", Pattern::integer(0, 10),
+                    "Solve-estimate-refine cycles after the first solve: Kelly's indicator (the jumps of the velocity "
+                    "gradient, i.e. of the strain rate, across the faces) marks where the strain rate varies "
+                    "sharply (the orifice rim, the edges of the dead zones, the walls); the cells with the "
+                    "largest indicators are refined and the flow is solved again. 0: no adaptation.");
+  prm.declare_entry("Adaptive refinement fraction", "0.3", Pattern::real(0, 1, true),
+                    "Fraction of the cells refined in each adaptive step (those with the largest indicators).");
   prm.leave_subsection();
 
   // Picard iterations gain little below a relative residual of about 0.3 here, Newton converges from there.
@@ -186,8 +220,10 @@ int hopper_command(const std::vector<std::string>& args, const std::string& comm
   run.settings.output_directory = output.string();
 
   const continuum::HopperSettings& s = run.settings;
-  std::fprintf(stderr, "bagnold hopper: width %g m, height %g m, orifice %g m (%.3g grains), half-angle %g deg; %s\n",
+  std::fprintf(stderr,
+               "bagnold hopper: width %g m, height %g m, orifice %g m (%.3g grains), half-angle %g deg, walls %s; %s\n",
                s.width, s.height, s.orifice_width, s.orifice_width / s.grains.diameter, s.half_angle,
+               s.wall_friction ? ("mu_w = " + std::to_string(s.wall_friction->friction_coefficient)).c_str() : "no-slip",
                run.rheology->description().c_str());
   continuum::HopperResult result;
   try {
@@ -203,8 +239,9 @@ int hopper_command(const std::vector<std::string>& args, const std::string& comm
   warn_about_states("bagnold hopper", result);
   write_summary(summary, result, run, prm.print_parameters(), command_line, start_time);
 
-  std::printf("discharge rate            %.6g kg/(m s) (inflow at the top %.6g, relative difference %.1e)\n",
-              result.discharge_rate, result.inflow_rate, std::abs(result.inflow_rate / result.discharge_rate - 1.0));
+  std::printf("discharge rate            %.6g %s (inflow at the top %.6g, relative difference %.1e)\n",
+              result.discharge_rate, s.dimension == 2 ? "kg/(m s)" : "kg/s", result.inflow_rate,
+              std::abs(result.inflow_rate / result.discharge_rate - 1.0));
   std::printf("solver                    %u Picard + %u Newton iterations, relative residual %.2e, %zu dofs, %.2f s\n",
               result.solver.picard_iterations, result.solver.newton_iterations, result.solver.relative_residual(),
               result.dofs, result.solve_seconds);

@@ -7,7 +7,8 @@
 #
 #   studies/continuum_hopper/sweep.sh OUT [BAGNOLD] [EXTRA --set ARGUMENTS...]
 #
-# About 20 s a run on one core (8800 unknowns); set D_OVER_D="10 20" for a quick look.
+# About 20 s a run on one core (8800 unknowns); set D_OVER_D="10 20" for a quick look. WIDTH_OVER_D (5),
+# HEIGHT_OVER_D (10) and TALL_OVER_D (15) change the silo's proportions (the 3D sweep uses smaller ones).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 out=${1:?usage: sweep.sh OUT [BAGNOLD] [--set ...]}
@@ -19,7 +20,7 @@ run() {  # name D height extra...
   local name=$1 D=$2 H=$3
   shift 3
   local width
-  width=$(awk -v D="$D" 'BEGIN {print 5 * D}')
+  width=$(awk -v D="$D" -v w="${WIDTH_OVER_D:-5}" 'BEGIN {print w * D}')
   "$bagnold" hopper "$here/hopper.prm" --output "$out/$name" --set "Granular material/Particle diameter=$d" \
     --set "Hopper/Orifice width=$D" --set "Hopper/Width=$width" --set "Hopper/Height=$H" "$@" \
     > "$out/$name.log" 2>&1 || { echo "FAILED: $name (see $out/$name.log)"; return 1; }
@@ -27,7 +28,7 @@ run() {  # name D height extra...
 }
 for ratio in ${D_OVER_D:-10 14 20 28 40 56}; do
   D=$(awk -v r="$ratio" -v d="$d" 'BEGIN {print r * d}')
-  run "D$ratio" "$D" "$(awk -v D="$D" 'BEGIN {print 10 * D}')" "${@}"
+  run "D$ratio" "$D" "$(awk -v D="$D" -v h="${HEIGHT_OVER_D:-10}" 'BEGIN {print h * D}')" "${@}"
 done
 D=$(awk -v d="$d" 'BEGIN {print 20 * d}')
-run "D20_tall" "$D" "$(awk -v D="$D" 'BEGIN {print 15 * D}')" "${@}"
+run "D20_tall" "$D" "$(awk -v D="$D" -v h="${TALL_OVER_D:-15}" 'BEGIN {print h * D}')" "${@}"

@@ -10,7 +10,7 @@ expect negative-width 2 'Hopper/Width' '"-1"' '(0, inf)' 'm' -- hopper run.prm -
 expect half-angle 2 'Hopper/Hopper half-angle' '"95"' '(0, 90]' -- hopper run.prm --set "Hopper/Hopper half-angle=95"
 expect wide-orifice 2 'Hopper/Orifice width' '"0.2"' 'below Hopper/Width' -- hopper run.prm --set "Hopper/Orifice width=0.2"
 expect short-wedge 2 'Hopper/Height' 'wedge height' -- hopper run.prm --set "Hopper/Hopper half-angle=5"
-expect wall-law 2 'Hopper/Wall friction' '"coulomb"' 'no-slip' -- hopper run.prm --set "Hopper/Wall friction=coulomb"
+expect wall-law 2 'Hopper/Wall friction' '"slip"' 'no-slip | coulomb' -- hopper run.prm --set "Hopper/Wall friction=slip"
 expect law 2 'Rheology/Law' '"kinetic"' 'jop2006 | closure' -- hopper run.prm --set "Rheology/Law=kinetic"
 [ ! -e run ] || { echo "FAIL: a rejected run created its output folder"; fails=$((fails+1)); }
 expect no-convergence 3 'did not converge' 'residual history: 0: ' 'nothing written' -- hopper run.prm "${small[@]}" --set "Nonlinear solver/Max iterations=2" --output failed

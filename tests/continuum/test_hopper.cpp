@@ -1,10 +1,11 @@
 // The hopper scene (hopper_flow.h): mass conservation between the top and the orifice, the mirror symmetry of
-// the flow about the axis, the Beverloo scaling W ~ D^{3/2} of the discharge rate, the wedge hopper, and the
-// failure path of the nonlinear solver.
+// the flow about the axis, the Beverloo scaling W ~ D^{3/2} of the discharge rate, the wedge hopper, Coulomb
+// friction walls, the 3D square silo, and the failure path of the nonlinear solver.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "bagnold/continuum/hopper_flow.h"
 #include "../support/mpi_environment.h"
@@ -41,6 +42,13 @@ bc::MuOfIRheology glass_beads(const bc::HopperSettings& s) {
 // Beverloo's coefficient W / (rho_b sqrt(g) D^{3/2}) of a run.
 double discharge_coefficient(const bc::HopperSettings& s, const bc::HopperResult& r) {
   return r.discharge_rate / (s.solid_fraction * s.grains.density * std::sqrt(s.gravity) * std::pow(s.orifice_width, 1.5));
+}
+
+// Coulomb friction walls (coulomb_wall.h) with the regularisation of the rheology carried to the wall,
+// u_r = gamma_r d and the same p_min.
+bc::CoulombWall friction_walls(const bc::HopperSettings& s, double mu_w) {
+  return {mu_w, 1e-3 * std::sqrt(s.gravity * s.grains.diameter),
+          1e-3 * s.solid_fraction * s.grains.density * s.gravity * s.orifice_width};
 }
 
 }  // namespace
@@ -146,4 +154,55 @@ TEST(Hopper, RejectsImpossibleGeometries) {
   s = coarse_silo();
   s.half_angle = 10.0;  // a wedge (width - D) / (2 tan 10 deg) = 11 D high under a top 7.5 D up
   EXPECT_THROW(bc::run_hopper(s, glass_beads(s)), std::invalid_argument);
+}
+
+// Friction walls keep the mass balance (u . n = 0 on the walls: the no-normal-flux constraints) and the mirror
+// symmetry. Limits of the wall law: a wall far rougher than any friction the material reaches (mu_w = 10 >
+// mu_2 = 0.64) holds it, creeping only at the slip scale u_r (7e-5 m/s against 0.4 m/s at the orifice), so W
+// is the no-slip W to a few 1e-4 (measured 1e-5). A smooth bottom (mu_w = 0.1 < mu_s) has no dead zones: the
+// material slides along it into the orifice and enters with a horizontal velocity, so the jet contracts as a
+// liquid's does at a sharp-edged slot, while the dead zones of the rough bottom form a funnel that turns the
+// flow downwards before the orifice. W drops (measured by 10.5%), but not below the free-streamline
+// contraction pi / (pi + 2) = 0.61 of an inviscid liquid through a slot in a flat wall (Kirchhoff).
+TEST(Hopper, CoulombWallsHoldLikeNoSlipWhenRoughAndContractTheJetWhenSmooth) {
+  bc::HopperSettings s = coarse_silo();
+  const bc::HopperResult no_slip = bc::run_hopper(s, glass_beads(s));
+  s.wall_friction = friction_walls(s, 10.0);
+  const bc::HopperResult rough = bc::run_hopper(s, glass_beads(s));
+  s.wall_friction = friction_walls(s, 0.1);
+  const bc::HopperResult smooth = bc::run_hopper(s, glass_beads(s));
+  std::printf("W no-slip %.6g, mu_w = 10: %.6g (ratio %.5f), mu_w = 0.1: %.6g (ratio %.5f) kg/(m s); "
+              "asymmetry %.1e, mass balance %.1e\n",
+              no_slip.discharge_rate, rough.discharge_rate, rough.discharge_rate / no_slip.discharge_rate,
+              smooth.discharge_rate, smooth.discharge_rate / no_slip.discharge_rate, smooth.velocity_asymmetry,
+              smooth.inflow_rate / smooth.discharge_rate - 1.0);
+  for (const bc::HopperResult* r : {&rough, &smooth}) {
+    EXPECT_NEAR(r->inflow_rate / r->discharge_rate, 1.0, 1e-8);
+    EXPECT_LT(r->velocity_asymmetry, 1e-8);
+  }
+  EXPECT_NEAR(rough.discharge_rate / no_slip.discharge_rate, 1.0, 5e-4);
+  EXPECT_LT(smooth.discharge_rate / no_slip.discharge_rate, 0.97);
+  EXPECT_GT(smooth.discharge_rate / no_slip.discharge_rate, std::numbers::pi / (std::numbers::pi + 2.0));
+}
+
+// The 3D silo from the same code: a square section 3 D wide, the top 4 D up, a D x D orifice, cells D/2 (no
+// extra refinement at the rim, 9000 unknowns): mass balance and mirror symmetry as in 2D, and
+// W = C rho_b sqrt(g) D^{5/2} with C of order one (measured 0.73; Beverloo's C ~ 0.58 for round orifices of
+// diameter D, whose area is pi/4 of this square's).
+TEST(Hopper, ThreeDimensionalSquareSiloConservesMassAndIsSymmetric) {
+  bc::HopperSettings s = coarse_silo();
+  s.dimension = 3;
+  s.width = 3.0 * s.orifice_width;
+  s.height = 4.0 * s.orifice_width;
+  s.orifice_refinement = 0;
+  const bc::HopperResult r = bc::run_hopper(s, glass_beads(s));
+  const double C = r.discharge_rate /
+                   (s.solid_fraction * s.grains.density * std::sqrt(s.gravity) * std::pow(s.orifice_width, 2.5));
+  std::printf("3D: W = %.6g kg/s, C = %.4f, inflow %.6g, asymmetry %.2e, %zu dofs, %u Picard + %u Newton, %.1f s\n",
+              r.discharge_rate, C, r.inflow_rate, r.velocity_asymmetry, r.dofs, r.solver.picard_iterations,
+              r.solver.newton_iterations, r.solve_seconds);
+  EXPECT_NEAR(r.inflow_rate / r.discharge_rate, 1.0, 1e-8);
+  EXPECT_LT(r.velocity_asymmetry, 1e-8);
+  EXPECT_GT(C, 0.2);
+  EXPECT_LT(C, 2.0);
 }
