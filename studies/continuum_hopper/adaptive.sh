@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Adaptive against uniform refinement for the discharge rate of hopper.prm (D = 38 d): uniform meshes
 # Refinement 0..3 (Orifice refinement 3), then adaptive meshes from Refinement 0 with 1..4 Kelly steps
-# (Mesh/Adaptive refinement steps, fraction 0.3). Prints one line per run: cells, unknowns, W.
+# (Mesh/Adaptive refinement steps, fraction 0.3). Prints one line per run: cells, unknowns, W; a run that does
+# not converge is reported and the others go on. UNIFORM ("0 1 2 3") and ADAPTIVE ("1 2 3 4") choose the runs.
 #
 #   studies/continuum_hopper/adaptive.sh OUT [BAGNOLD]
 set -euo pipefail
@@ -21,5 +22,7 @@ with h5py.File(sys.argv[1], "r") as f:
           f"W = {f['/summary/discharge_rate'][()]:.6f} kg/(m s)")
 PY
 }
-for r in 0 1 2 3; do run "uniform$r" --set "Mesh/Refinement=$r"; done
-for a in 1 2 3 4; do run "adaptive$a" --set "Mesh/Refinement=0" --set "Mesh/Adaptive refinement steps=$a"; done
+for r in ${UNIFORM-0 1 2 3}; do run "uniform$r" --set "Mesh/Refinement=$r" || true; done
+for a in ${ADAPTIVE-1 2 3 4}; do
+  run "adaptive$a" --set "Mesh/Refinement=0" --set "Mesh/Adaptive refinement steps=$a" || true
+done
