@@ -9,8 +9,6 @@
 
 namespace bagnold::app {
 
-void declare_chute_parameters(cli::ParameterHandler& prm);
-
 /// Prints every chute parameter (for `bagnold params chute`); returns the exit code 0.
 int print_chute_parameters();
 

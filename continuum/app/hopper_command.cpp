@@ -4,24 +4,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <limits>
 #include <optional>
 
 #include "bagnold/cli/command_line.h"
 #include "bagnold/continuum/hopper_flow.h"
 #include "bagnold/continuum/parallel_environment.h"
-#include "continuum_parameters.h"
+#include "hopper_parameters.h"
 #include "flow_summary.h"
 #include "hdf5_file.h"
 #include "output_folder.h"
 
 namespace bagnold::app {
 
-using cli::Pattern;
-
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
 using enum cli::ExitCode;
 
 const char* hopper_usage =
@@ -29,39 +25,6 @@ const char* hopper_usage =
     "  steady mu(I) discharge of a 2D silo or wedge hopper kept full; writes the discharge rate to\n"
     "  DIR/summary.h5 and the fields to DIR/hopper.vtu and DIR/hopper.pvd (DIR defaults to the parameter\n"
     "  file's name without .prm)\n";
-
-struct HopperRun {
-  continuum::HopperSettings settings;
-  std::optional<continuum::MuOfIRheology> rheology;
-};
-
-// Reads the declared entries, builds the rheology and checks what involves several entries; throws
-// cli::ParameterError naming the parameter, its value and what is allowed.
-HopperRun parse_hopper_parameters(const cli::ParameterHandler& prm) {
-  HopperRun run;
-  continuum::HopperSettings& s = run.settings;
-  s.grains = parse_grains(prm);
-  s.solid_fraction = prm.get_double("Granular material/Solid fraction");
-  s.width = prm.get_double("Hopper/Width");
-  s.height = prm.get_double("Hopper/Height");
-  s.orifice_width = prm.get_double("Hopper/Orifice width");
-  s.half_angle = prm.get_double("Hopper/Hopper half-angle");
-  s.top_pressure = prm.get_double("Hopper/Top pressure");
-  s.gravity = prm.get_double("Hopper/Gravity");
-  s.refinement = unsigned(prm.get_integer("Mesh/Refinement"));
-  s.orifice_refinement = unsigned(prm.get_integer("Mesh/Orifice refinement"));
-  s.solver = parse_solver_settings(prm);
-  if (s.orifice_width >= s.width) fail_parameter(prm, "Hopper/Orifice width", "must be below Hopper/Width");
-  if (continuum::hopper_wedge_height(s) + 0.5 * s.orifice_width > s.height)
-    fail_parameter(prm, "Hopper/Height",
-                   "must exceed the wedge height (Width - Orifice width) / (2 tan(half-angle)) = " +
-                       std::to_string(continuum::hopper_wedge_height(s)) + " m by at least half the orifice width");
-  if (s.orifice_width < 2.0 * s.grains.diameter)
-    fail_parameter(prm, "Hopper/Orifice width", "must be at least two particle diameters");
-
-  run.rheology.emplace(parse_rheology(prm, s.gravity, s.solid_fraction * s.grains.density * s.gravity * s.orifice_width));
-  return run;
-}
 
 void write_summary(const std::string& path, const continuum::HopperResult& r, const HopperRun& run,
                    const std::string& parameters, const std::string& command_line, const std::string& start_time) {
@@ -93,51 +56,13 @@ void write_summary(const std::string& path, const continuum::HopperResult& r, co
     f.write("/axis/pressure", r.axis_pressure, "Pa");
     f.attribute("/axis", "description", "downward velocity -u_y and pressure on the axis x = 0, y above the orifice");
     write_solver_and_validity(f, r, run.settings.solver.linear_solver);
-    write_provenance(f, parameters, command_line, run.rheology->description(), start_time);
+    write_provenance(f, "bagnold hopper", parameters, command_line, run.rheology->description(), start_time);
     f.close();
   }
   std::filesystem::rename(tmp, path);
 }
 
 }  // namespace
-
-void declare_hopper_parameters(cli::ParameterHandler& prm) {
-  // The standard curve is ill-posed at the low I of the dead zones, and Newton's method then stalls on fine
-  // meshes; the Barker-Gray curve is well-posed there and Newton converges (studies/continuum_hopper).
-  declare_material_parameters(prm, "the pressure phi rho_s g D of a column one orifice width high",
-                              "barker-gray-2017");
-
-  prm.enter_subsection("Hopper");
-  prm.declare_entry("Width", "0.1", Pattern::real(0, inf, true), "Width of the vertical section of the silo.", "m");
-  prm.declare_entry("Height", "0.2", Pattern::real(0, inf, true),
-                    "Height of the top (where the silo is kept full) above the orifice.", "m");
-  prm.declare_entry("Orifice width", "0.02", Pattern::real(0, inf, true),
-                    "Width D of the orifice, centred in the bottom.", "m");
-  prm.declare_entry("Hopper half-angle", "90", Pattern::real(0, 90, true, false),
-                    "Angle between a hopper wall and the vertical. 90: a flat-bottomed silo; below 90: a wedge hopper "
-                    "whose walls run from the orifice edges up to the vertical walls.", "degrees");
-  prm.declare_entry("Wall friction", "no-slip", Pattern::selection({"no-slip"}),
-                    "The wall law. no-slip: the material sticks to the walls and the bottom, as at walls roughened "
-                    "with glued grains; the material shears next to the wall instead of sliding along it, so the "
-                    "wall acts with the internal friction mu(I).");
-  prm.declare_entry("Top pressure", "0", Pattern::real(0, inf),
-                    "Overburden p_top of the traction -p_top n at the top (0: a level free surface kept in place).",
-                    "Pa");
-  prm.declare_entry("Gravity", "9.81", Pattern::real(0, inf, true), "Gravitational acceleration g.", "m/s^2");
-  prm.leave_subsection();
-
-  prm.enter_subsection("Mesh");
-  prm.declare_entry("Refinement", "2", Pattern::integer(0, 8),
-                    "Global refinements of the coarse mesh of cells D/2 wide: 2^(Refinement+1) cells across the "
-                    "orifice.");
-  prm.declare_entry("Orifice refinement", "3", Pattern::integer(0, 12),
-                    "Further refinements around each orifice corner, where the stress is singular (each level "
-                    "halves the cells within 1.5 cell diameters of the corner).");
-  prm.leave_subsection();
-
-  // Picard iterations gain little below a relative residual of about 0.3 here, Newton converges from there.
-  declare_solver_parameters(prm, "0.3");
-}
 
 int print_hopper_parameters() {
   cli::ParameterHandler prm;

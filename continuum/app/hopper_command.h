@@ -9,8 +9,6 @@
 
 namespace bagnold::app {
 
-void declare_hopper_parameters(cli::ParameterHandler& prm);
-
 /// Prints every hopper parameter (for `bagnold params hopper`); returns the exit code 0.
 int print_hopper_parameters();
 

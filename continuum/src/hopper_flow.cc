@@ -118,11 +118,6 @@ double boundary_mass_flux(const NonlinearStokesSolver<2>& solver, types::boundar
 
 }  // namespace
 
-double hopper_wedge_height(const HopperSettings& s) {
-  if (s.half_angle >= 90.0) return 0.0;
-  return 0.5 * (s.width - s.orifice_width) / std::tan(s.half_angle * std::numbers::pi / 180.0);
-}
-
 HopperResult run_hopper(const HopperSettings& s, const Rheology& rheology) {
   if (!(s.orifice_width > 0.0 && s.orifice_width < s.width))
     throw std::invalid_argument("the orifice must be narrower than the silo");
