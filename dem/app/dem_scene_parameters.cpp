@@ -74,7 +74,11 @@ dem::Wall parse_wall(const cli::ParameterHandler& prm, const std::string& key, c
     std::string file;
     double scale = 1.0;
     if (!(in >> file)) fail(prm, key, "has an 'stl' wall without a file name");
-    if (!(in >> scale)) scale = 1.0;
+    if (std::string word; in >> word) {  // the optional scale
+      std::istringstream number(word);
+      if (!(number >> scale) || !number.eof() || !(scale > 0.0) || !std::isfinite(scale))
+        fail(prm, key, "has an 'stl' wall whose scale '" + word + "' is not a positive number");
+    }
     const std::filesystem::path path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : folder / file;
     try {
       return {dem::MeshWall(dem::read_stl(path.string(), scale), reach)};

@@ -1,6 +1,6 @@
 // Mutation fuzzer of the parameter layer: mutated copies of the prm files under the given folders
 // go through the parse and validation code of every subcommand they belong to (shear-cell and
-// advise, sweep, dem, fit), in process. Each input must be accepted, or rejected with
+// advise, sweep, dem, fit, chute, hopper), in process. Each input must be accepted, or rejected with
 // cli::ParameterError / fitting::FitInputError whose message names a declared parameter or the
 // line; any other exception, a crash, a sanitizer report or an input slower than the timeout is a
 // failure. An accepted input must also print parameters that parse back to the same text (the
@@ -10,14 +10,9 @@
 //
 // Input K is a function of (S, K) alone: `--only K` reruns it, `--show K` prints it. Exit code 0
 // when every input passed, 1 otherwise.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -31,20 +26,22 @@
 
 #include "bagnold/cli/parameter_handler.h"
 #include "bagnold/fitting/fit.h"
+#include "chute_parameters.h"
 #include "dem_chute_parameters.h"
 #include "fit_command.h"
+#include "fuzz_harness.h"
+#include "hopper_parameters.h"
 #include "scene_advice.h"
 #include "shear_cell_parameters.h"
 #include "sweep_definition.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/common_interface_defs.h>
-#endif
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace bagnold;
+using fuzz::joined;
+using fuzz::lines_of;
+using fuzz::pick;
 
 // ---- the subcommands' parse and validate steps ----
 
@@ -79,6 +76,10 @@ std::vector<Command> commands() {
        [](const cli::ParameterHandler& prm, const std::string&) { app::parse_dem_chute_parameters(prm); }, {}},
       {"fit", app::declare_fit_parameters,
        [](const cli::ParameterHandler& prm, const std::string&) { app::parse_fit_request(prm, sweep_columns); }, {}},
+      {"chute", app::declare_chute_parameters,
+       [](const cli::ParameterHandler& prm, const std::string&) { app::parse_chute_parameters(prm); }, {}},
+      {"hopper", app::declare_hopper_parameters,
+       [](const cli::ParameterHandler& prm, const std::string&) { app::parse_hopper_parameters(prm); }, {}},
   };
   for (Command& c : list) {
     cli::ParameterHandler prm;
@@ -96,19 +97,6 @@ struct Seed {
   std::string file, text;
   std::vector<const Command*> commands;  // those that accept the unmutated file
 };
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string text;
-  for (const std::string& l : lines) text += l + "\n";
-  return text;
-}
 
 // Values and words that reach the edges of the parsers: limits, non-numbers, separators, syntax.
 std::vector<std::string> dictionary(const std::vector<Command>& list) {
@@ -145,8 +133,6 @@ class Mutator {
   }
 
  private:
-  static std::size_t pick(std::mt19937_64& rng, std::size_t n) { return n == 0 ? 0 : rng() % n; }
-
   std::string word(std::mt19937_64& rng) const { return words_[pick(rng, words_.size())]; }
 
   std::string number(std::mt19937_64& rng) const {
@@ -191,17 +177,7 @@ class Mutator {
         break;
       }
       case 8: lines.insert(lines.begin() + at, pick(rng, 2) ? word(rng) : "set " + word(rng) + " = " + word(rng)); break;
-      default: {  // bytes: flip, insert, delete, truncate
-        std::string bytes = joined(lines);
-        const std::size_t pos = pick(rng, bytes.size() + 1);
-        switch (pick(rng, 4)) {
-          case 0: if (pos < bytes.size()) bytes[pos] = char(bytes[pos] ^ (1u << pick(rng, 8))); break;
-          case 1: bytes.insert(pos, 1, char(pick(rng, 256))); break;
-          case 2: bytes.erase(pos, pick(rng, 16)); break;
-          default: bytes.resize(pos); break;
-        }
-        return bytes;
-      }
+      default: return fuzz::mutate_bytes(joined(lines), rng);  // bytes: flip, insert, delete, truncate
     }
     return joined(lines);
   }
@@ -252,26 +228,6 @@ Outcome check(const Command& c, const std::string& text, const std::string& file
     return Outcome::failed;
   }
   return Outcome::accepted;
-}
-
-// ---- reporting a crash or a hang: which input it was ----
-
-char current_input[160] = "";
-
-void say_current_input() {
-  const char prefix[] = "\nparameter_fuzzer: died on ";
-  [[maybe_unused]] auto a = write(STDERR_FILENO, prefix, sizeof prefix - 1);
-  [[maybe_unused]] auto b = write(STDERR_FILENO, current_input, std::strlen(current_input));
-}
-
-extern "C" void on_fatal_signal(int sig) {
-  say_current_input();
-  if (sig == SIGALRM) {
-    const char hang[] = " (timeout: the input hangs)\n";
-    [[maybe_unused]] auto c = write(STDERR_FILENO, hang, sizeof hang - 1);
-  }
-  std::signal(SIGABRT, SIG_DFL);
-  std::abort();
 }
 
 std::vector<std::string> prm_files(const std::vector<std::string>& folders) {
@@ -326,10 +282,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-#if defined(__SANITIZE_ADDRESS__)
-  __sanitizer_set_death_callback(say_current_input);
-#endif
-  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGALRM}) std::signal(sig, on_fatal_signal);
+  fuzz::report_deaths_as("parameter_fuzzer");
 
   std::map<std::string, std::map<Outcome, unsigned long long>> counts;
   unsigned long long failures = 0;
@@ -338,14 +291,14 @@ int main(int argc, char** argv) {
   for (unsigned long long k = first; k < last; ++k) {
     const auto [s, text] = mutator.input(seed, k);
     for (const Command* c : s->commands) {
-      std::snprintf(current_input, sizeof current_input, "input %llu (--seed %llu --only %llu), %s\n", k, seed, k,
-                    c->name.c_str());
-      alarm(static_cast<unsigned>(std::ceil(4 * timeout)));  // a true hang ends here
+      const std::string label = "input " + std::to_string(k) + " (--seed " + std::to_string(seed) + " --only " +
+                                std::to_string(k) + "), " + c->name;
+      fuzz::start_input(label, 4 * timeout);  // a true hang ends there
       const auto start = std::chrono::steady_clock::now();
       std::string why;
       Outcome outcome = check(*c, text, s->file, why);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      alarm(0);
+      fuzz::finish_input();
       slowest = std::max(slowest, seconds);
       if (outcome != Outcome::failed && seconds > timeout) {
         outcome = Outcome::failed;
@@ -353,7 +306,7 @@ int main(int argc, char** argv) {
       }
       ++counts[c->name][outcome];
       if (outcome == Outcome::failed && ++failures <= 10)
-        std::cerr << "FAILED " << current_input << "  " << why << "\n  input (from " << s->file << "):\n"
+        std::cerr << "FAILED " << label << "\n  " << why << "\n  input (from " << s->file << "):\n"
                   << text << "\n";
       if (only >= 0 && outcome != Outcome::failed) std::cout << c->name << ": " << (why.empty() ? "accepted" : why) << "\n";
     }

@@ -271,8 +271,45 @@ TEST(StlReader, RefusesMalformedFilesNamingFileAndPlace) {
   truncated.replace(0, 5, "xxxxx");
   expect_stl_error("truncated.stl", truncated, "triangle 3");
   expect_stl_error("degenerate.stl", binary_stl({{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{2, 0, 0}}}, 1), "triangle 1");
-  expect_stl_error("empty.stl", "", "neither ASCII");
+  expect_stl_error("empty.stl", "", "line 1");
   EXPECT_THROW(read_stl("/nonexistent/file.stl"), StlError);
+}
+
+// Found by stl_fuzzer: a file holding its triangles twice was accepted (every sphere on it pushed
+// twice as hard, and more than 32 touches at a vertex stopped the run); finite corners times a
+// large scale overflowed to inf without a word.
+TEST(StlReader, RefusesRepeatedAndOverflowingTriangles) {
+  const std::vector<std::array<Vec3, 3>> soup{{Vec3{-1, 0, -1}, Vec3{1, 0, -1}, Vec3{1, 0, 1}},
+                                              {Vec3{-1, 0, -1}, Vec3{1, 0, 1}, Vec3{-1, 0, 1}}};
+  std::vector<std::array<Vec3, 3>> twice = soup;
+  twice.push_back({soup[0][1], soup[0][2], soup[0][0]});  // triangle 1 again, its corners rotated
+  expect_stl_error("twice.stl", binary_stl(twice, 3), "triangle 3: repeats triangle 1");
+  std::string huge = two_triangles_ascii;
+  huge.replace(huge.find("vertex 1 0 1"), 12, "vertex 1 0 1e300");
+  const std::string path = temp_file("huge.stl", huge).string();
+  EXPECT_THROW(read_stl(path, 1e10), StlError);  // the corner overflows
+  try {
+    read_stl(path);  // finite corners, but twice the area overflows
+    ADD_FAILURE() << "huge.stl was accepted";
+  } catch (const StlError& e) {
+    EXPECT_NE(std::string(e.what()).find("triangle 1: is too large"), std::string::npos) << e.what();
+  }
+}
+
+// Found by reading MeshWall's grid against stl_fuzzer's huge coordinates: a flat mesh much wider
+// than the reach got one layer of cells about cbrt(area * reach / 2e6) wide, so (width / cell)^2
+// cells, 10^12 here, and a failed allocation; the cell now grows until the count is below 2e6.
+TEST(MeshWall, FlatMeshFarWiderThanTheReachKeepsItsGridSmall) {
+  const double w = 1e12;
+  const TriangleMesh mesh =
+      weld({{Vec3{0, 0, 0}, Vec3{w, 0, 0}, Vec3{w, w, 0}}, {Vec3{0, 0, 0}, Vec3{w, w, 0}, Vec3{0, w, 0}}});
+  const MeshWall wall(mesh, 1.0);
+  std::vector<MeshTouch> touches;
+  wall.touches(Vec3{0.5 * w, 0.25 * w, 0.5}, 1.0, touches);
+  ASSERT_EQ(touches.size(), 1u);
+  // The closest point's in-plane coordinates round at w * 1e-16 = 1e-4, which moves the distance
+  // by about (1e-4)^2 / 0.5.
+  EXPECT_NEAR(touches[0].touch.overlap, 0.5, 1e-6);
 }
 
 }  // namespace

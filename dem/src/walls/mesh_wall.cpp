@@ -43,10 +43,19 @@ MeshWall::MeshWall(TriangleMesh mesh, double reach) {
   }
 
   // Grid over the mesh's box grown by the reach; cells about two reaches wide, at most ~2e6 of them.
+  // The cube root is the cell of 2e6 cubes filling the box; a flat box (one span below a cell) holds
+  // more cells than that, so the cell grows until the count of cells, in floating point against
+  // overflow, is within the bound.
   const Vec3 grow{reach, reach, reach};
   d->origin = lo - grow;
   const Vec3 span = (hi + grow) - d->origin;
-  d->cell = std::max(2.0 * reach, std::cbrt(span.x * span.y * span.z / 2e6));
+  constexpr double max_cells = 2e6;
+  d->cell = std::max(2.0 * reach, std::cbrt(span.x * span.y * span.z / max_cells));
+  const auto cell_count = [&](double cell) {
+    return std::max(1.0, std::ceil(span.x / cell)) * std::max(1.0, std::ceil(span.y / cell)) *
+           std::max(1.0, std::ceil(span.z / cell));
+  };
+  while (cell_count(d->cell) > max_cells) d->cell *= 1.25;
   d->nx = std::max(1, int(std::ceil(span.x / d->cell)));
   d->ny = std::max(1, int(std::ceil(span.y / d->cell)));
   d->nz = std::max(1, int(std::ceil(span.z / d->cell)));

@@ -1,10 +1,13 @@
 #include "bagnold/dem/walls/stl_reader.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -16,6 +19,13 @@ using Soup = std::vector<std::array<Vec3, 3>>;
 
 [[noreturn]] void fail(const std::string& path, const std::string& where, const std::string& what) {
   throw StlError("STL file " + path + " " + where + ": " + what);
+}
+
+// A corner times the file's scale; finite coordinates of a double-precision ASCII file can overflow there.
+Vec3 scaled(const std::string& path, const std::string& where, const Vec3& x, double scale) {
+  const Vec3 y = scale * x;
+  if (!std::isfinite(y.x + y.y + y.z)) fail(path, where, "a corner is not finite after scaling by " + std::to_string(scale));
+  return y;
 }
 
 float little_endian_float(const unsigned char* b) {
@@ -40,7 +50,7 @@ Soup read_binary(const std::string& path, const std::vector<unsigned char>& byte
       const unsigned char* v = rec + 12 + 12 * k;
       const Vec3 x{little_endian_float(v), little_endian_float(v + 4), little_endian_float(v + 8)};
       if (!std::isfinite(x.x + x.y + x.z)) fail(path, "triangle " + std::to_string(t + 1), "a corner is not finite");
-      soup[t][k] = scale * x;
+      soup[t][k] = scaled(path, "triangle " + std::to_string(t + 1), x, scale);
     }
   }
   return soup;
@@ -88,7 +98,7 @@ Soup read_ascii(const std::string& path, const std::string& text, double scale) 
         if (!(words >> x.x >> x.y >> x.z) || !std::isfinite(x.x + x.y + x.z))
           fail(path, where(), "a vertex needs three finite coordinates");
         if (words >> extra) fail(path, where(), "unexpected '" + extra + "' after the vertex coordinates");
-        tri[corners++] = scale * x;
+        tri[corners++] = scaled(path, where(), x, scale);
         if (corners == 3) want = Want::endloop;
         break;
       }
@@ -106,6 +116,7 @@ Soup read_ascii(const std::string& path, const std::string& text, double scale) 
     }
   }
   if (want != Want::done) fail(path, "line " + std::to_string(number), "the file ends before 'endsolid'");
+  if (soup.empty()) fail(path, "line " + std::to_string(number), "holds no triangles");
   return soup;
 }
 
@@ -130,14 +141,26 @@ TriangleMesh read_stl(const std::string& path, double scale) {
          "binary STL declares " + std::to_string(count) + " triangles but holds " + std::to_string(bytes.size() - 84) +
              " bytes for them (" + std::to_string(whole) + " whole records of 50 bytes)");
   } else {
-    fail(path, "", "neither ASCII ('solid ...') nor binary (shorter than the 84-byte header)");
+    fail(path, "line 1", "neither ASCII ('solid ...') nor binary (shorter than the 84-byte header)");
   }
-  if (soup.empty()) fail(path, "", "holds no triangles");
+  if (soup.empty()) fail(path, "triangle 1", "binary STL declares 0 triangles");
   TriangleMesh mesh = weld(soup);
+  // A triangle given twice (an exporter's copy, a file concatenated with itself) would push every
+  // sphere on it twice as hard.
+  std::map<std::array<std::uint32_t, 3>, std::size_t> seen;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    std::array<std::uint32_t, 3> corners = mesh.triangles[t];
+    std::sort(corners.begin(), corners.end());
+    if (const auto [it, added] = seen.emplace(corners, t); !added)
+      fail(path, "triangle " + std::to_string(t + 1), "repeats triangle " + std::to_string(it->second + 1));
+  }
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     const Vec3 n = cross(mesh.vertices[tri[1]] - mesh.vertices[tri[0]], mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
+    // Twice the area: zero for collinear corners, and it overflows for corners beyond ~1e154 (a wrong scale).
     if (norm(n) == 0.0) fail(path, "triangle " + std::to_string(t + 1), "is degenerate (its corners are collinear)");
+    if (!std::isfinite(norm(n)))
+      fail(path, "triangle " + std::to_string(t + 1), "is too large: its area overflows (corners beyond ~1e150)");
   }
   return mesh;
 }

@@ -7,7 +7,8 @@
 // its header starts with "solid" (some exporters write that); any other file must be ASCII:
 //   solid NAME / facet normal nx ny nz / outer loop / vertex x y z (3 times) / endloop / endfacet
 //   ... / endsolid NAME
-// Malformed input throws StlError naming the file and the line (ASCII) or the triangle (binary).
+// Malformed input (bad syntax, wrong counts, non-finite, degenerate, repeated or overflowing triangles) throws
+// StlError naming the file and the line (ASCII) or the triangle (binary).
 #include <stdexcept>
 #include <string>
 
@@ -19,7 +20,7 @@ struct StlError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Coordinates are multiplied by `scale` (e.g. 1e-3 for a file in millimetres).
+// Coordinates are multiplied by `scale` (e.g. 1e-3 for a file in millimetres; positive and finite).
 TriangleMesh read_stl(const std::string& path, double scale = 1.0);
 
 }  // namespace bagnold::dem
