@@ -25,6 +25,9 @@ endif()
 # Command-line behaviour on bad input and unstable runs (a script driving the executable).
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS unit)
+# --help of every subcommand, `bagnold params` of every one that reads a parameter file, exit codes.
+add_test(NAME cli.help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_help.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.help PROPERTIES LABELS unit)
 add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.sweep PROPERTIES LABELS unit)
 
@@ -74,14 +77,13 @@ if(NOT BAGNOLD_SANITIZE)
   add_test(NAME cli.hopper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hopper_command.sh $<TARGET_FILE:bagnold>
            ${CMAKE_SOURCE_DIR}/studies/continuum_hopper/hopper.prm)
   set_tests_properties(cli.hopper PROPERTIES LABELS invariants)
+  # The chute on 1 and 2 MPI processes must agree to solver tolerance (mpirun may run as root in containers).
+  add_test(NAME cli.chute_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_chute_parallel.sh
+           $<TARGET_FILE:bagnold-continuum> ${CMAKE_SOURCE_DIR}/studies/continuum/chute.prm
+           ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_chute_summaries.py)
+  set_tests_properties(cli.chute_parallel PROPERTIES LABELS invariants
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 endif()
-
-# The chute on 1 and 2 MPI processes must agree to solver tolerance (mpirun may run as root in containers).
-add_test(NAME cli.chute_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_chute_parallel.sh
-         $<TARGET_FILE:bagnold-continuum> ${CMAKE_SOURCE_DIR}/studies/continuum/chute.prm
-         ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_chute_summaries.py)
-set_tests_properties(cli.chute_parallel PROPERTIES LABELS invariants
-                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 
 # Smoke versions of the studies (seconds each), so every study stays runnable.
 # `bagnold study NAME --quick` for each registered study; the scripts assert the physics.

@@ -45,9 +45,16 @@ void write_solver_and_validity(Hdf5File& f, const FlowResult& r, continuum::Line
               "field ill_posed in the VTU shows where");
 }
 
-inline void write_provenance(Hdf5File& f, const std::string& parameters, const std::string& command_line,
-                             const std::string& rheology, const std::string& start_time) {
+// The run's facts, under the names the DEM files use (program, version, ...; code_version kept for
+// readers of older files). The continuum has no random seed: its one random field, the perturbation,
+// is a fixed hash of the position.
+inline void write_provenance(Hdf5File& f, const std::string& program, const std::string& parameters,
+                             const std::string& command_line, const std::string& rheology,
+                             const std::string& start_time) {
+  f.attribute("/", "program", program);
+  f.attribute("/", "version", version);
   f.attribute("/", "code_version", version);
+  f.attribute("/", "processes", double(continuum::ParallelEnvironment::size()));
   f.attribute("/", "git_hash", git_hash);
   f.attribute("/", "parameters", parameters);
   f.attribute("/", "command_line", command_line);

@@ -6,7 +6,7 @@
 //   bagnold shape FILE.prm [--set "Section/Key=value"]...
 //   bagnold dem FILE.prm [--set "Section/Key=value"]... [--output DIR]   (Scene/Preset = chute, hopper, none)
 //   bagnold study NAME [--quick|--full] [--output DIR]   (studies/<name>/run.sh)
-//   bagnold params shear-cell|sweep
+//   bagnold params shear-cell|advise|shape|sweep|fit|chute|hopper|dem
 //   bagnold version
 //
 // Exit codes: 0 success, 2 bad input (parameters, command line), 3 numerical failure (the run went
@@ -80,7 +80,7 @@ const char* usage =
     "                      runs a study of studies/ (demo, kinetic-theory, stability, speed-accuracy): the\n"
     "                      figure (PNG, PDF), its data (HDF5) and summary.txt in DIR (default out/NAME);\n"
     "                      --full (default) the figure-quality run, --quick the seconds-long smoke version\n"
-    "  params shear-cell|sweep|fit|chute|hopper|dem\n"
+    "  params shear-cell|advise|shape|sweep|fit|chute|hopper|dem\n"
     "                      every parameter with default, unit, allowed range and documentation\n"
     "  version             version and git hash\n"
     "exit codes: 0 ok, 2 bad input, 3 numerical failure, 4 I/O failure\n";
@@ -173,13 +173,17 @@ int params(const std::vector<std::string>& args) {
     std::cout << usage;
     return ok;
   }
-  if (args.size() != 1) throw UsageError("params takes one command name: shear-cell, sweep, fit, chute, hopper, dem");
+  if (args.size() != 1)
+    throw UsageError("params takes one command name: shear-cell, advise, shape, sweep, fit, chute, hopper, dem");
   cli::ParameterHandler prm;
-  if (args[0] == "shear-cell") app::declare_shear_cell_parameters(prm);
+  // advise and shape read a shear-cell parameter file.
+  if (args[0] == "shear-cell" || args[0] == "advise" || args[0] == "shape") app::declare_shear_cell_parameters(prm);
   else if (args[0] == "sweep") app::declare_sweep_parameters(prm);
   else if (args[0] == "fit") app::declare_fit_parameters(prm);
   else if (args[0] == "dem") app::declare_dem_parameters(prm), app::declare_scene_parameters(prm);
-  else throw UsageError("params: no parameters for \"" + args[0] + "\" (commands: shear-cell, sweep, fit, chute, hopper, dem)");
+  else
+    throw UsageError("params: no parameters for \"" + args[0] +
+                     "\" (commands: shear-cell, advise, shape, sweep, fit, chute, hopper, dem)");
   std::cout << prm.print_declarations();
   return ok;
 }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -36,6 +37,11 @@ Provenance provenance(const cli::ParameterHandler& prm, const std::string& comma
   return prov;
 }
 
+// Seconds left at the mean rate so far, from the simulated time done of the total (both in sqrt(d/g)).
+double seconds_left(double elapsed, double done, double total) {
+  return done > 0.0 ? elapsed * std::max(0.0, total - done) / done : 0.0;
+}
+
 // Scene/Preset = hopper or none: fill, settle, discharge (dem_scene.h).
 int run_scene(const cli::ParameterHandler& prm, const cli::CommandArguments& a, const std::string& command_line) {
   const bool hopper = prm.get("Scene/Preset") == "hopper";
@@ -48,9 +54,12 @@ int run_scene(const cli::ParameterHandler& prm, const cli::CommandArguments& a, 
   std::cerr << "bagnold dem: " << scene.name << " scene, " << scene.insertions.front().count << " spheres to pour, "
             << run.threads << " thread(s)\n";
   const bool tty = isatty(STDERR_FILENO);
+  // The fill and the settling end early once the spheres are in and at rest: the ETA is an upper bound.
+  const double longest = run.fill_time + run.settle_time + run.discharge_time;
   const DemSceneResult r = run_dem_scene(scene, run, [&](const DemSceneProgress& p) {
-    std::fprintf(stderr, "%s%-9s t %.1f sqrt(d/g)  %zu particles  discharged %.4g kg  elapsed %.0f s%s", tty ? "\r" : "",
-                 p.phase, p.time, p.particles, p.discharged_mass, p.elapsed_seconds, tty ? "   " : "\n");
+    std::fprintf(stderr, "%s%-9s t %.1f/%.1f sqrt(d/g)  %zu particles  discharged %.4g kg  elapsed %.0f s  ETA <= %.0f s%s",
+                 tty ? "\r" : "", p.phase, p.time, longest, p.particles, p.discharged_mass, p.elapsed_seconds,
+                 seconds_left(p.elapsed_seconds, p.time, longest), tty ? "   " : "\n");
     std::fflush(stderr);
   });
   if (tty) std::cerr << "\n";
@@ -93,8 +102,9 @@ int run_dem_command(const std::vector<std::string>& args, const std::string& com
             << " d, " << settings.threads << " thread(s)\n";
   const bool tty = isatty(STDERR_FILENO);
   const DemChuteResult r = run_dem_chute(settings, [&](const DemChuteProgress& p) {
-    std::fprintf(stderr, "%s%-9s t %.1f/%.1f sqrt(d/g)  mean v_x %.4g m/s  elapsed %.0f s%s", tty ? "\r" : "",
-                 p.phase, p.time, p.end_time, p.mean_velocity_x, p.elapsed_seconds, tty ? "   " : "\n");
+    std::fprintf(stderr, "%s%-9s t %.1f/%.1f sqrt(d/g)  mean v_x %.4g m/s  elapsed %.0f s  ETA %.0f s%s", tty ? "\r" : "",
+                 p.phase, p.time, p.end_time, p.mean_velocity_x, p.elapsed_seconds,
+                 seconds_left(p.elapsed_seconds, p.time, p.end_time), tty ? "   " : "\n");
     std::fflush(stderr);
   });
   if (tty) std::cerr << "\n";

@@ -43,6 +43,14 @@ std::filesystem::path studies_folder() {
 int run_study_command(const std::vector<std::string>& args) {
   std::string name, mode = "full", output;
   for (std::size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--help" || args[k] == "-h") {
+      std::cout << "usage: bagnold study NAME [--quick|--full] [--output DIR]\n"
+                   "  runs studies/<name>/run.sh: the figure (PNG, PDF), its data (HDF5) and summary.txt in DIR\n"
+                   "  (default out/NAME); --full (default) the figure-quality run, --quick the smoke version\n"
+                   "studies:\n";
+      for (const Study& study : registered_studies()) std::cout << "  " << study.name << ": " << study.summary << "\n";
+      return cli::ok;
+    }
     if (args[k] == "--quick") mode = "quick";
     else if (args[k] == "--full") mode = "full";
     else if (args[k] == "--output") {

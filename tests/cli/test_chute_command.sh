@@ -23,5 +23,6 @@ for f in summary.h5 chute.vtu chute.pvd; do
 done
 expect startup 0 'surface velocity' -- chute run.prm $small --set "Start-up/End time=0.5" --set "Start-up/Time step=0.05" --output startup
 [ -s startup/summary.h5 ] || { echo "FAIL startup: no summary.h5"; fails=$((fails+1)); }
+/usr/bin/python3 "$(dirname "$0")/check_provenance.py" good/summary.h5 || fails=$((fails+1))
 expect startup-step 2 'Start-up/Time step' 'must not exceed' -- chute run.prm --set "Start-up/End time=0.5" --set "Start-up/Time step=1"
 [ $fails = 0 ] && echo "all chute command-line checks passed" || exit 1

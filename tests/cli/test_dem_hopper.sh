@@ -20,6 +20,7 @@ expect params 0 "Hopper half-angle" "Orifice width" "Outflow regions" -- params 
 [ ! -e bad ] || { echo "FAIL: bad input wrote output"; fails=$((fails+1)); }
 expect smoke 0 "discharge rate" "mass balance" -- dem "$prm" --output hopper
 [ -s hopper/results.h5 ] || { echo "FAIL: no results.h5"; exit 1; }
+/usr/bin/python3 "$(dirname "$0")/check_provenance.py" hopper/results.h5 || fails=$((fails+1))
 expect funnel 0 "discharge rate" -- dem "$(dirname "$prm")/tiny_funnel.prm" --output funnel
 expect mix 0 "discharge rate" -- dem "$prm" --set "Insertion/Size distribution=mix" --set "Insertion/Mix diameters=1, 1" \
   --set "Insertion/Mix volume fractions=0.5, 0.5" --output mix

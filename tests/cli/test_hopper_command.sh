@@ -29,4 +29,5 @@ with h5py.File(sys.argv[1], "r") as f:
     assert f["/solver/converged"][()] == 1 and "rheology" in f.attrs
 print("ok   summary.h5: discharge rate", W)
 PY
+/usr/bin/python3 "$(dirname "$0")/check_provenance.py" good/summary.h5 || fails=$((fails+1))
 [ $fails = 0 ] && echo "all hopper command-line checks passed" || exit 1
