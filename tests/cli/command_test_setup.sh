@@ -1,8 +1,10 @@
 # Sourced by the command-line tests: $bagnold from the first argument, a scratch folder that is
-# removed on exit as the working directory, a failure counter, and `expect`, which runs bagnold and
-# checks its exit code and the phrases its output must contain:
+# removed on exit as the working directory, a failure counter, the helpers of cli_test_helpers.sh
+# (fail, write_prm, ...), and `expect`, which runs bagnold and checks its exit code and the phrases
+# its output must contain:
 #   expect NAME CODE PATTERN... -- ARGS...
 set -u
+source "$(dirname "${BASH_SOURCE[0]}")/cli_test_helpers.sh"  # before the cd: the path may be relative
 bagnold=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

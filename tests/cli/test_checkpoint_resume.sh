@@ -5,26 +5,10 @@
 # other parameters is refused naming the parameter.
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/command_test_setup.sh"
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
 threads=${2:-1}
 
-cat > cell.prm <<PRM
-subsection Particles
-  set Number = 200
-end
-subsection Shear cell
-  set Control = fixed pressure
-end
-subsection Run
-  set Max strain = 3
-  set Min steady strain = 1
-  set Threads = $threads
-  set Checkpoint interval steps = 400
-end
-subsection Output
-  set Snapshot interval = 0.5
-end
-PRM
+write_cell_prm cell.prm 200 3 1 "Shear cell/Control=fixed pressure" "Run/Threads=$threads" \
+  "Run/Checkpoint interval steps=400" "Output/Snapshot interval=0.5"
 
 "$bagnold" shear-cell cell.prm --output straight > /dev/null 2>&1 || fail "uninterrupted run"
 

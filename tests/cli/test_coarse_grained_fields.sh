@@ -4,17 +4,8 @@
 # Grid = none neither is written.
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/command_test_setup.sh"
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
 
-cat > cell.prm <<'PRM'
-subsection Particles
-  set Number = 300
-end
-subsection Run
-  set Max strain = 0.3
-  set Min steady strain = 0.1
-end
-PRM
+write_cell_prm cell.prm 300 0.3 0.1
 
 expect profile 0 "results" -- shear-cell cell.prm --output profile
 /usr/bin/python3 "$here/check_fields_xdmf.py" profile "y" || fail "y profile"

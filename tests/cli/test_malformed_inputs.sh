@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
 # Damaged input files: truncated and bit-flipped copies of a checkpoint.h5 (shear-cell --resume), of
-# a sweep table sweep.h5 (fit) and of a closure.json (chute, when bagnold-continuum is built) each stop
-# the command with exit code 2 or 4 and a message naming the file: never a crash, never a run on
-# damaged data (the checkpoint carries checksums: a flipped byte is refused, or lies where HDF5
+# a sweep table sweep.h5 (fit), damaged copies of an STL wall (dem) and of a closure.json (chute, when
+# bagnold-continuum is built) each stop the command with exit code 2 or 4 and a message naming the
+# file: never a crash, never a run on damaged data (the checkpoint carries checksums: a flipped byte is refused, or lies where HDF5
 # reads nothing and the resumed run is bitwise the undamaged one).
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/command_test_setup.sh"
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
 flips=${2:-12}
 
 # Exit code and message of a command given a damaged file: 2 or 4 and the file named; 0 is allowed
@@ -22,24 +21,8 @@ check() {
 }
 
 # ---- checkpoint.h5, from a run killed after its first checkpoint ----
-cat > cell.prm <<'PRM'
-subsection Particles
-  set Number = 200
-end
-subsection Run
-  set Max strain = 0.6
-  set Min steady strain = 0.3
-  set Checkpoint interval steps = 100
-end
-subsection Output
-  set Snapshot interval steps = 200
-end
-PRM
-"$bagnold" shear-cell cell.prm --output run > /dev/null 2>&1 &
-pid=$!
-for _ in $(seq 600); do [ -e run/checkpoint.h5 ] && break; sleep 0.05; done
-kill -9 $pid 2> /dev/null
-wait $pid 2> /dev/null
+write_cell_prm cell.prm 200 0.6 0.3 "Run/Checkpoint interval steps=100" "Output/Snapshot interval steps=200"
+kill_when_exists run/checkpoint.h5 "$bagnold" shear-cell cell.prm --output run
 [ -e run/checkpoint.h5 ] || { fail "no checkpoint to damage"; exit 1; }
 /usr/bin/python3 "$here/damage_file.py" run/checkpoint.h5 checkpoint "$flips"
 cp -r run reference && "$bagnold" shear-cell cell.prm --output reference --resume > /dev/null 2>&1 || fail "clean resume"
@@ -53,30 +36,9 @@ for damaged in checkpoint.trunc* checkpoint.flip*; do
 done
 
 # ---- sweep.h5, read by bagnold fit ----
-cat > base.prm <<'PRM'
-subsection Particles
-  set Number = 200
-end
-subsection Run
-  set Max strain = 0.4
-  set Min steady strain = 0.2
-end
-PRM
-cat > sweep.prm <<'PRM'
-subsection Sweep
-  set Base = base.prm
-  set Axes = Shear cell/Solid fraction = 0.2, 0.3
-  set Workers = 2
-end
-PRM
-cat > fit.prm <<'PRM'
-subsection Fit
-  set Law = phi-of-I
-  set Sweep file = damaged.h5
-  set Plot = false
-  set Bootstrap samples = 0
-end
-PRM
+write_cell_prm base.prm 200 0.4 0.2
+write_sweep_prm sweep.prm base.prm 2
+write_prm fit.prm "Fit/Law=phi-of-I" "Fit/Sweep file=damaged.h5" "Fit/Plot=false" "Fit/Bootstrap samples=0"
 "$bagnold" sweep sweep.prm --output sweep > /dev/null 2>&1 || fail "sweep"
 /usr/bin/python3 "$here/damage_file.py" sweep/sweep.h5 table "$flips"
 for damaged in table.trunc* table.flip*; do
@@ -86,9 +48,31 @@ for damaged in table.trunc* table.flip*; do
   check "sweep table $damaged" damaged.h5 $may_pass timeout 60 "$bagnold" fit fit.prm --output fitted
 done
 
+# ---- an STL wall, read by bagnold dem: truncated, a NaN corner, wrong and huge triangle counts, a
+# degenerate triangle (stl_fuzzer mutates many more) ----
+/usr/bin/python3 - <<'PY'
+import struct
+def stl(triangles, count=None):
+    count = len(triangles) if count is None else count
+    body = b"".join(struct.pack("<12fH", 0, 0, 0, *[c for v in t for c in v], 0) for t in triangles)
+    return b"plate".ljust(80, b" ") + struct.pack("<I", count) + body
+plate = [((0, 0, 0), (12, 0, 0), (12, 0, 12)), ((0, 0, 0), (12, 0, 12), (0, 0, 12))]
+open("plate.stl", "wb").write(stl(plate))
+open("wall.nan", "wb").write(stl([((0, 0, 0), (12, float("nan"), 0), (12, 0, 12))] + plate[1:]))
+open("wall.count", "wb").write(stl(plate, 3))
+open("wall.huge", "wb").write(stl(plate, 0xFFFFFFFF))
+open("wall.degenerate", "wb").write(stl([((0, 0, 0), (6, 0, 6), (12, 0, 12))] + plate[1:]))
+PY
+/usr/bin/python3 "$here/damage_file.py" plate.stl wall 0
+for damaged in wall.trunc* wall.nan wall.count wall.huge wall.degenerate; do
+  cp "$damaged" damaged.stl
+  check "stl wall $damaged" damaged.stl no timeout 60 "$bagnold" dem "$here/tiny_funnel.prm" \
+    --set "Parts/Walls=plane 0 0 0 0 1 0; stl $PWD/damaged.stl 1e-3" --output scene
+done
+
 # ---- closure.json, read by bagnold chute ----
 if [ -x "$(dirname "$bagnold")/bagnold-continuum" ]; then
-  printf 'subsection Rheology\n  set Law = closure\n  set Closure file = closure.json\nend\n' > chute.prm
+  write_prm chute.prm "Rheology/Law=closure" "Rheology/Closure file=closure.json"
   bad() { printf '%s' "$2" > closure.json; check "closure $1" closure.json no "$bagnold" chute chute.prm --output chute; }
   bad truncated '{"law": "mu-of-I", "parameters": {"mu_s": {"value": 0.38'
   bad wrong-type '{"law": "mu-of-I", "parameters": {"mu_s": {"value": "0.38"}}}'

@@ -6,27 +6,14 @@
 # run resumes from it on a disk with room.
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/command_test_setup.sh"
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
 mounted=""
 cleanup() { for m in $mounted; do umount "$m" 2> /dev/null; done; rm -rf "$work"; }
 trap cleanup EXIT
 
-cat > cell.prm <<'PRM'
-subsection Particles
-  set Number = 200
-end
-subsection Run
-  set Max strain = 0.6
-  set Min steady strain = 0.3
-  set Checkpoint interval steps = 100
-end
-subsection Output
-  set Snapshot interval steps = 40
-end
-PRM
-printf 'subsection Sweep\n  set Base = cell.prm\n  set Axes = Shear cell/Solid fraction = 0.2, 0.3\nend\n' > sweep.prm
-printf 'subsection Fit\n  set Sweep file = %s\nend\n' "$here/../../studies/fit" > fit.prm
-printf 'subsection Chute\n  set Depth = 10\nend\n' > dem.prm
+write_cell_prm cell.prm 200 0.6 0.3 "Run/Checkpoint interval steps=100" "Output/Snapshot interval steps=40"
+write_prm sweep.prm "Sweep/Base=cell.prm" "Sweep/Axes=Shear cell/Solid fraction = 0.2, 0.3"
+write_prm fit.prm "Fit/Sweep file=$here/../../studies/fit"
+write_prm dem.prm "Chute/Depth=10"
 
 # ---- folders that cannot be created, or written to ----
 echo "a file, not a folder" > plain_file
@@ -64,11 +51,7 @@ full_disk() {  # runs bagnold with at most $room kB of room in $1
   if [ -n "$small" ]; then "$bagnold" "${@:2}"; else (ulimit -f $room; "$bagnold" "${@:2}"); fi
 }
 # Room for the first checkpoint and the snapshots before it, not for a second checkpoint beside it.
-"$bagnold" shear-cell cell.prm --output probe > /dev/null 2>&1 &
-pid=$!
-for _ in $(seq 600); do [ -e probe/checkpoint.h5 ] && break; sleep 0.05; done
-kill -9 $pid 2> /dev/null
-wait $pid 2> /dev/null
+kill_when_exists probe/checkpoint.h5 "$bagnold" shear-cell cell.prm --output probe
 room=$(( ($(du -sb probe | cut -f1) + $(stat -c %s probe/checkpoint.h5) * 6 / 10) / 1024 ))  # kB
 small=""
 if [ "$(id -u)" = 0 ] && mkdir -p small && mount -t tmpfs -o size=${room}k tmpfs small 2> /dev/null; then

@@ -2,25 +2,11 @@
 # `bagnold sweep`: grid and explicit points, the table, resuming, a failed point that does not stop
 # the sweep, refusal to mix two sweeps in one folder, and bad axis values caught before any run.
 source "$(dirname "$0")/command_test_setup.sh"
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
 
-cat > base.prm <<'PRM'
-subsection Particles
-  set Number = 200
-end
-subsection Run
-  set Max strain = 1
-  set Min steady strain = 0.3
-end
-PRM
-cat > sweep.prm <<'PRM'
-subsection Sweep
-  set Base = base.prm
-  set Axes = Shear cell/Solid fraction = 0.2, 0.3; Material/Contact model = hertz-mindlin, linear
-  set Points = Shear cell/Solid fraction = 0.25 & Run/Time step = 2e-5
-  set Workers = 2
-end
-PRM
+write_cell_prm base.prm 200 1 0.3
+write_prm sweep.prm "Sweep/Base=base.prm" \
+  "Sweep/Axes=Shear cell/Solid fraction = 0.2, 0.3; Material/Contact model = hertz-mindlin, linear" \
+  "Sweep/Points=Shear cell/Solid fraction = 0.25 & Run/Time step = 2e-5" "Sweep/Workers=2"
 
 "$bagnold" sweep sweep.prm > out.txt 2> err.txt
 rc=$?

@@ -5,25 +5,9 @@
 # sweep (every column but the wall time).
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/command_test_setup.sh"
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
 
-cat > base.prm <<'PRM'
-subsection Particles
-  set Number = 200
-end
-subsection Run
-  set Max strain = 1
-  set Min steady strain = 0.5
-  set Checkpoint interval steps = 400
-end
-PRM
-cat > sweep.prm <<'PRM'
-subsection Sweep
-  set Base = base.prm
-  set Axes = Shear cell/Solid fraction = 0.2, 0.3
-  set Workers = 1
-end
-PRM
+write_cell_prm base.prm 200 1 0.5 "Run/Checkpoint interval steps=400"
+write_sweep_prm sweep.prm base.prm 1
 
 "$bagnold" sweep sweep.prm --output straight > /dev/null 2>&1 || fail "uninterrupted sweep"
 

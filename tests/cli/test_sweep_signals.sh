@@ -5,25 +5,10 @@
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/command_test_setup.sh"
 set -m  # background jobs keep SIGINT (a non-interactive shell would start them ignoring it)
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
 
-cat > base.prm <<'PRM'
-subsection Particles
-  set Number = 200
-end
-subsection Run
-  set Max strain = 1e6
-  set Max steps = 1e9
-  set Target relative error = 1e-9
-end
-PRM
-cat > sweep.prm <<'PRM'
-subsection Sweep
-  set Base = base.prm
-  set Axes = Shear cell/Solid fraction = 0.2, 0.3
-  set Workers = 2
-end
-PRM
+# Points that run until they are stopped.
+write_prm base.prm "Particles/Number=200" "Run/Max strain=1e6" "Run/Max steps=1e9" "Run/Target relative error=1e-9"
+write_sweep_prm sweep.prm base.prm 2
 
 for signal in TERM INT HUP KILL; do
   rm -rf out
