@@ -11,7 +11,7 @@
 // Input K is a function of (S, K) alone: `--only K` reruns it, `--show K` prints it. Exit code 0
 // when every input passed, 1 otherwise.
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -293,11 +293,11 @@ int main(int argc, char** argv) {
     for (const Command* c : s->commands) {
       const std::string label = "input " + std::to_string(k) + " (--seed " + std::to_string(seed) + " --only " +
                                 std::to_string(k) + "), " + c->name;
-      fuzz::start_input(label, 4 * timeout);  // a true hang ends there
-      const auto start = std::chrono::steady_clock::now();
+      fuzz::start_input(label, 12 * timeout);  // a true hang ends there (wall time)
+      const std::clock_t start = std::clock();  // CPU time: a loaded machine must not make inputs "slow"
       std::string why;
       Outcome outcome = check(*c, text, s->file, why);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
       fuzz::finish_input();
       slowest = std::max(slowest, seconds);
       if (outcome != Outcome::failed && seconds > timeout) {

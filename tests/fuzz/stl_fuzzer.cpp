@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include <array>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -232,7 +232,11 @@ bool finite_contacts(const dem::MeshWall& wall, double reach, std::string& why) 
   for (std::size_t t = 0; t < std::min<std::size_t>(m.triangles.size(), 20); ++t) {
     const Vec3 &a = m.vertices[m.triangles[t][0]], &b = m.vertices[m.triangles[t][1]], &c = m.vertices[m.triangles[t][2]];
     const Vec3 n = cross(b - a, c - a);
-    const Vec3 x = (1.0 / 3.0) * (a + b + c) + (0.5 * reach / norm(n)) * n;
+    const Vec3 centroid = (1.0 / 3.0) * (a + b + c);
+    const Vec3 x = centroid + (0.5 * reach / norm(n)) * n;
+    // Far from the origin (1e30 m) the half-reach offset rounds away and the probe would sit on the
+    // triangle, where the contact normal is undefined; such a probe tests nothing.
+    if (norm(x - centroid) < 0.25 * reach) continue;
     touches.clear();
     wall.touches(x, reach, touches);
     for (const dem::MeshTouch& touch : touches) {
@@ -312,11 +316,11 @@ int main(int argc, char** argv) {
     const double scale = k % 3 == 0 ? 1.0 : 1e-3;  // metres and millimetres
     const std::string label = "input " + std::to_string(k) + " (--seed " + std::to_string(seed) + " --only " +
                               std::to_string(k) + ") from " + s->name;
-    fuzz::start_input(label, 4 * timeout);
-    const auto start = std::chrono::steady_clock::now();
+    fuzz::start_input(label, 12 * timeout);  // a true hang ends there (wall time)
+    const std::clock_t start = std::clock();  // CPU time: a loaded machine must not make inputs "slow"
     std::string why;
     Outcome outcome = check(path, bytes, scale, why);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
     fuzz::finish_input();
     slowest = std::max(slowest, seconds);
     if (outcome != Outcome::failed && seconds > timeout) {

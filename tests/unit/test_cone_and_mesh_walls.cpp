@@ -275,6 +275,14 @@ TEST(StlReader, RefusesMalformedFilesNamingFileAndPlace) {
   EXPECT_THROW(read_stl("/nonexistent/file.stl"), StlError);
 }
 
+// Found by stl_fuzzer: a triangle with two equal corners passed the exact-zero area test where the
+// compiler fused the cross product into FMAs (bagnold dem then ran into NaN positions).
+TEST(StlReader, RefusesATriangleWithTwoEqualCorners) {
+  std::string twice = two_triangles_ascii;
+  twice.replace(twice.find("vertex 1 0 -1"), 13, "vertex 1 0 1");  // triangle 1: its corners 2 and 3 equal
+  expect_stl_error("equal_corners.stl", twice, "triangle 1: is degenerate");
+}
+
 // Found by stl_fuzzer: a file holding its triangles twice was accepted (every sphere on it pushed
 // twice as hard, and more than 32 touches at a vertex stopped the run); finite corners times a
 // large scale overflowed to inf without a word.
@@ -284,8 +292,9 @@ TEST(StlReader, RefusesRepeatedAndOverflowingTriangles) {
   std::vector<std::array<Vec3, 3>> twice = soup;
   twice.push_back({soup[0][1], soup[0][2], soup[0][0]});  // triangle 1 again, its corners rotated
   expect_stl_error("twice.stl", binary_stl(twice, 3), "triangle 3: repeats triangle 1");
-  std::string huge = two_triangles_ascii;
+  std::string huge = two_triangles_ascii;  // triangle 1 with two perpendicular edges 1e300 long
   huge.replace(huge.find("vertex 1 0 1"), 12, "vertex 1 0 1e300");
+  huge.replace(huge.find("vertex 1 0 -1"), 13, "vertex 1e300 0 -1");
   const std::string path = temp_file("huge.stl", huge).string();
   EXPECT_THROW(read_stl(path, 1e10), StlError);  // the corner overflows
   try {
@@ -310,6 +319,13 @@ TEST(MeshWall, FlatMeshFarWiderThanTheReachKeepsItsGridSmall) {
   // The closest point's in-plane coordinates round at w * 1e-16 = 1e-4, which moves the distance
   // by about (1e-4)^2 / 0.5.
   EXPECT_NEAR(touches[0].touch.overlap, 0.5, 1e-6);
+}
+
+// Found by stl_fuzzer under UBSan: a NaN position passed the grid's bounds check (every comparison
+// with NaN is false) and was converted to a cell index, which is undefined.
+TEST(MeshWall, SphereAtNaNTouchesNothing) {
+  const MeshWall w(square(false), 0.5);
+  EXPECT_TRUE(touches(w, Vec3{std::nan(""), 0.2, 0.1}, 0.5).empty());
 }
 
 }  // namespace

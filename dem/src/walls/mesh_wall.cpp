@@ -19,7 +19,7 @@ MeshWall::MeshWall(TriangleMesh mesh, double reach) {
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tri = mesh.triangles[t];
     const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
-    if (norm(cross(b - a, c - a)) == 0.0)
+    if (is_degenerate(a, b, c))
       throw std::invalid_argument("mesh triangle " + std::to_string(t + 1) + " is degenerate (zero area)");
     for (const Vec3* v : {&a, &b, &c}) {
       lo = {std::min(lo.x, v->x), std::min(lo.y, v->y), std::min(lo.z, v->z)};
@@ -88,7 +88,9 @@ void MeshWall::touches(const Vec3& x, double r, std::vector<MeshTouch>& out) con
   const Data& d = *data_;
   if (r > d.reach) throw std::invalid_argument("a sphere larger than the mesh wall's reach asked for its contacts");
   const Vec3 u = (1.0 / d.cell) * (x - d.origin);
-  if (u.x < 0 || u.y < 0 || u.z < 0 || u.x >= d.nx || u.y >= d.ny || u.z >= d.nz) return;
+  // Written so that a NaN (a sphere at NaN, or 0 * inf for a grid of one infinite cell) is outside too:
+  // converting it to an index would be undefined.
+  if (!(u.x >= 0 && u.y >= 0 && u.z >= 0 && u.x < d.nx && u.y < d.ny && u.z < d.nz)) return;
   const std::size_t c = (std::size_t(u.y) * d.nz + std::size_t(u.z)) * d.nx + std::size_t(u.x);
 
   struct Candidate {

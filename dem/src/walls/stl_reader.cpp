@@ -156,11 +156,11 @@ TriangleMesh read_stl(const std::string& path, double scale) {
   }
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
-    const Vec3 n = cross(mesh.vertices[tri[1]] - mesh.vertices[tri[0]], mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
-    // Twice the area: zero for collinear corners, and it overflows for corners beyond ~1e154 (a wrong scale).
-    if (norm(n) == 0.0) fail(path, "triangle " + std::to_string(t + 1), "is degenerate (its corners are collinear)");
-    if (!std::isfinite(norm(n)))
+    const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
+    // Twice the area overflows for corners beyond ~1e154 (a wrong scale).
+    if (!std::isfinite(norm(cross(b - a, c - a))))
       fail(path, "triangle " + std::to_string(t + 1), "is too large: its area overflows (corners beyond ~1e150)");
+    if (is_degenerate(a, b, c)) fail(path, "triangle " + std::to_string(t + 1), "is degenerate (its corners are collinear)");
   }
   return mesh;
 }
