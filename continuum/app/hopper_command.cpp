@@ -99,7 +99,7 @@ int hopper_command(const std::vector<std::string>& args, const std::string& comm
   declare_hopper_parameters(prm);
   prm.parse_file(a.prm_file);
   for (const std::string& o : a.overrides) prm.set_override(o);
-  HopperRun run = parse_hopper_parameters(prm);
+  HopperRun run = parse_hopper_flow_parameters(prm);
   const std::filesystem::path output = a.output.empty() ? std::filesystem::path(a.prm_file).stem() : std::filesystem::path(a.output);
 
   // An unwritable output folder fails now, not after the run; a folder this run created is removed again if

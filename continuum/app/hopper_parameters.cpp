@@ -51,7 +51,7 @@ void declare_hopper_parameters(cli::ParameterHandler& prm) {
   declare_solver_parameters(prm, "0.3");
 }
 
-HopperRun parse_hopper_parameters(const cli::ParameterHandler& prm) {
+HopperRun parse_hopper_flow_parameters(const cli::ParameterHandler& prm) {
   HopperRun run;
   continuum::HopperSettings& s = run.settings;
   s.grains = parse_grains(prm);

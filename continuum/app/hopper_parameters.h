@@ -20,6 +20,6 @@ void declare_hopper_parameters(cli::ParameterHandler& prm);
 /// Reads the declared entries, builds the rheology and checks what involves several entries (the orifice
 /// inside the silo, the wedge below the top); throws cli::ParameterError naming the parameter, its value and
 /// what is allowed.
-HopperRun parse_hopper_parameters(const cli::ParameterHandler& prm);
+HopperRun parse_hopper_flow_parameters(const cli::ParameterHandler& prm);
 
 }  // namespace bagnold::app

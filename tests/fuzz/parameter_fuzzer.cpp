@@ -79,7 +79,7 @@ std::vector<Command> commands() {
       {"chute", app::declare_chute_parameters,
        [](const cli::ParameterHandler& prm, const std::string&) { app::parse_chute_parameters(prm); }, {}},
       {"hopper", app::declare_hopper_parameters,
-       [](const cli::ParameterHandler& prm, const std::string&) { app::parse_hopper_parameters(prm); }, {}},
+       [](const cli::ParameterHandler& prm, const std::string&) { app::parse_hopper_flow_parameters(prm); }, {}},
   };
   for (Command& c : list) {
     cli::ParameterHandler prm;

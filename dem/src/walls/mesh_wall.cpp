@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "bagnold/dem/walls/degenerate_triangle.h"
+
 namespace bagnold::dem {
 
 MeshWall::MeshWall(TriangleMesh mesh, double reach) {

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <vector>
 
+#include "bagnold/dem/walls/degenerate_triangle.h"
+
 namespace bagnold::dem {
 
 namespace {

@@ -19,14 +19,6 @@ struct TriangleMesh {
 // coordinates: CAD exporters write a shared corner with the same digits in every triangle.
 TriangleMesh weld(const std::vector<std::array<Vec3, 3>>& soup);
 
-// Whether corners a, b, c are collinear to round-off: |(b - a) x (c - a)| = |b - a| |c - a| sin(angle)
-// below 1e-12 |b - a| |c - a|. An exact zero test fails when the compiler fuses the cross
-// product's multiply-subtracts (FMA): cross(u, u) then comes out at the rounding error of one
-// product, not 0, and a triangle with two equal corners passes.
-inline bool is_degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return !(norm(cross(b - a, c - a)) > 1e-12 * norm(b - a) * norm(c - a));
-}
-
 struct TriangleFeature {
   enum class Kind { face, edge, vertex };
   Kind kind = Kind::face;
