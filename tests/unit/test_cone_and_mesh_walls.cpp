@@ -284,25 +284,19 @@ TEST(StlReader, RefusesATriangleWithTwoEqualCorners) {
 }
 
 // Found by stl_fuzzer: a file holding its triangles twice was accepted (every sphere on it pushed
-// twice as hard, and more than 32 touches at a vertex stopped the run); finite corners times a
-// large scale overflowed to inf without a word.
+// twice as hard, and more than 32 touches at a vertex stopped the run); corners 1e150 m out gave
+// NaN contacts (the closest-point products overflow).
 TEST(StlReader, RefusesRepeatedAndOverflowingTriangles) {
   const std::vector<std::array<Vec3, 3>> soup{{Vec3{-1, 0, -1}, Vec3{1, 0, -1}, Vec3{1, 0, 1}},
                                               {Vec3{-1, 0, -1}, Vec3{1, 0, 1}, Vec3{-1, 0, 1}}};
   std::vector<std::array<Vec3, 3>> twice = soup;
   twice.push_back({soup[0][1], soup[0][2], soup[0][0]});  // triangle 1 again, its corners rotated
   expect_stl_error("twice.stl", binary_stl(twice, 3), "triangle 3: repeats triangle 1");
-  std::string huge = two_triangles_ascii;  // triangle 1 with two perpendicular edges 1e300 long
-  huge.replace(huge.find("vertex 1 0 1"), 12, "vertex 1 0 1e300");
-  huge.replace(huge.find("vertex 1 0 -1"), 13, "vertex 1e300 0 -1");
+  std::string huge = two_triangles_ascii;  // triangle 1 with a corner 1e60 m out (line 6)
+  huge.replace(huge.find("vertex 1 0 1"), 12, "vertex 1 0 1e60");
   const std::string path = temp_file("huge.stl", huge).string();
-  EXPECT_THROW(read_stl(path, 1e10), StlError);  // the corner overflows
-  try {
-    read_stl(path);  // finite corners, but twice the area overflows
-    ADD_FAILURE() << "huge.stl was accepted";
-  } catch (const StlError& e) {
-    EXPECT_NE(std::string(e.what()).find("triangle 1: is too large"), std::string::npos) << e.what();
-  }
+  read_stl(path, 1e-20);  // 1e40 m: accepted
+  expect_stl_error("huge.stl", huge, "line 6: a corner lies beyond 1e50 m");
 }
 
 // Found by reading MeshWall's grid against stl_fuzzer's huge coordinates: a flat mesh much wider

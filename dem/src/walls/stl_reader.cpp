@@ -23,10 +23,14 @@ using Soup = std::vector<std::array<Vec3, 3>>;
   throw StlError("STL file " + path + " " + where + ": " + what);
 }
 
-// A corner times the file's scale; finite coordinates of a double-precision ASCII file can overflow there.
+// A corner times the file's scale, in metres. Beyond 1e50 m (a wrong scale; finite coordinates of a
+// double-precision ASCII file can even overflow) the contact's closest-point products, of the fourth
+// power of the edge lengths, would overflow to inf and NaN.
 Vec3 scaled(const std::string& path, const std::string& where, const Vec3& x, double scale) {
   const Vec3 y = scale * x;
-  if (!std::isfinite(y.x + y.y + y.z)) fail(path, where, "a corner is not finite after scaling by " + std::to_string(scale));
+  constexpr double largest = 1e50;
+  if (!(std::abs(y.x) <= largest && std::abs(y.y) <= largest && std::abs(y.z) <= largest))
+    fail(path, where, "a corner lies beyond 1e50 m after scaling by " + std::to_string(scale) + " (a wrong scale?)");
   return y;
 }
 
@@ -159,9 +163,6 @@ TriangleMesh read_stl(const std::string& path, double scale) {
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
-    // Twice the area overflows for corners beyond ~1e154 (a wrong scale).
-    if (!std::isfinite(norm(cross(b - a, c - a))))
-      fail(path, "triangle " + std::to_string(t + 1), "is too large: its area overflows (corners beyond ~1e150)");
     if (is_degenerate(a, b, c)) fail(path, "triangle " + std::to_string(t + 1), "is degenerate (its corners are collinear)");
   }
   return mesh;
