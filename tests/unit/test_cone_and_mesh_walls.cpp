@@ -271,8 +271,55 @@ TEST(StlReader, RefusesMalformedFilesNamingFileAndPlace) {
   truncated.replace(0, 5, "xxxxx");
   expect_stl_error("truncated.stl", truncated, "triangle 3");
   expect_stl_error("degenerate.stl", binary_stl({{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{2, 0, 0}}}, 1), "triangle 1");
-  expect_stl_error("empty.stl", "", "neither ASCII");
+  expect_stl_error("empty.stl", "", "line 1");
   EXPECT_THROW(read_stl("/nonexistent/file.stl"), StlError);
+}
+
+// Found by stl_fuzzer: a triangle with two equal corners passed the exact-zero area test where the
+// compiler fused the cross product into FMAs (bagnold dem then ran into NaN positions).
+TEST(StlReader, RefusesATriangleWithTwoEqualCorners) {
+  std::string twice = two_triangles_ascii;
+  twice.replace(twice.find("vertex 1 0 -1"), 13, "vertex 1 0 1");  // triangle 1: its corners 2 and 3 equal
+  expect_stl_error("equal_corners.stl", twice, "triangle 1: is degenerate");
+}
+
+// Found by stl_fuzzer: a file holding its triangles twice was accepted (every sphere on it pushed
+// twice as hard, and more than 32 touches at a vertex stopped the run); corners 1e150 m out gave
+// NaN contacts (the closest-point products overflow).
+TEST(StlReader, RefusesRepeatedAndOverflowingTriangles) {
+  const std::vector<std::array<Vec3, 3>> soup{{Vec3{-1, 0, -1}, Vec3{1, 0, -1}, Vec3{1, 0, 1}},
+                                              {Vec3{-1, 0, -1}, Vec3{1, 0, 1}, Vec3{-1, 0, 1}}};
+  std::vector<std::array<Vec3, 3>> twice = soup;
+  twice.push_back({soup[0][1], soup[0][2], soup[0][0]});  // triangle 1 again, its corners rotated
+  expect_stl_error("twice.stl", binary_stl(twice, 3), "triangle 3: repeats triangle 1");
+  std::string huge = two_triangles_ascii;  // triangle 1 with a corner 1e60 m out (line 6)
+  huge.replace(huge.find("vertex 1 0 1"), 12, "vertex 1 0 1e60");
+  const std::string path = temp_file("huge.stl", huge).string();
+  read_stl(path, 1e-20);  // 1e40 m: accepted
+  expect_stl_error("huge.stl", huge, "line 6: a corner lies beyond 1e50 m");
+}
+
+// Found by reading MeshWall's grid against stl_fuzzer's huge coordinates: a flat mesh much wider
+// than the reach got one layer of cells about cbrt(area * reach / 2e6) wide, so (width / cell)^2
+// cells, 10^12 here, and a failed allocation; the cell now grows until the count is below 2e6.
+TEST(MeshWall, FlatMeshFarWiderThanTheReachKeepsItsGridSmall) {
+  const double w = 1e12;
+  const TriangleMesh mesh =
+      weld({{Vec3{0, 0, 0}, Vec3{w, 0, 0}, Vec3{w, w, 0}}, {Vec3{0, 0, 0}, Vec3{w, w, 0}, Vec3{0, w, 0}}});
+  const MeshWall wall(mesh, 1.0);
+  std::vector<MeshTouch> touches;
+  wall.touches(Vec3{0.5 * w, 0.25 * w, 0.5}, 1.0, touches);
+  ASSERT_EQ(touches.size(), 1u);
+  // The closest point's in-plane coordinates round at w * 1e-16 = 1e-4, which moves the distance
+  // by about (1e-4)^2 / 0.5.
+  EXPECT_NEAR(touches[0].touch.overlap, 0.5, 1e-6);
+}
+
+// Found by stl_fuzzer under UBSan: a NaN position passed the grid's bounds check (every comparison
+// with NaN is false) and was converted to a cell index, which is undefined.
+TEST(MeshWall, SphereAtNaNTouchesNothing) {
+  const MeshWall w(square(false), 0.5);
+  EXPECT_TRUE(touches(w, Vec3{std::nan(""), 0.2, 0.1}, 0.5).empty());
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "bagnold/dem/walls/degenerate_triangle.h"
+
 namespace bagnold::dem {
 
 MeshWall::MeshWall(TriangleMesh mesh, double reach) {
@@ -19,7 +21,7 @@ MeshWall::MeshWall(TriangleMesh mesh, double reach) {
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tri = mesh.triangles[t];
     const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
-    if (norm(cross(b - a, c - a)) == 0.0)
+    if (is_degenerate(a, b, c))
       throw std::invalid_argument("mesh triangle " + std::to_string(t + 1) + " is degenerate (zero area)");
     for (const Vec3* v : {&a, &b, &c}) {
       lo = {std::min(lo.x, v->x), std::min(lo.y, v->y), std::min(lo.z, v->z)};
@@ -43,10 +45,19 @@ MeshWall::MeshWall(TriangleMesh mesh, double reach) {
   }
 
   // Grid over the mesh's box grown by the reach; cells about two reaches wide, at most ~2e6 of them.
+  // The cube root is the cell of 2e6 cubes filling the box; a flat box (one span below a cell) holds
+  // more cells than that, so the cell grows until the count of cells, in floating point against
+  // overflow, is within the bound.
   const Vec3 grow{reach, reach, reach};
   d->origin = lo - grow;
   const Vec3 span = (hi + grow) - d->origin;
-  d->cell = std::max(2.0 * reach, std::cbrt(span.x * span.y * span.z / 2e6));
+  constexpr double max_cells = 2e6;
+  d->cell = std::max(2.0 * reach, std::cbrt(span.x * span.y * span.z / max_cells));
+  const auto cell_count = [&](double cell) {
+    return std::max(1.0, std::ceil(span.x / cell)) * std::max(1.0, std::ceil(span.y / cell)) *
+           std::max(1.0, std::ceil(span.z / cell));
+  };
+  while (cell_count(d->cell) > max_cells) d->cell *= 1.25;
   d->nx = std::max(1, int(std::ceil(span.x / d->cell)));
   d->ny = std::max(1, int(std::ceil(span.y / d->cell)));
   d->nz = std::max(1, int(std::ceil(span.z / d->cell)));
@@ -79,7 +90,9 @@ void MeshWall::touches(const Vec3& x, double r, std::vector<MeshTouch>& out) con
   const Data& d = *data_;
   if (r > d.reach) throw std::invalid_argument("a sphere larger than the mesh wall's reach asked for its contacts");
   const Vec3 u = (1.0 / d.cell) * (x - d.origin);
-  if (u.x < 0 || u.y < 0 || u.z < 0 || u.x >= d.nx || u.y >= d.ny || u.z >= d.nz) return;
+  // Written so that a NaN (a sphere at NaN, or 0 * inf for a grid of one infinite cell) is outside too:
+  // converting it to an index would be undefined.
+  if (!(u.x >= 0 && u.y >= 0 && u.z >= 0 && u.x < d.nx && u.y < d.ny && u.z < d.nz)) return;
   const std::size_t c = (std::size_t(u.y) * d.nz + std::size_t(u.z)) * d.nx + std::size_t(u.x);
 
   struct Candidate {
