@@ -274,6 +274,7 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
     contacts_of_snapshot = contacts;  // the run ends on a sample
     snapshot();
   }
+  contacts = std::vector<hom::ContactSample>();  // before the averages: the run's peak memory is otherwise here
 
   average_steady_state(s, run, microstructure, result);
   result.stop_reason = stop_reason;
