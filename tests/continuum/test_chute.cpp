@@ -8,6 +8,7 @@
 
 #include "bagnold/continuum/chute_flow.h"
 #include "../support/mpi_environment.h"
+#include "solver_failure_checks.h"
 
 namespace bc = bagnold::continuum;
 
@@ -170,24 +171,8 @@ TEST(Chute, BarkerGrayCurveReproducesItsOwnBagnoldProfile) {
 
 // Too few iterations: the solver says so, with the residual history, and writes nothing.
 TEST(Chute, NonConvergenceReportsTheResidualHistoryAndWritesNothing) {
-  bc::ChuteSettings s = glass_bead_chute(3);
-  s.solver.max_iterations = 3;
-  s.output_directory = (std::filesystem::temp_directory_path() / "bagnold_test_chute_failure").string();
-  std::filesystem::remove_all(s.output_directory);
-  std::filesystem::create_directories(s.output_directory);
-  try {
-    bc::run_chute(s, glass_beads(s));
-    FAIL() << "three iterations cannot converge";
-  } catch (const bc::NonlinearSolverFailure& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("did not converge"), std::string::npos) << what;
-    EXPECT_NE(what.find("residual history: 0: "), std::string::npos) << what;
-    EXPECT_EQ(e.statistics().residual_history.size(), 4u);
-    EXPECT_FALSE(e.statistics().converged);
-    EXPECT_GT(e.statistics().relative_residual(), s.solver.tolerance);
-  }
-  EXPECT_TRUE(std::filesystem::is_empty(s.output_directory));
-  std::filesystem::remove_all(s.output_directory);
+  bagnold::test::expect_non_convergence_reported_and_nothing_written(
+      glass_bead_chute(3), "chute", [](const auto& s) { bc::run_chute(s, glass_beads(s)); });
 }
 
 // Below the angle of repose (tan theta < mu_s) no steady flow exists.

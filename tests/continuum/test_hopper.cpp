@@ -9,6 +9,7 @@
 
 #include "bagnold/continuum/hopper_flow.h"
 #include "../support/mpi_environment.h"
+#include "solver_failure_checks.h"
 #include "bagnold/fitting/granular_rheology.h"
 
 namespace bc = bagnold::continuum;
@@ -127,23 +128,8 @@ TEST(Hopper, SteepWedgeHopperDischargesFasterThanTheFlatSilo) {
 
 // Too few iterations: the solver says so, with the residual history, and the scene writes nothing.
 TEST(Hopper, NonConvergenceReportsTheResidualHistoryAndWritesNothing) {
-  bc::HopperSettings s = coarse_silo();
-  s.solver.max_iterations = 3;
-  s.output_directory = (std::filesystem::temp_directory_path() / "bagnold_test_hopper_failure").string();
-  std::filesystem::remove_all(s.output_directory);
-  std::filesystem::create_directories(s.output_directory);
-  try {
-    bc::run_hopper(s, glass_beads(s));
-    FAIL() << "three iterations cannot converge";
-  } catch (const bc::NonlinearSolverFailure& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("did not converge"), std::string::npos) << what;
-    EXPECT_NE(what.find("residual history: 0: "), std::string::npos) << what;
-    EXPECT_EQ(e.statistics().residual_history.size(), 4u);
-    EXPECT_GT(e.statistics().relative_residual(), s.solver.tolerance);
-  }
-  EXPECT_TRUE(std::filesystem::is_empty(s.output_directory));
-  std::filesystem::remove_all(s.output_directory);
+  bagnold::test::expect_non_convergence_reported_and_nothing_written(
+      coarse_silo(), "hopper", [](const auto& s) { bc::run_hopper(s, glass_beads(s)); });
 }
 
 // Geometries that cannot be meshed are refused before any work.
