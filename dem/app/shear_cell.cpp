@@ -47,23 +47,26 @@ double impact_speed_scale(const ShearCellSettings& s, double box_height) {
   return std::min(v, s.shear_rate * box_height);  // no impact is faster than the box's velocity difference
 }
 
-// The particles of a sphere or rigid-body simulation as the homogenization library takes them.
+// The particles of a sphere or rigid-body simulation as the homogenization library takes them,
+// gathered on the run's threads.
 template <class Simulation>
-std::vector<hom::ParticleSample> particle_samples(const Simulation& sim) {
+std::vector<hom::ParticleSample> particle_samples(const Simulation& sim, int threads) {
   if constexpr (requires { sim.state().orientation; })
-    return hom::particle_samples(sim.state(), sim.shape());
+    return hom::particle_samples(sim.state(), sim.shape(), threads);
   else
-    return hom::particle_samples(sim.particles());
+    return hom::particle_samples(sim.particles(), threads);
 }
 
 // Its contacts, re-evaluated on copies of their history (engine_contact_samples.h); called from the
 // step's before_forces hook, so that they carry the forces the step applies.
 template <class Simulation>
-std::vector<hom::ContactSample> contact_samples(const Simulation& sim) {
+std::vector<hom::ContactSample> contact_samples(const Simulation& sim, int threads) {
   if constexpr (requires { sim.state().orientation; })
-    return hom::rigid_contact_samples(sim.state(), sim.shape(), sim.box(), sim.neighbors(), sim.law(), sim.time_step());
+    return hom::rigid_contact_samples(sim.state(), sim.shape(), sim.box(), sim.neighbors(), sim.law(), sim.time_step(),
+                                      threads);
   else
-    return hom::sphere_contact_samples(sim.particles(), sim.box(), sim.neighbors(), sim.law(), sim.time_step());
+    return hom::sphere_contact_samples(sim.particles(), sim.box(), sim.neighbors(), sim.law(), sim.time_step(),
+                                       threads);
 }
 
 // CPU seconds (user + system, all threads) this process has used: unlike the wall time, what a
@@ -150,7 +153,7 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   const auto sample_now = [&]() {
     const auto& box = sim.box();
     const dem::ContactSums& c = sim.contact_sums();
-    const MicrostructureSampler::Sample m = microstructure.add(particle_samples(sim), contacts, box);
+    const MicrostructureSampler::Sample m = microstructure.add(particle_samples(sim, s.threads), contacts, box);
     const Eigen::Matrix3d total = m.kinetic_stress + m.contact_stress;
     const double p = hom::pressure(total), tau = hom::shear_stress(total);
     run.max_overlap = std::max(run.max_overlap, c.max_overlap_ratio);
@@ -229,16 +232,16 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   };
 
   if (snapshot_due(sim.steps())) {
-    if (snapshot_contacts) contacts_of_snapshot = contact_samples(sim);
+    if (snapshot_contacts) contacts_of_snapshot = contact_samples(sim, s.threads);
     snapshot();
   }
   while (true) {
     for (std::uint64_t k = 1; k <= steps_per_sample; ++k) {
       const bool servo_step = servo && k % servo_interval == 0, sample_step = k == steps_per_sample;
       const auto take_contacts = [&](const Simulation& at_forces) {
-        if (sample_step) contacts = contact_samples(at_forces);
+        if (sample_step) contacts = contact_samples(at_forces, s.threads);
         if (snapshot_contacts && snapshot_due(at_forces.steps() + 1))
-          contacts_of_snapshot = sample_step ? contacts : contact_samples(at_forces);
+          contacts_of_snapshot = sample_step ? contacts : contact_samples(at_forces, s.threads);
       };
       if (sample_step || snapshot_contacts)
         sim.step(sample_step || servo_step, take_contacts);
@@ -249,7 +252,7 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
         // limited to 0.1% per update so that a stress spike cannot collapse the box.
         const auto& box = sim.box();
         const hom::SimpleShearFlow flow{s.shear_rate, 0.5 * box.lengths().y};
-        const double syy = hom::kinetic_stress(particle_samples(sim), box.volume(), flow)(1, 1) +
+        const double syy = hom::kinetic_stress(particle_samples(sim, s.threads), box.volume(), flow)(1, 1) +
                            sim.contact_sums().virial.a[1][1] / box.volume();
         const double rate = s.servo_gain * s.shear_rate * (syy - s.pressure) / s.pressure;
         sim.scale_height(1.0 + std::clamp(rate * dt * double(servo_interval), -1e-3, 1e-3));

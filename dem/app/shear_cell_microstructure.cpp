@@ -93,7 +93,7 @@ MicrostructureSampler::Sample MicrostructureSampler::add(std::span<const hom::Pa
     std::vector<double> g(radial_bins, nan);
     if (bins >= radial_bins && radial_bins > 0) {
       const double r_max = double(radial_bins) * radial_bin_width * diameter_;
-      const std::vector<double> distances = hom::near_pair_distances(particles, box, r_max);
+      const std::vector<double> distances = hom::near_pair_distances(particles, box, r_max, settings_.threads);
       g = hom::radial_distribution_of_distances(particles.size(), box.volume(), distances, 0.0, r_max, radial_bins).g;
     }
     const std::size_t contact_shell = std::size_t(std::lround(1.0 / radial_bin_width));

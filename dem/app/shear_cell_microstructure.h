@@ -56,7 +56,7 @@ struct CoarseGrainingSettings {
 struct MicrostructureSettings {
   double radial_range = 1.5;  // of g(r), in diameters (at most half the shortest box side)
   CoarseGrainingSettings coarse_graining;
-  int threads = 1;  // OpenMP threads of the coarse graining (the run's)
+  int threads = 1;  // OpenMP threads of the coarse graining and the pair distances (the run's)
 };
 
 struct ShearCellMicrostructure {

@@ -5,7 +5,8 @@
 // spherocylinder run write every microstructure dataset to results.h5 with values inside their
 // mathematical bounds: 0 <= Z <= 12 for spheres (the kissing number), rattler fraction in [0, 1],
 // fabric traces 1, a_c = 2 |<exp(2 i theta)>| <= 2, polar and orientation densities integrating to
-// 1, g >= 0, S in [0, 1] and a unit director for rods.
+// 1, g >= 0, S in [0, 1] and a unit director for rods. Contact samples gathered on 3 threads are
+// those of 1 thread, bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,6 +72,19 @@ std::vector<hom::ContactSample> sheared_contacts(Simulation& sim, std::size_t en
   return contacts;
 }
 
+// Sampling on 3 threads gives the samples of 1 thread, in the same order, bit for bit.
+void expect_same_samples(const std::vector<hom::ContactSample>& one, const std::vector<hom::ContactSample>& three) {
+  ASSERT_EQ(one.size(), three.size());
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    EXPECT_EQ(one[k].i, three[k].i);
+    EXPECT_EQ(one[k].j, three[k].j);
+    const dem::Vec3 a[] = {one[k].point, one[k].normal, one[k].force, one[k].branch_i, one[k].branch_j, one[k].branch};
+    const dem::Vec3 b[] = {three[k].point, three[k].normal, three[k].force, three[k].branch_i, three[k].branch_j,
+                           three[k].branch};
+    EXPECT_EQ(std::memcmp(a, b, sizeof a), 0) << "sample " << k;
+  }
+}
+
 // The samples' stress equals the virial of the step's pair loop, component by component, to
 // round-off of the largest component; and some contacts slide or stick with a tangential force.
 void expect_virial(const std::vector<hom::ContactSample>& contacts, const dem::ContactSums& sums) {
@@ -101,7 +115,10 @@ TEST(ContactSamples, SpheresCarryTheForcesOfTheStep) {
         dem::SphereSimulation sim(packing.particles, dem::LeesEdwardsBox(packing.box_lengths, shear_rate), law,
                                   time_step(0.5 * m, 0.25 * diameter), 0.2 * diameter, 2);
         const auto contacts = sheared_contacts(sim, 200, [](const auto& s) {
-          return hom::sphere_contact_samples(s.particles(), s.box(), s.neighbors(), s.law(), s.time_step());
+          auto one = hom::sphere_contact_samples(s.particles(), s.box(), s.neighbors(), s.law(), s.time_step(), 1);
+          expect_same_samples(
+              one, hom::sphere_contact_samples(s.particles(), s.box(), s.neighbors(), s.law(), s.time_step(), 3));
+          return one;
         });
         expect_virial(contacts, sim.contact_sums());
       },
@@ -124,7 +141,10 @@ TEST(ContactSamples, SpherocylindersCarryTheForcesOfTheStep) {
         dem::RigidBodySimulation sim(bodies, shape, dem::LeesEdwardsBox(packing.box_lengths, shear_rate), law,
                                      time_step(0.1 * q.density * shape.volume(), shape.radius), 0.2 * diameter, 2);
         const auto contacts = sheared_contacts(sim, 20, [](const auto& s) {
-          return hom::rigid_contact_samples(s.state(), s.shape(), s.box(), s.neighbors(), s.law(), s.time_step());
+          auto one = hom::rigid_contact_samples(s.state(), s.shape(), s.box(), s.neighbors(), s.law(), s.time_step(), 1);
+          expect_same_samples(
+              one, hom::rigid_contact_samples(s.state(), s.shape(), s.box(), s.neighbors(), s.law(), s.time_step(), 3));
+          return one;
         });
         expect_virial(contacts, sim.contact_sums());
         // The contact point lies between the centres' reach: |branch_i| <= the bounding radius.

@@ -72,6 +72,7 @@ TEST(RadialDistribution, CellSearchFindsEveryNearPair) {
   const RadialDistribution cells = radial_distribution_of_distances(positions.size(), box.volume(), near, 0.0, 1.5, 15);
   EXPECT_EQ(cells.g, all.g);
   EXPECT_EQ(cells.r, all.r);
+  EXPECT_EQ(near_pair_distances(particles, box, 1.5, 3), near);  // threads change nothing, order included
   EXPECT_THROW(near_pair_distances(particles, box, 2.5), std::invalid_argument);  // beyond half of L_z
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -147,6 +149,15 @@ TEST(SnapshotStress, EngineSpheresGiveTheirSamples) {
   const std::vector<ParticleSample> samples = particle_samples(p);
   ASSERT_EQ(samples.size(), p.size());
   EXPECT_EQ(samples[5].diameter, 2.0 * p.radius[5]);
+  const std::vector<ParticleSample> threaded = particle_samples(p, 3);  // the same samples, in the same order
+  ASSERT_EQ(threaded.size(), samples.size());
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Vec3 a[] = {samples[k].position, samples[k].velocity, samples[k].angular_velocity};
+    const Vec3 b[] = {threaded[k].position, threaded[k].velocity, threaded[k].angular_velocity};
+    EXPECT_EQ(std::memcmp(a, b, sizeof a), 0) << k;
+    EXPECT_EQ(threaded[k].mass, samples[k].mass);
+    EXPECT_EQ(threaded[k].diameter, samples[k].diameter);
+  }
   const SimpleShearFlow flow{box.shear_rate(), 0.5 * gas.box_lengths.y};
   const double t = twice_translational / (3.0 * mass), t_rot = twice_rotational / (3.0 * mass);
   EXPECT_NEAR(translational_temperature(samples, flow), t, 1e-12 * t);

@@ -11,8 +11,9 @@
 
 namespace bagnold::homogenization {
 
-// Each pair once. Requires r_max <= half the smallest box length (a unique nearest image).
+// Each pair once, in the same order on any number of threads. Requires r_max <= half the smallest
+// box length (a unique nearest image).
 std::vector<double> near_pair_distances(std::span<const ParticleSample> particles, const dem::LeesEdwardsBox& box,
-                                        double r_max);
+                                        double r_max, int threads = 1);
 
 }  // namespace bagnold::homogenization
