@@ -151,7 +151,12 @@ MuOfIRheology rheology_from_closure(const fitting::Closure& closure, const Grain
     throw fitting::ClosureFileError("closure law \"" + closure.law + "\" is not a mu(I) law (expected \"mu-of-I\")");
   const fitting::MuOfIParameters<double> friction{closure.value("mu_s"), closure.value("mu_2"), closure.value("I_0")};
   std::optional<fitting::ValidityRange> validity;
-  if (const auto range = closure.validity.find("inertial_number"); range != closure.validity.end())
+  // The law's input: inertial_number, or inertial_number_yy for a fit of tau/sigma_yy (the
+  // continuum's isotropic pressure then stands for the shear plane's normal stress).
+  const auto response = closure.options.find("response");
+  const bool on_sigma_yy = response != closure.options.end() && response->second == "friction_coefficient_yy";
+  if (const auto range = closure.validity.find(on_sigma_yy ? "inertial_number_yy" : "inertial_number");
+      range != closure.validity.end())
     validity = range->second;
   return MuOfIRheology(friction, grains, regularization, partial, validity, "fitted closure");
 }

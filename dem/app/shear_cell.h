@@ -93,6 +93,9 @@ struct ShearCellResult {
   Tensor3 stress_stderr, stress_kinetic_stderr, stress_collisional_stderr;
   Estimate pressure, shear_stress, normalized_pressure, normalized_shear_stress, friction_coefficient,
       granular_temperature, solid_fraction, inertial_number;
+  // The same friction and inertial number on the normal stress of the shear plane, sigma_yy: what
+  // an inclined layer's weight balances (tau / sigma_yy = tan theta), so the closure a chute needs.
+  Estimate normal_stress_yy, friction_coefficient_yy, inertial_number_yy;
   // Over the same window: coordination and rattlers, fabrics and anisotropies, orientation order
   // and A_eff of non-spherical bodies, temperatures, g at contact, and the pooled distributions.
   ShearCellMicrostructure microstructure;

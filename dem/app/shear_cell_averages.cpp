@@ -24,6 +24,23 @@ Estimate estimate(const hom::BlockAverage& b) {
   return {b.mean, b.standard_error, double(b.samples) / (2.0 * b.correlation_time_samples)};
 }
 
+// The ratio r = <a>/<b> of two steady means (a friction coefficient: the ratio of the mean
+// stresses), with the blocking standard error of the delta method: that of the mean of
+// (a_k - r b_k) / <b>, which carries the covariance of a and b. The mean of the ratios a_k / b_k
+// instead is biased at second order in b's fluctuations: by 2% for tau / sigma_yy in a 400-sphere cell.
+Estimate ratio_of_means(std::span<const double> a, std::span<const double> b) {
+  double sum_a = 0.0, sum_b = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    sum_a += a[k];
+    sum_b += b[k];
+  }
+  const double r = sum_a / sum_b, mean_b = sum_b / double(b.size());
+  std::vector<double> linearized(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) linearized[k] = (a[k] - r * b[k]) / mean_b;
+  const hom::BlockAverage z = hom::block_average(linearized);
+  return {r, z.standard_error, double(z.samples) / (2.0 * z.correlation_time_samples)};
+}
+
 }  // namespace
 
 void record_sample(const MicrostructureSampler::Sample& m, const dem::LeesEdwardsBox& box, double solid_volume,
@@ -61,11 +78,8 @@ void average_steady_state(const ShearCellSettings& s, const ShearCellState& run,
                                       micro.first_steady_sample});
   result.microstructure = sampler.summarize({first, p_avg.detection.steady && tau_avg.detection.steady && micro.steady});
   result.first_steady_sample = first;
-  std::vector<double> mu(ts.pressure.size());
-  for (std::size_t k = 0; k < mu.size(); ++k) mu[k] = ts.shear_stress[k] / ts.pressure[k];
-  const auto steady = [&](const std::vector<double>& x) {
-    return hom::block_average(std::span<const double>(x).subspan(first));
-  };
+  const auto window = [&](const std::vector<double>& x) { return std::span<const double>(x).subspan(first); };
+  const auto steady = [&](const std::vector<double>& x) { return hom::block_average(window(x)); };
   const double stress_unit = s.material.density * s.diameter * s.diameter * s.shear_rate * s.shear_rate;
   result.pressure = estimate(steady(ts.pressure));
   result.shear_stress = estimate(steady(ts.shear_stress));
@@ -74,13 +88,23 @@ void average_steady_state(const ShearCellSettings& s, const ShearCellState& run,
   result.normalized_shear_stress = {result.shear_stress.mean / stress_unit,
                                     result.shear_stress.standard_error / stress_unit,
                                     result.shear_stress.effective_samples};
-  result.friction_coefficient = estimate(steady(mu));
+  result.friction_coefficient = ratio_of_means(window(ts.shear_stress), window(ts.pressure));
   result.granular_temperature = estimate(steady(ts.granular_temperature));
   result.solid_fraction = estimate(steady(ts.solid_fraction));
   const double inertial = s.shear_rate * s.diameter / std::sqrt(result.pressure.mean / s.material.density);
   result.inertial_number = {inertial, 0.5 * inertial * result.pressure.standard_error / result.pressure.mean,
                             result.pressure.effective_samples};
   result.correlation_strain = steady(ts.shear_stress).correlation_time_samples * s.sample_strain;
+  // On sigma_yy (kinetic + contact), blocked as its own series.
+  std::vector<double> sigma_yy(ts.pressure.size());
+  for (std::size_t k = 0; k < sigma_yy.size(); ++k)
+    sigma_yy[k] = run.stress_kinetic[k].a[1][1] + run.stress_collisional[k].a[1][1];
+  result.normal_stress_yy = estimate(steady(sigma_yy));
+  result.friction_coefficient_yy = ratio_of_means(window(ts.shear_stress), window(sigma_yy));
+  const double inertial_yy = s.shear_rate * s.diameter / std::sqrt(result.normal_stress_yy.mean / s.material.density);
+  result.inertial_number_yy = {
+      inertial_yy, 0.5 * inertial_yy * result.normal_stress_yy.standard_error / result.normal_stress_yy.mean,
+      result.normal_stress_yy.effective_samples};
   // The stress tensors component by component; the total as its own series.
   std::vector<double> kinetic, collisional, total;
   for (int i = 0; i < 3; ++i)

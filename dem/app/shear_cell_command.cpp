@@ -111,6 +111,9 @@ void write_summary(const std::filesystem::path& path, const ShearCellSettings& s
   estimate("normalized_shear_stress", r.normalized_shear_stress);
   estimate("friction_coefficient", r.friction_coefficient);
   estimate("inertial_number", r.inertial_number);
+  estimate("normal_stress_yy", r.normal_stress_yy);
+  estimate("friction_coefficient_yy", r.friction_coefficient_yy);
+  estimate("inertial_number_yy", r.inertial_number_yy);
   estimate("solid_fraction", r.solid_fraction);
   estimate("granular_temperature", r.granular_temperature);
   steady_mean("rotational_temperature", micro.rotational_temperature);

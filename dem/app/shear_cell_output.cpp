@@ -79,6 +79,9 @@ void write_shear_cell_results(const std::string& path, const ShearCellResult& r,
                 "translational temperature sum m |v - u(y)|^2 / (3 sum m) about the mean shear flow u");
     write_estimate(f, "solid_fraction", r.solid_fraction, "1");
     write_estimate(f, "inertial_number", r.inertial_number, "1");
+    write_estimate(f, "normal_stress_yy", r.normal_stress_yy, "Pa");
+    write_estimate(f, "friction_coefficient_yy", r.friction_coefficient_yy, "1");
+    write_estimate(f, "inertial_number_yy", r.inertial_number_yy, "1");
     write_microstructure(f, r.microstructure);
     write_tensor(f, "/summary/stress", r.stress);
     write_tensor(f, "/summary/stress_kinetic", r.stress_kinetic);

@@ -72,8 +72,9 @@ std::string python_with_matplotlib() {
 }
 
 // Columns whose range the fitted data covered (closure.json "validity").
-const std::vector<std::string> validity_columns = {"solid_fraction", "inertial_number", "aspect_ratio", "a_eff",
-                                                   "friction",       "restitution",     "friction_coefficient"};
+const std::vector<std::string> validity_columns = {
+    "solid_fraction", "inertial_number",      "inertial_number_yy",     "aspect_ratio", "a_eff",
+    "friction",       "restitution",          "friction_coefficient",   "friction_coefficient_yy"};
 
 struct Curve {
   int group;
@@ -466,7 +467,8 @@ void declare_fit_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Response", "", Pattern::anything(),
                     "Fitted column (its standard error is the column + _stderr). Empty: normalized_shear_stress "
                     "for aeff-dilute and stress-solid-fraction (normalized_pressure for chialvo-sun-sundaresan), "
-                    "friction_coefficient for mu-of-I, solid_fraction for phi-of-I. Required for expression.");
+                    "friction_coefficient for mu-of-I (friction_coefficient_yy fits tau/sigma_yy against inertial_number_yy, "
+                    "the closure of an inclined layer), solid_fraction for phi-of-I. Required for expression.");
   prm.declare_entry("Expression", "", Pattern::anything(),
                     "For law expression: the right-hand side in the table's column names and the Parameters, in "
                     "muParser syntax (+ - * / ^, sqrt, exp, log, sin, ..., e.g. \"mu_s + (mu_2 - mu_s) / (1 + "

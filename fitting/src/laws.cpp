@@ -412,9 +412,16 @@ std::unique_ptr<Law> make_law(const LawSpec& spec) {
                         "' (kinetic-theory | jamming | chialvo-sun-sundaresan)");
   }
   if (spec.law == "mu-of-I") {
+    // On the mean pressure tr(sigma)/3, or on the shear plane's normal stress sigma_yy (the _yy
+    // columns: what an inclined layer's weight balances), as Fit/Response says.
+    const std::string response = spec.response.empty() ? "friction_coefficient" : spec.response;
+    if (response != "friction_coefficient" && response != "friction_coefficient_yy")
+      throw FitInputError("law mu-of-I fits friction_coefficient (against inertial_number) or friction_coefficient_yy "
+                          "(against inertial_number_yy), not '" + response + "'");
+    const std::string input = response == "friction_coefficient" ? "inertial_number" : "inertial_number_yy";
     MuOfIForm f;
-    describe(f, spec.law, fixed_response(spec, "friction_coefficient"), {"mu_s", "mu_2", "I_0"}, {"inertial_number"},
-             "friction_coefficient = mu_s + (mu_2 - mu_s) / (1 + I_0 / I)");
+    describe(f, spec.law, response, {"mu_s", "mu_2", "I_0"}, {input},
+             response + " = mu_s + (mu_2 - mu_s) / (1 + I_0 / " + input + ")");
     return std::make_unique<AutoDiffLaw<MuOfIForm>>(f);
   }
   if (spec.law == "phi-of-I") {

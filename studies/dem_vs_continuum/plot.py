@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """DEM against the continuum on the closure fitted to shear cells of the same particles.
 
-Reads what run.sh wrote in OUT: sweep/ (shear cells), fit_mu/closure.json and fit_phi/closure.json,
-chute_dem/theta_*/ and chute/theta_*/ (DEM and continuum chutes), hopper_dem/D_*/ and hopper/D_*/
+Reads what run.sh wrote in OUT: sweep/ (shear cells), fit_mu/closure.json (tau/p), fit_mu_yy/closure.json
+(tau/sigma_yy) and fit_phi/closure.json, chute_dem/theta_*/, chute/theta_*/ and chute_yy/theta_*/ (DEM
+chutes, continuum chutes on either closure), hopper_dem/D_*/ and hopper/D_*/
 (DEM and continuum silos). Writes OUT/dem_vs_continuum.{png,pdf}, OUT/dem_vs_continuum.h5 (the
 numbers behind them) and OUT/summary.txt.
 
@@ -77,7 +78,23 @@ def finished_pairs(out, kind, pattern):
             yield dem, cont
 
 
-def read_chutes(out, mu_par, mu_names, mu_cov):
+def on_sigma_yy(out, dem_dir, closure, us_dem, us_dem_se, theta):
+    """The continuum chute on the tau/sigma_yy closure (OUT/chute_yy): u_s, and the DEM / continuum ratio
+    with its DEM and fit errors; None where that run is not there."""
+    cont = os.path.join(out, "chute_yy", os.path.basename(dem_dir), "summary.h5")
+    if closure is None or not os.path.exists(cont):
+        return None
+    par, names, cov = closure
+    with h5py.File(cont, "r") as f:
+        zc, uc = f["/profile/z"][:], f["/profile/velocity"][:]
+        us = float(f["/summary/surface_velocity"][()])
+    i_b, grad = bagnold_inertial_number(par, np.tan(theta))
+    gvec = np.array([grad[n] for n in names])
+    return dict(z_cont_yy=zc, u_cont_yy=uc, us_cont_yy=us, I_b_yy=i_b, ratio_yy=us_dem / us,
+                ratio_yy_se_dem=us_dem_se / us, ratio_yy_se_fit=us_dem / us * float(np.sqrt(gvec @ cov @ gvec)) / i_b)
+
+
+def read_chutes(out, mu_par, mu_names, mu_cov, yy_closure):
     rows = []
     for dem, cont in finished_pairs(out, "chute", "theta_*"):
         with h5py.File(dem, "r") as f:
@@ -127,6 +144,9 @@ def read_chutes(out, mu_par, mu_names, mu_cov):
             mu_fit_bulk=mu_fit_bulk, normal_stress_ratio=r, I_r=i_r, I_r_se=float(np.sqrt(gvec_r @ mu_cov @ gvec_r)),
             us_r=us_r, ratio_r=us_dem / us_r,
             ke_change=float(s["kinetic_energy_relative_change"])))
+        yy = on_sigma_yy(out, os.path.dirname(dem), yy_closure, us_dem, us_dem_se, theta)
+        if yy:
+            rows[-1].update(yy)
     return rows
 
 
@@ -165,7 +185,9 @@ def main(out):
     mu_par, mu_se, mu_names, mu_cov, mu_doc = fitted_closure(os.path.join(out, "fit_mu", "closure.json"))
     phi_par, phi_se, _, _, _ = fitted_closure(os.path.join(out, "fit_phi", "closure.json"))
     curve = list(csv.DictReader(open(os.path.join(out, "fit_mu", "fit-curves.csv"))))
-    chutes = read_chutes(out, mu_par, mu_names, mu_cov)
+    yy_path = os.path.join(out, "fit_mu_yy", "closure.json")
+    yy = fitted_closure(yy_path) if os.path.exists(yy_path) else None
+    chutes = read_chutes(out, mu_par, mu_names, mu_cov, yy and (yy[0], yy[2], yy[3]))
     silos = read_silos(out)
 
     lines = ["DEM against the continuum on the closure fitted to shear cells of the same particles",
@@ -199,6 +221,16 @@ def main(out):
                          c["I_local_bulk_std"], c["mu_bulk"], c["mu_fit_bulk"], c["I_b_dem_shape"], c["I_r"],
                          c["I_r_se"], c["us_r"] / np.sqrt(c["g"] * c["d"]), c["ratio_r"],
                          c["ratio_r"] * np.hypot(c["us_dem_se"] / c["us_dem"], c["I_r_se"] / c["I_r"])))
+    if yy:
+        lines += ["   The closure fitted on sigma_yy instead (tau/sigma_yy against I = gamma d / sqrt(sigma_yy / rho_s)): "
+                  + ", ".join("%s = %.4f +- %.4f" % (n, yy[0][n], yy[1][n]) for n in yy[2])
+                  + "; chi2_reduced = %.2f" % yy[4]["chi2_reduced"],
+                  "   theta  I_b(fit yy)  u_s continuum (yy)/sqrt(gd)  ratio DEM/cont (+- DEM, +- fit)"]
+        for c in chutes:
+            if "ratio_yy" in c:
+                lines.append("   %5.1f  %8.4f     %10.3f                  %6.3f (+- %5.3f, +- %5.3f)" % (
+                    c["theta"], c["I_b_yy"], c["us_cont_yy"] / np.sqrt(c["g"] * c["d"]), c["ratio_yy"],
+                    c["ratio_yy_se_dem"], c["ratio_yy_se_fit"]))
     lines += ["", "3. Silo: W per metre of slot, DEM (W / L) against the continuum silo on the fitted closure",
               "   D/d   rho_b   W_DEM (kg/m/s)      W_cont    ratio DEM/cont     DEM steady  converged"]
     for s in silos:
@@ -243,8 +275,13 @@ def main(out):
         ax[1].plot(c["u_cont"] / scale, c["z_cont"] / c["d"], "--", color=col, label="continuum, fitted closure")
         ax[1].plot(c["u_exact"] / scale, c["z_cont"] / c["d"], ":", color="k", lw=1)
         ax[1].plot(c["u_exact"] * c["us_r"] / c["us_exact"] / scale, c["z_cont"] / c["d"], "-.", color=col, lw=1)
+        if "u_cont_yy" in c:
+            ax[1].plot(c["u_cont_yy"] / scale, c["z_cont_yy"] / c["d"], ls=(0, (5, 1, 1, 1)), color=col, lw=1.5)
     ax[1].plot([], [], ":", color="k", lw=1, label="exact Bagnold profile")
     ax[1].plot([], [], "-.", color="grey", lw=1, label=r"Bagnold with $\mu(I) = r \tan\theta$, $r = \sigma_{yy}/p$")
+    if any("u_cont_yy" in c for c in chutes):
+        ax[1].plot([], [], ls=(0, (5, 1, 1, 1)), color="grey", lw=1.5,
+                   label=r"continuum, closure fitted on $\tau/\sigma_{yy}$")
     ax[1].set_xlabel(r"$u / \sqrt{g d}$")
     ax[1].set_ylabel("z / d")
     ax[1].legend(fontsize=7)
@@ -269,8 +306,10 @@ def main(out):
             datasets["chute/theta_%g/%s" % (c["theta"], k)] = c[k]
         for k in ("H", "phi_b", "I_b", "I_b_se", "us_dem", "us_dem_se", "us_cont", "ratio", "ratio_se_dem",
                   "ratio_se_fit", "profile_error", "slip", "cont_error", "normal_stress_ratio", "I_local_bulk",
-                  "mu_bulk", "mu_fit_bulk", "I_r", "I_r_se", "us_r", "ratio_r"):
-            datasets["chute/theta_%g/%s" % (c["theta"], k)] = c[k]
+                  "mu_bulk", "mu_fit_bulk", "I_r", "I_r_se", "us_r", "ratio_r", "us_cont_yy", "I_b_yy", "ratio_yy",
+                  "ratio_yy_se_dem", "ratio_yy_se_fit"):
+            if k in c:
+                datasets["chute/theta_%g/%s" % (c["theta"], k)] = c[k]
     for k in ("D", "W_dem", "W_dem_se", "W_cont", "ratio", "ratio_se", "rho_b"):
         datasets["silo/" + k] = [s[k] for s in silos]
     for name, b in beverloo.items():

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Driver of `bagnold study dem-vs-continuum`: one particle set (cell.prm) in three geometries.
-#   1. shear cells over I -> fitted mu(I) (and phi(I)) with standard errors,
-#   2. the DEM chute at two or three inclinations -> the continuum chute on the fitted closure at the
+#   1. shear cells over I -> fitted mu(I) (and phi(I)) with standard errors, mu = tau/p against I on p,
+#      and mu = tau/sigma_yy against I on sigma_yy (what an inclined layer's weight balances),
+#   2. the DEM chute at two or three inclinations -> the continuum chute on each fitted closure at the
 #      same slope, depth and bulk density (and the exact Bagnold profile of the fitted law),
 #   3. the DEM slot silo at three or more orifice widths -> the continuum silo on the fitted closure
 #      in the same geometry, with the DEM walls' friction,
@@ -48,18 +49,19 @@ dem_once() {
   rm -rf "$dir"
   "$bagnold" dem "$@" --output "$dir" > "$dir.log" 2>&1 || { echo "failed: $dir (see $dir.log)" >&2; return 3; }
 }
-# The continuum run that matches the DEM run in $2 (continuum_inputs.py), into $3.
+# The continuum run that matches the DEM run in $2 (continuum_inputs.py), into $3, on the closure
+# fitted into $4 (fit_mu: tau/p; fit_mu_yy: tau/sigma_yy).
 continuum_like() {
-  local kind=$1 dem_dir=$2 dir=$3; shift 3
+  local kind=$1 dem_dir=$2 dir=$3 fit=$4; shift 4
   local sets=()
   while read -r line; do sets+=(--set "$line"); done < <("$python" "$here/continuum_inputs.py" "$kind" "$dem_dir")
-  "$bagnold" "$kind" "$here/$kind.prm" --set "Rheology/Closure file=$out/fit_mu/closure.json" "${sets[@]}" "$@" \
+  "$bagnold" "$kind" "$here/$kind.prm" --set "Rheology/Closure file=$out/$fit/closure.json" "${sets[@]}" "$@" \
     --output "$dir" > "$dir.log" 2>&1 || { echo "failed: $dir (see $dir.log)" >&2; return 3; }
   grep -E "^(surface velocity|discharge rate)" "$dir.log" | sed "s|^|$(basename "$dir"): |"
 }
 
 step "1/4: shear cells, the DEM chutes and the DEM silos, side by side"
-mkdir -p "$out/chute_dem" "$out/hopper_dem" "$out/chute" "$out/hopper"
+mkdir -p "$out/chute_dem" "$out/hopper_dem" "$out/chute" "$out/chute_yy" "$out/hopper"
 "$bagnold" sweep "$here/sweep.prm" --output "$out/sweep" "${sweep_set[@]}" > "$out/sweep.log" 2>&1 &
 sweep_pid=$!
 (for a in $angles; do dem_once "$out/chute_dem/theta_$a" "$here/chute_dem.prm" --set "Chute/Inclination=$a" \
@@ -78,12 +80,18 @@ for D in $widths; do grep -h "discharge rate" "$out/hopper_dem/D_$D.log" 2>/dev/
 
 step "2/4: mu(I) and phi(I) fitted to the shear cells"
 "$bagnold" fit "$here/fit_mu.prm" --set "Fit/Sweep file=$out/sweep" --output "$out/fit_mu" "${fit_set[@]}" > "$out/fit_mu.log"
+"$bagnold" fit "$here/fit_mu.prm" --set "Fit/Sweep file=$out/sweep" --set "Fit/Response=friction_coefficient_yy" \
+  --output "$out/fit_mu_yy" "${fit_set[@]}" > "$out/fit_mu_yy.log"
 "$bagnold" fit "$here/fit_phi.prm" --set "Fit/Sweep file=$out/sweep" --output "$out/fit_phi" "${fit_set[@]}" > "$out/fit_phi.log"
 grep -h "^mu_s \|^mu_2 \|^I_0 \|^phi_c \|^a " "$out/fit_mu.log" "$out/fit_phi.log" || true
+grep -h "^mu_s \|^mu_2 \|^I_0 " "$out/fit_mu_yy.log" | sed "s|^|on sigma_yy: |" || true
 
 step "3/4: the continuum chutes and silos on the fitted closure"
-for a in $angles; do continuum_like chute "$out/chute_dem/theta_$a" "$out/chute/theta_$a" "${chute_set[@]}"; done
-for D in $widths; do continuum_like hopper "$out/hopper_dem/D_$D" "$out/hopper/D_$D" "${hopper_set[@]}"; done
+for a in $angles; do
+  continuum_like chute "$out/chute_dem/theta_$a" "$out/chute/theta_$a" fit_mu "${chute_set[@]}"
+  continuum_like chute "$out/chute_dem/theta_$a" "$out/chute_yy/theta_$a" fit_mu_yy "${chute_set[@]}"
+done
+for D in $widths; do continuum_like hopper "$out/hopper_dem/D_$D" "$out/hopper/D_$D" fit_mu "${hopper_set[@]}"; done
 
 step "4/4: comparison"
 "$python" "$here/plot.py" "$out"

@@ -134,6 +134,28 @@ TEST(MuOfIRheology, InverseOfTheFrictionCurve) {
   EXPECT_THROW(r.inertial_number_at_friction(0.7), std::domain_error);
 }
 
+TEST(MuOfIRheology, ClosureValidityIsThatOfTheLawsOwnInertialNumber) {
+  // A sweep table holds I on p and on sigma_yy; a fit of tau/p is valid over the first's range, a
+  // fit of tau/sigma_yy over the second's.
+  bf::Closure closure;
+  closure.law = "mu-of-I";
+  const auto c = bf::jop_forterre_pouliquen_2006();
+  closure.parameters["mu_s"].value = c.mu_s;
+  closure.parameters["mu_2"].value = c.mu_2;
+  closure.parameters["I_0"].value = c.I_0;
+  closure.validity["inertial_number"] = {0.01, 0.3};
+  closure.validity["inertial_number_yy"] = {0.2, 0.5};
+  const double p = 100.0, gamma_per_I = std::sqrt(p / glass.density) / glass.diameter;
+  const bc::RheologyInputs at_I_0_1{{0.1 * gamma_per_I}, {p}};
+  bc::RheologyOutputs out;
+  closure.options["response"] = "friction_coefficient";
+  bc::rheology_from_closure(closure, glass, mild, std::nullopt).evaluate(at_I_0_1, out);
+  EXPECT_FALSE(out.outside_validity[0]);
+  closure.options["response"] = "friction_coefficient_yy";
+  bc::rheology_from_closure(closure, glass, mild, std::nullopt).evaluate(at_I_0_1, out);
+  EXPECT_TRUE(out.outside_validity[0]);
+}
+
 TEST(MuOfIRheology, ClosureOfAnotherLawIsRejected) {
   bf::Closure closure;
   closure.law = "kinetic-theory";

@@ -144,6 +144,19 @@ TEST(FitLaws, ExpressionJacobianMatchesAutodiff) {
   EXPECT_LT(worst, 1e-6);
 }
 
+TEST(FitLaws, MuOfIOnTheShearPlaneNormalStressTakesItsOwnInertialNumber) {
+  // tau / sigma_yy is fitted against the inertial number on sigma_yy, with the same form.
+  const auto mean = bf::make_law({"mu-of-I"});
+  const auto plane = bf::make_law({"mu-of-I", "friction_coefficient_yy"});
+  EXPECT_EQ(mean->response(), "friction_coefficient");
+  EXPECT_EQ(mean->input_names(), std::vector<std::string>{"inertial_number"});
+  EXPECT_EQ(plane->response(), "friction_coefficient_yy");
+  EXPECT_EQ(plane->input_names(), std::vector<std::string>{"inertial_number_yy"});
+  const std::vector<double> p = {0.38, 0.64, 0.279};
+  EXPECT_EQ(plane->predict(p.data(), {0.05}), mean->predict(p.data(), {0.05}));
+  EXPECT_THROW(bf::make_law({"mu-of-I", "inertial_number_yy"}), bf::FitInputError);
+}
+
 TEST(FitLaws, FormsMatchTheirFormulas) {
   using bf::KineticTheory;
   using bf::StressComponent;
