@@ -77,7 +77,7 @@ std::vector<ContactSample> rigid_contact_samples(const dem::RigidBodyStore& s, c
       double weight = 0.0;
       int sub_contacts = 0;
       dem::for_each_pair_contact<Law>(
-          shape, body_i, dem::posed_body(s, shape, j, body_i.centre - mim.dx), mim, s.inertia, shape.radius, dt,
+          shape, body_i, dem::posed_body(s, shape, j, body_i.centre - mim.dx), mim, s, shape.radius, dt,
           history.data(), [&](const dem::RigidPairContact& pc, double* law_history) {
             const Vec3 f = law.evaluate(pc.geometry, law_history).force;
             const double w = dem::norm(f);

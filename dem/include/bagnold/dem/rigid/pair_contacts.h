@@ -58,10 +58,10 @@ struct PairContactIssues {
 };
 
 // Calls apply(contact, law_history) for every contact of i with j (posed at the nearest image `mim`
-// of j's centre), updating the pair history.
+// of j's centre), bodies of the store `s`, updating the pair history.
 template <class Law, class Shape, class F>
 PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shape>& i, const PosedBody<Shape>& j,
-                          const MinimumImage& mim, const PrincipalInertia& inertia, double r_eff_cap, double dt,
+                          const MinimumImage& mim, const RigidBodyStore& s, double r_eff_cap, double dt,
                           double* pair_history, F&& apply) {
   constexpr int law_size = Law::history_size;
   if constexpr (!HasSubContacts<Shape>) {
@@ -70,7 +70,7 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
       std::fill_n(pair_history, law_size, 0.0);  // contact lost: the law's history ends
       return {0, sc.converged ? 0 : 1};
     }
-    apply(rigid_pair_contact(sc, i, j, mim, inertia, r_eff_cap, dt), pair_history);
+    apply(rigid_pair_contact(sc, i, j, mim, s, r_eff_cap, dt), pair_history);
     return {};
   } else {
     constexpr int stride = 1 + law_size;
@@ -91,7 +91,7 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
       h[0] = double(key + 1);
       std::fill_n(h + 1, law_size, 0.0);
       seen.set(std::size_t(slot));
-      apply(rigid_pair_contact(c, i, j, mim, inertia, r_eff_cap, dt), h + 1);
+      apply(rigid_pair_contact(c, i, j, mim, s, r_eff_cap, dt), h + 1);
       return true;
     };
     int deferred = 0;
@@ -102,7 +102,7 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
         return;
       }
       seen.set(std::size_t(slot));
-      apply(rigid_pair_contact(c, i, j, mim, inertia, r_eff_cap, dt), slot_history(slot) + 1);
+      apply(rigid_pair_contact(c, i, j, mim, s, r_eff_cap, dt), slot_history(slot) + 1);
     });
     for (int slot = 0; slot < slots; ++slot)  // sphere pairs that no longer touch: history ends
       if (!seen.test(std::size_t(slot)) && slot_history(slot)[0] != 0.0) std::fill_n(slot_history(slot), stride, 0.0);
@@ -114,7 +114,7 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
       if (find(double(key + 1)) >= 0 || take(key, c)) return;
       fresh.fill(0.0);
       ++without_slot;
-      apply(rigid_pair_contact(c, i, j, mim, inertia, r_eff_cap, dt), fresh.data());
+      apply(rigid_pair_contact(c, i, j, mim, s, r_eff_cap, dt), fresh.data());
     });
     return {without_slot, 0};
   }

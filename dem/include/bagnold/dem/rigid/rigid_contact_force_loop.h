@@ -44,7 +44,7 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const L
       }
       // j posed at the nearest image of its centre
       const PairContactIssues issues = for_each_pair_contact<Law>(
-          shape, body_i, posed_body(s, shape, j, body_i.centre - mim.dx), mim, s.inertia, r_eff_cap, dt, hk,
+          shape, body_i, posed_body(s, shape, j, body_i.centre - mim.dx), mim, s, r_eff_cap, dt, hk,
           [&](const RigidPairContact& pc, double* law_history) {
             const Vec3 bi = pc.lever_i, bj = pc.lever_j;
             const contact::ContactForce c = law.evaluate(pc.geometry, law_history);

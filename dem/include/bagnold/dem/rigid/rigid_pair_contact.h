@@ -29,20 +29,20 @@
 
 namespace bagnold::dem {
 
-// One body of a pair, posed at the centre the pair sees (j: the nearest image).
+// One body of a pair as the narrow phase sees it, posed at the centre the pair sees (j: the nearest
+// image). Its velocities, mass and orientation are read from the store only for a pair that touches
+// (rigid_pair_contact): most pairs the bounding spheres pass on are apart, and loading all of a
+// neighbour's columns for each of them was most of what such a pair cost.
 template <class Shape>
 struct PosedBody {
-  Vec3 centre, velocity, angular_velocity;
-  Quaternion orientation;
+  Vec3 centre;
   typename Shape::Posed posed;
-  double mass;
+  std::uint32_t index;
 };
 
 template <class Shape>
 PosedBody<Shape> posed_body(const RigidBodyStore& s, const Shape& shape, std::uint32_t k, const Vec3& centre) {
-  const Quaternion q = s.orientation[k];
-  return {centre, s.bodies.velocity[k], s.bodies.angular_velocity[k], q, shape.posed(centre, q),
-          s.bodies.mass[k]};
+  return {centre, shape.posed(centre, s.orientation[k]), k};
 }
 
 struct RigidPairContact {
@@ -51,12 +51,13 @@ struct RigidPairContact {
   Vec3 lever_i, lever_j;  // b_i = c - x_i, b_j = c - x_j, m
 };
 
-// The contact of i with j (posed at the nearest image `mim` of j's centre) for the touching
-// narrow-phase contact `sc` of their shapes.
+// The contact of i with j (posed at the nearest image `mim` of j's centre), bodies of the store `s`,
+// for the touching narrow-phase contact `sc` of their shapes.
 template <class Shape>
 RigidPairContact rigid_pair_contact(const shapes::ShapeContact& sc, const PosedBody<Shape>& i,
-                                    const PosedBody<Shape>& j, const MinimumImage& mim,
-                                    const PrincipalInertia& inertia, double r_eff_cap, double dt) {
+                                    const PosedBody<Shape>& j, const MinimumImage& mim, const RigidBodyStore& s,
+                                    double r_eff_cap, double dt) {
+  const ParticleStore& p = s.bodies;
   RigidPairContact c;
   c.point = sc.point;
   c.lever_i = sc.point - i.centre;
@@ -66,13 +67,15 @@ RigidPairContact rigid_pair_contact(const shapes::ShapeContact& sc, const PosedB
   g.normal = sc.normal;
   g.overlap = sc.overlap;
   g.r_eff = std::min(sc.r_eff, r_eff_cap);
-  g.m_eff = 1.0 / (1.0 / i.mass + 1.0 / j.mass + inverse_inertia_quadratic_form(i.orientation, inertia, ni) +
-                   inverse_inertia_quadratic_form(j.orientation, inertia, nj));
-  Vec3 vc = (i.velocity + cross(i.angular_velocity, c.lever_i)) - (j.velocity + cross(j.angular_velocity, c.lever_j));
+  g.m_eff = 1.0 / (1.0 / p.mass[i.index] + 1.0 / p.mass[j.index] +
+                   inverse_inertia_quadratic_form(s.orientation[i.index], s.inertia, ni) +
+                   inverse_inertia_quadratic_form(s.orientation[j.index], s.inertia, nj));
+  const Vec3 &w_i = p.angular_velocity[i.index], &w_j = p.angular_velocity[j.index];
+  Vec3 vc = (p.velocity[i.index] + cross(w_i, c.lever_i)) - (p.velocity[j.index] + cross(w_j, c.lever_j));
   vc.x += mim.velocity_shift;
   g.normal_velocity = dot(vc, g.normal);
   g.tangential_velocity = vc - g.normal_velocity * g.normal;
-  g.relative_angular_velocity = i.angular_velocity - j.angular_velocity;
+  g.relative_angular_velocity = w_i - w_j;
   g.dt = dt;
   return c;
 }
