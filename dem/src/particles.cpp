@@ -20,8 +20,10 @@ void ParticleStore::add_sphere(const Vec3& x, double r, double density, std::uin
 
 namespace {
 
+// A column the particles do not use (a rigid body's scalar inertia) stays empty.
 template <class T>
 void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
+  if (a.empty()) return;
   std::vector<T> b(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
   a = std::move(b);

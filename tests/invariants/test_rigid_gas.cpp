@@ -1,10 +1,13 @@
 // A gas of rigid rods (spherocylinders, cylinders, glued-sphere rods, superquadrics) in a periodic box: an elastic frictionless gas conserves its energy, and runs
-// are deterministic (the same seed gives the same run bitwise; 1 and 2 threads agree to round-off).
+// are deterministic (the same seed gives the same run bitwise; 1 and 2 threads, and the spatial and the
+// caller's order of the bodies, agree to round-off).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 #include "bagnold/dem/contact/presets.h"
 #include "bagnold/dem/random.h"
@@ -130,6 +133,46 @@ TYPED_TEST(RigidGas, RunsAreDeterministic) {
                            norm(a.bodies.velocity[k] - c.bodies.velocity[k]) / speed});
   }
   this->RecordProperty("one_vs_two_threads", std::to_string(difference));
+  EXPECT_LT(difference, 1e-9);
+}
+
+// The same gas with the bodies re-sorted in space at every neighbour-list rebuild (the default) and
+// in the caller's order: only the order of the force sums differs, so the bodies, followed by tag,
+// agree to round-off amplified by the collisions (bound as for two threads). A sort that left the
+// orientation or the angular momentum behind, or the pair histories, would be off at once.
+TYPED_TEST(RigidGas, SpatialOrderChangesOnlyTheOrderOfSums) {
+  contact::Material glass;
+  glass.density = rho;
+  using Law = contact::Frictional<contact::HertzNormal>;
+  using Simulation = RigidBodySimulation<TypeParam, Law>;
+  const Law law = std::get<Law>(contact::make_contact_law(contact::NormalModel::hertz, glass, 0.0));
+  const double dt = shortest_contact_time(this->shape) / 50.0;
+  const auto run = [&](typename Simulation::Order order) {
+    RigidPacking p = random_rod_gas(this->shape, 32, 0.25, 5);
+    Simulation sim(std::move(p.bodies), this->shape, LeesEdwardsBox(p.box_lengths, 1000.0), law, dt, 0.2 * d_eq, 1,
+                   order);
+    for (int step = 0; step < 400; ++step) sim.step();
+    return sim.state();
+  };
+  const RigidBodyStore kept = run(Simulation::Order::keep), sorted = run(Simulation::Order::spatial);
+  std::vector<std::size_t> index_of_tag(sorted.size());
+  bool permuted = false;
+  for (std::size_t k = 0; k < sorted.size(); ++k) {
+    index_of_tag[sorted.bodies.tag[k]] = k;
+    permuted = permuted || sorted.bodies.tag[k] != kept.bodies.tag[k];
+  }
+  EXPECT_TRUE(permuted) << "the gas was in spatial order already: nothing tested";
+  const double spin_scale = kept.inertia.moments.x * speed / d_eq;
+  double difference = 0.0;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const std::size_t s = index_of_tag[kept.bodies.tag[k]];
+    const Quaternion &a = kept.orientation[k], &b = sorted.orientation[s];
+    difference = std::max({difference, norm(kept.bodies.position[k] - sorted.bodies.position[s]) / d_eq,
+                           norm(kept.bodies.velocity[k] - sorted.bodies.velocity[s]) / speed,
+                           norm(kept.angular_momentum[k] - sorted.angular_momentum[s]) / spin_scale,
+                           std::abs(a.w - b.w) + std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z)});
+  }
+  this->RecordProperty("spatial_vs_kept_order", std::to_string(difference));
   EXPECT_LT(difference, 1e-9);
 }
 

@@ -34,7 +34,8 @@ RigidImpact rigid_impact(const Shape& shape, const Law& law, double density, con
   }
   RigidImpact impact{s, {}, 0.0};
   RigidBodySimulation<Shape, Law> sim(std::move(s), shape, LeesEdwardsBox({box_length, box_length, box_length}, 0.0),
-                                      law, dt, 0.1 * shape.smallest_dimension(), 1);
+                                      law, dt, 0.1 * shape.smallest_dimension(), 1,
+                                      RigidBodySimulation<Shape, Law>::Order::keep);  // after[k] is before[k]
   bool touched = false;
   for (long step = 0; step < 10'000'000; ++step) {
     sim.step(true);

@@ -1,5 +1,7 @@
 #include "bagnold/dem/rigid/rigid_bodies.h"
 
+#include <utility>
+
 namespace bagnold::dem {
 
 void RigidBodyStore::add_body(const Vec3& centre, const Quaternion& q, double mass, double bounding_radius) {
@@ -23,6 +25,18 @@ void RigidBodyStore::set_angular_velocity(std::size_t k, const Vec3& omega) {
   const Vec3& I = inertia.moments;
   angular_momentum[k] = rotate(orientation[k], {I.x * b.x, I.y * b.y, I.z * b.z});
   bodies.angular_velocity[k] = omega;
+}
+
+void RigidBodyStore::reorder(const std::vector<std::uint32_t>& order) {
+  bodies.reorder(order);
+  std::vector<Quaternion> q(order.size());
+  std::vector<Vec3> l(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    q[k] = orientation[order[k]];
+    l[k] = angular_momentum[order[k]];
+  }
+  orientation = std::move(q);
+  angular_momentum = std::move(l);
 }
 
 double kinetic_energy(const RigidBodyStore& s) {

@@ -28,6 +28,10 @@ struct RigidBodyStore {
 
   // Sets the angular velocity (world frame) of body k, updating its angular momentum.
   void set_angular_velocity(std::size_t k, const Vec3& omega);
+
+  // Puts body order[k] at position k (ParticleStore::reorder, with the orientation and the angular
+  // momentum following their bodies).
+  void reorder(const std::vector<std::uint32_t>& order);
 };
 
 // I^-1 v in the world frame for a body of orientation q: R diag(1/I_k) R^T v.

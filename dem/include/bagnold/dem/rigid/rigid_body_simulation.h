@@ -6,21 +6,31 @@
 // The neighbour list is built on bounding spheres and carries, per pair, the law's history followed
 // by the shape's narrow-phase state (the cylinder's tracked direction), or the sub-contact slots of
 // glued spheres (pair_contacts.h).
+//
+// At every rebuild the bodies are put in spatial order, as the spheres are (sphere_simulation.h):
+// the pair loop reads each neighbour's pose, velocities and mass, and in the order a packing leaves
+// them (random positions) nearly every such read missed the cache. Body indices change then;
+// ParticleStore::tag is the identity, and Order::keep keeps the caller's order (for tests that
+// follow body 0 and body 1).
+#include <algorithm>
 #include <functional>
 
 #include "bagnold/dem/rigid/rigid_body_verlet.h"
 #include "bagnold/dem/rigid/rigid_contact_force_loop.h"
+#include "bagnold/dem/spatial_order.h"
 
 namespace bagnold::dem {
 
 template <class Shape, class Law>
 class RigidBodySimulation {
  public:
+  enum class Order { spatial, keep };
+
   RigidBodySimulation(RigidBodyStore bodies, const Shape& shape, LeesEdwardsBox box, Law law, double dt, double skin,
-                      int threads)
+                      int threads, Order order = Order::spatial)
       : state_(std::move(bodies)), shape_(shape), box_(box), law_(law),
-        list_(pair_history_size<Law>(shape), skin, threads), dt_(dt), threads_(threads) {
-    list_.build(state_.bodies, box_);
+        list_(pair_history_size<Law>(shape), skin, threads), dt_(dt), threads_(threads), order_(order) {
+    rebuild();
     compute_forces(false);
   }
 
@@ -28,7 +38,7 @@ class RigidBodySimulation {
   void step(bool gather = false, const std::function<void(const RigidBodySimulation&)>& before_forces = {}) {
     box_.advance(dt_);
     rigid_body_verlet_first_half(state_, box_, list_, dt_, threads_);
-    if (list_.needs_rebuild(box_)) list_.build(state_.bodies, box_);
+    if (list_.needs_rebuild(box_)) rebuild();
     if (before_forces) before_forces(*this);
     compute_forces(gather);
     rigid_body_verlet_second_half(state_, dt_, threads_);
@@ -62,6 +72,18 @@ class RigidBodySimulation {
   std::uint64_t steps() const { return steps_; }
 
  private:
+  // Spatial re-sort (the list and its pair histories follow the bodies), then a fresh list.
+  void rebuild() {
+    ParticleStore& p = state_.bodies;
+    if (order_ == Order::spatial && !p.radius.empty()) {
+      const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+      const std::vector<std::uint32_t> order = cell_order(p, box_.lengths(), 2.0 * r_max + list_.skin());
+      state_.reorder(order);
+      if (list_.rows() == p.size() && list_.builds() > 0) list_.renumber(inverse_permutation(order));
+    }
+    list_.build(p, box_);
+  }
+
   void compute_forces(bool gather) {
     if (gather)
       compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
@@ -79,6 +101,7 @@ class RigidBodySimulation {
   ContactSums sums_;
   double dt_;
   int threads_;
+  Order order_;
   std::uint64_t steps_ = 0;
 };
 
