@@ -49,6 +49,8 @@ ShapeContact spherocylinder_spherocylinder_contact(const Spherocylinder& i, cons
   contact.point = x_j + (j.radius - 0.5 * contact.overlap) * normal;
   contact.feature_i = feature_at(i, st.s);
   contact.feature_j = feature_at(j, st.t);
+  // The curvature tensors cost several times the rest; most pairs a caller asks about are apart.
+  if (!contact.touching) return contact;
   contact.r_eff = hertz_equivalent_radius(curvature_at(i, contact.feature_i, -normal),
                                           curvature_at(j, contact.feature_j, normal));
   return contact;
