@@ -10,6 +10,8 @@
 #include "bagnold/dem/quaternion.h"
 #include "bagnold/dem/rigid_body_rotation.h"
 #include "bagnold/dem/shapes/cylinder_cylinder.h"
+#include "bagnold/dem/shapes/cylinder_geometry.h"
+#include "bagnold/dem/shapes/segment_closest_points.h"
 #include "bagnold/dem/shapes/sphere_chain_sphere_chain.h"
 #include "bagnold/dem/shapes/spherocylinder_spherocylinder.h"
 #include "bagnold/dem/shapes/superquadric_superquadric.h"
@@ -41,6 +43,13 @@ struct SpherocylinderBody {
   static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* /*state*/) {
     return shapes::spherocylinder_spherocylinder_contact(i, j);
   }
+  // The test of contact() that most pairs fail, inline (pair_contacts.h): axis segments further
+  // apart than r_i + r_j.
+  static bool proven_apart(const Posed& i, const Posed& j, const double* /*state*/) {
+    const shapes::SegmentParameters st =
+        shapes::segment_closest_points(i.centre, i.axis, i.half_length, j.centre, j.axis, j.half_length);
+    return !(i.radius + j.radius - norm((i.centre + st.s * i.axis) - (j.centre + st.t * j.axis)) > 0.0);
+  }
   static bool intersect(const Posed& i, const Posed& j) {
     return shapes::spherocylinder_spherocylinder_contact(i, j).touching;
   }
@@ -68,6 +77,12 @@ struct CylinderBody {
   Posed posed(const Vec3& centre, const Quaternion& q) const { return {centre, body_axis(q), half_length, radius}; }
   static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* state) {
     return shapes::track_cylinder_contact(i, j, state);
+  }
+  // Step 1 of track_cylinder_contact, inline (pair_contacts.h): the stored direction m still
+  // separates the pair, G(m) < 0.
+  static bool proven_apart(const Posed& i, const Posed& j, const double* state) {
+    const Vec3 m{state[0], state[1], state[2]};
+    return norm2(m) > 0.0 && shapes::cylinder_support(i, -m) + shapes::cylinder_support(j, m) < 0.0;
   }
   static bool intersect(const Posed& i, const Posed& j) { return shapes::cylinders_intersect(i, j); }
 };

@@ -23,6 +23,15 @@
 
 namespace bagnold::dem {
 
+// A shape whose narrow phase begins with a cheap test that proves most pairs apart can offer it
+// inline as Shape::proven_apart(i, j, state), the very test contact() makes first: the pair loop
+// then skips the call, and the ShapeContact it returns, for the commonest pair, one the bounding
+// spheres pass on that is apart (about 30% of a cylinder's shear step went to that call).
+template <class Shape>
+concept HasInlineRejection = requires(const typename Shape::Posed& b, const double* state) {
+  { Shape::proven_apart(b, b, state) } -> std::convertible_to<bool>;
+};
+
 template <class Shape>
 concept HasSubContacts = requires(const Shape& shape) {
   { shape.sub_contact_slots() } -> std::convertible_to<int>;
@@ -65,6 +74,11 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
                           double* pair_history, F&& apply) {
   constexpr int law_size = Law::history_size;
   if constexpr (!HasSubContacts<Shape>) {
+    if constexpr (HasInlineRejection<Shape>)
+      if (Shape::proven_apart(i.posed, j.posed, pair_history + law_size)) {
+        std::fill_n(pair_history, law_size, 0.0);  // as for a contact() that is not touching
+        return {};
+      }
     const shapes::ShapeContact sc = Shape::contact(i.posed, j.posed, pair_history + law_size);
     if (!sc.touching) {
       std::fill_n(pair_history, law_size, 0.0);  // contact lost: the law's history ends
