@@ -7,13 +7,16 @@
 //
 // A glued-sphere rod touches another through any number of sphere-sphere sub-contacts, each with
 // its own history of the law (the tangential spring of one sphere pair must not jump to another).
-// Its pair history is a table of Shape::sub_contact_slots() slots, each [key + 1, law history...],
-// key + 1 = 0 marking a free slot. Every step the touching sub-contacts find their slot by key,
+// Its pair history is the number of taken slots followed by a table of Shape::sub_contact_slots()
+// slots, each [key + 1, law history...], key + 1 = 0 marking a free slot. (The count lets a pair
+// with no sub-contact, nearly every pair of the list, be passed over by reading one double rather
+// than the first double of every slot: 12 slots of 4 doubles span 6 cache lines, and scanning them
+// was a fifth of a glued step.) Every step the touching sub-contacts find their slot by key,
 // slots whose sphere pair no longer touches are freed (their history ends, as a lost contact's
 // does), and new sub-contacts take free slots with a fresh history. A sub-contact that finds no
 // free slot (more sub-contacts than slots, far beyond the overlaps a run keeps) is still applied,
 // with a history that starts afresh every step, and is counted (ContactSums::contacts_without_history).
-// Slot tags are key + 1 stored as doubles: exact for keys below 2^53.
+// Slot tags and the count are integers stored as doubles: exact below 2^53.
 #include <algorithm>
 #include <array>
 #include <bitset>
@@ -41,20 +44,23 @@ concept HasSubContacts = requires(const Shape& shape) {
 template <class Law, class Shape>
 int pair_history_size(const Shape& shape) {
   if constexpr (HasSubContacts<Shape>)
-    return shape.sub_contact_slots() * (1 + Law::history_size);
+    return 1 + shape.sub_contact_slots() * (1 + Law::history_size);
   else
     return Law::history_size + Shape::history_size;
 }
 
 // Ends every contact of a pair whose bounding spheres are apart. A glued pair's free slots are
-// already zero (a slot is zeroed whole when freed), so only the taken ones are written: most pairs
-// of the list are apart, and zeroing all their slots every step was a tenth of a glued step.
+// already zero (a slot is zeroed whole when freed), so only the taken ones are written, and none
+// is looked at when the count says none is taken: most pairs of the list are apart, and zeroing
+// all their slots every step was a tenth of a glued step.
 template <class Law, class Shape>
 void clear_pair_history(const Shape& shape, double* pair_history) {
   if constexpr (HasSubContacts<Shape>) {
+    if (pair_history[0] == 0.0) return;
     constexpr int stride = 1 + Law::history_size;
     for (int slot = 0; slot < shape.sub_contact_slots(); ++slot)
-      if (double* h = pair_history + std::size_t(slot) * stride; h[0] != 0.0) std::fill_n(h, stride, 0.0);
+      if (double* h = pair_history + 1 + std::size_t(slot) * stride; h[0] != 0.0) std::fill_n(h, stride, 0.0);
+    pair_history[0] = 0.0;
   } else {
     std::fill_n(pair_history, pair_history_size<Law>(shape), 0.0);
   }
@@ -89,7 +95,8 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
   } else {
     constexpr int stride = 1 + law_size;
     const int slots = shape.sub_contact_slots();
-    const auto slot_history = [&](int slot) { return pair_history + std::size_t(slot) * stride; };
+    double& taken = pair_history[0];
+    const auto slot_history = [&](int slot) { return pair_history + 1 + std::size_t(slot) * stride; };
     // Sub-contacts come in the same order every step, so the search starts after the last slot found.
     int hint = 0;
     const auto find = [&](double tag) {
@@ -104,6 +111,7 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
       double* h = slot_history(slot);
       h[0] = double(key + 1);
       std::fill_n(h + 1, law_size, 0.0);
+      taken += 1.0;
       seen.set(std::size_t(slot));
       apply(rigid_pair_contact(c, i, j, mim, s, r_eff_cap, dt), h + 1);
       return true;
@@ -118,8 +126,12 @@ PairContactIssues for_each_pair_contact(const Shape& shape, const PosedBody<Shap
       seen.set(std::size_t(slot));
       apply(rigid_pair_contact(c, i, j, mim, s, r_eff_cap, dt), slot_history(slot) + 1);
     });
-    for (int slot = 0; slot < slots; ++slot)  // sphere pairs that no longer touch: history ends
-      if (!seen.test(std::size_t(slot)) && slot_history(slot)[0] != 0.0) std::fill_n(slot_history(slot), stride, 0.0);
+    if (taken > double(seen.count()))  // some sphere pairs no longer touch: their history ends
+      for (int slot = 0; slot < slots; ++slot)
+        if (!seen.test(std::size_t(slot)) && slot_history(slot)[0] != 0.0) {
+          std::fill_n(slot_history(slot), stride, 0.0);
+          taken -= 1.0;
+        }
     if (deferred == 0) return {};
     // New sub-contacts that found every slot taken: the freed slots, else a fresh history each step.
     int without_slot = 0;
