@@ -80,13 +80,8 @@ class SphereSimulation {
  private:
   // Spatial re-sort (the list and its history follow the particles), then a fresh list.
   void rebuild() {
-    if (order_ == Order::spatial && !particles_.radius.empty()) {
-      const double r_max = *std::max_element(particles_.radius.begin(), particles_.radius.end());
-      const std::vector<std::uint32_t> order = cell_order(particles_, box_.lengths(), 2.0 * r_max + list_.skin());
-      particles_.reorder(order);
-      if (list_.rows() == particles_.size() && list_.builds() > 0) list_.renumber(inverse_permutation(order));
-    }
-    list_.build(particles_, box_);
+    rebuild_in_spatial_order(list_, particles_, box_, order_ == Order::spatial,
+                             [this](const std::vector<std::uint32_t>& order) { particles_.reorder(order); });
   }
 
   void compute_forces(bool gather, double time) {

@@ -74,14 +74,8 @@ class RigidBodySimulation {
  private:
   // Spatial re-sort (the list and its pair histories follow the bodies), then a fresh list.
   void rebuild() {
-    ParticleStore& p = state_.bodies;
-    if (order_ == Order::spatial && !p.radius.empty()) {
-      const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
-      const std::vector<std::uint32_t> order = cell_order(p, box_.lengths(), 2.0 * r_max + list_.skin());
-      state_.reorder(order);
-      if (list_.rows() == p.size() && list_.builds() > 0) list_.renumber(inverse_permutation(order));
-    }
-    list_.build(p, box_);
+    rebuild_in_spatial_order(list_, state_.bodies, box_, order_ == Order::spatial,
+                             [this](const std::vector<std::uint32_t>& order) { state_.reorder(order); });
   }
 
   void compute_forces(bool gather) {
