@@ -79,7 +79,8 @@ if(NOT BAGNOLD_SANITIZE)
            ${CMAKE_SOURCE_DIR}/studies/continuum/chute.prm)
   set_tests_properties(cli.chute PROPERTIES LABELS invariants)
   add_test(NAME cli.chute_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_chute_progress.sh
-           $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/studies/continuum/chute.prm)
+           $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/studies/continuum/chute.prm
+           ${CMAKE_SOURCE_DIR}/studies/continuum_hopper/hopper.prm)
   set_tests_properties(cli.chute_progress PROPERTIES LABELS invariants)
   add_test(NAME cli.hopper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hopper_command.sh $<TARGET_FILE:bagnold>
            ${CMAKE_SOURCE_DIR}/studies/continuum_hopper/hopper.prm)

@@ -13,6 +13,7 @@
 #include "flow_summary.h"
 #include "hdf5_file.h"
 #include "output_folder.h"
+#include "solver_progress_display.h"
 
 namespace bagnold::app {
 
@@ -121,9 +122,13 @@ int hopper_command(const std::vector<std::string>& args, const std::string& comm
                                  : "no-slip",
                  run.rheology->description().c_str());
   continuum::HopperResult result;
+  // Progress on stderr from process 0 only: every nonlinear solve, of each grid-sequencing and adaptive step.
+  SolverProgressDisplay display("bagnold hopper", s.solver, false);
   try {
-    result = continuum::run_hopper(s, *run.rheology);
+    result = continuum::run_hopper(s, *run.rheology, root ? display.callbacks() : continuum::SolverProgress{});
+    display.finish();
   } catch (const continuum::NonlinearSolverFailure& e) {
+    display.finish();
     if (!root) return numerical_failure;
     std::cerr << "bagnold hopper: " << e.what()
               << "\nbagnold hopper: nothing written; try more iterations (Nonlinear solver/Max iterations), a larger "

@@ -228,16 +228,17 @@ HopperProblem<dim>::HopperProblem(const HopperSettings& s, const Rheology& rheol
 // started. Returns the problem solved on the mesh of `s`, with the statistics of its own solve.
 template <int dim>
 std::unique_ptr<HopperProblem<dim>> solve_sequenced(const HopperSettings& s, const Rheology& rheology,
-                                                    NonlinearSolverStatistics& statistics) {
+                                                    NonlinearSolverStatistics& statistics,
+                                                    const SolverProgress& progress) {
   std::unique_ptr<HopperProblem<dim>> coarser;
   if (s.grid_sequencing && s.refinement > 0) {
     HopperSettings coarse = s;
     --coarse.refinement;
-    coarser = solve_sequenced<dim>(coarse, rheology, statistics);
+    coarser = solve_sequenced<dim>(coarse, rheology, statistics, progress);
   }
   auto problem = std::make_unique<HopperProblem<dim>>(s, rheology, std::vector<std::vector<std::string>>{});
   if (coarser) problem->solver->set_initial_state(*coarser->solver);
-  statistics = problem->solver->solve(s.solver);
+  statistics = problem->solver->solve(s.solver, progress.iteration);
   return problem;
 }
 
@@ -267,7 +268,7 @@ std::vector<std::string> mark_for_refinement(HopperProblem<dim>& problem, double
 }
 
 template <int dim>
-HopperResult solve_hopper(const HopperSettings& s, const Rheology& rheology) {
+HopperResult solve_hopper(const HopperSettings& s, const Rheology& rheology, const SolverProgress& progress) {
   HopperResult result;
   const double bulk_density = s.solid_fraction * s.grains.density;
 
@@ -275,13 +276,13 @@ HopperResult solve_hopper(const HopperSettings& s, const Rheology& rheology) {
   // The graded mesh, then each adaptive step on the mesh refined where the last state marks it, from the
   // Newtonian flow or, with grid sequencing, from the interpolant of that state.
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<HopperProblem<dim>> problem = solve_sequenced<dim>(s, rheology, result.solver);
+  std::unique_ptr<HopperProblem<dim>> problem = solve_sequenced<dim>(s, rheology, result.solver, progress);
   std::vector<std::vector<std::string>> adaptive_marks;
   for (unsigned int step = 0; step < s.adaptive_refinement_steps; ++step) {
     adaptive_marks.push_back(mark_for_refinement(*problem, s.adaptive_refinement_fraction));
     auto refined = std::make_unique<HopperProblem<dim>>(s, rheology, adaptive_marks);
     if (s.grid_sequencing) refined->solver->set_initial_state(*problem->solver);
-    result.solver = refined->solver->solve(s.solver);
+    result.solver = refined->solver->solve(s.solver, progress.iteration);
     problem = std::move(refined);
   }
   const parallel::distributed::Triangulation<dim>& triangulation = problem->triangulation;
@@ -366,15 +367,15 @@ HopperResult solve_hopper(const HopperSettings& s, const Rheology& rheology) {
 
 }  // namespace
 
-HopperResult run_hopper(const HopperSettings& s, const Rheology& rheology) {
+HopperResult run_hopper(const HopperSettings& s, const Rheology& rheology, const SolverProgress& progress) {
   if (!(s.orifice_width > 0.0 && s.orifice_width < s.width))
     throw std::invalid_argument("the orifice must be narrower than the silo");
   if (!(s.half_angle > 0.0 && s.half_angle <= 90.0))
     throw std::invalid_argument("the hopper half-angle must lie in (0, 90] degrees");
   if (!(hopper_wedge_height(s) + 0.5 * s.orifice_width <= s.height))
     throw std::invalid_argument("the wedge (height (width - D) / (2 tan theta)) must end at least D/2 below the top");
-  if (s.dimension == 2) return solve_hopper<2>(s, rheology);
-  if (s.dimension == 3) return solve_hopper<3>(s, rheology);
+  if (s.dimension == 2) return solve_hopper<2>(s, rheology, progress);
+  if (s.dimension == 3) return solve_hopper<3>(s, rheology, progress);
   throw std::invalid_argument("the hopper is solved in 2 or 3 dimensions, not " + std::to_string(s.dimension));
 }
 

@@ -34,6 +34,7 @@
 #include "bagnold/continuum/coulomb_wall.h"
 #include "bagnold/continuum/nonlinear_solver_control.h"
 #include "bagnold/continuum/rheology.h"
+#include "bagnold/continuum/solver_progress.h"
 
 namespace bagnold::continuum {
 
@@ -97,7 +98,7 @@ struct HopperResult {
 /// whole result (discharge rate, samples and counts are global). Throws std::invalid_argument for a geometry
 /// that cannot be meshed (D not below the width, a wedge not below the top), NonlinearSolverFailure when the
 /// iteration does not converge (nothing is written then).
-HopperResult run_hopper(const HopperSettings& settings, const Rheology& rheology);
+HopperResult run_hopper(const HopperSettings& settings, const Rheology& rheology, const SolverProgress& progress = {});
 
 /// Height of the wedge under the vertical section, (width - D) / (2 tan theta); 0 for a flat bottom.
 double hopper_wedge_height(const HopperSettings& settings);
