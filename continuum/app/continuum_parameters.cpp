@@ -68,7 +68,8 @@ void declare_solver_parameters(cli::ParameterHandler& prm, const std::string& ne
                     "Jacobian for an increasing mu(I) (its tangent eta nu is positive); ASPECT's 0.9 makes Newton "
                     "converge only linearly at low I.");
   prm.declare_entry("Max line search steps", "10", Pattern::integer(0, 60),
-                    "Halvings of a Newton step before it is replaced by a Picard step.");
+                    "Halvings of a Newton step before it is replaced by a Picard step, which gets as many; a step "
+                    "is taken only if it reduces the residual.");
   prm.leave_subsection();
 
   prm.enter_subsection("Linear solver");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "bagnold/cli/command_line.h"
 #include "bagnold/continuum/nonlinear_solver_control.h"
@@ -22,7 +23,10 @@ void write_solver_and_validity(Hdf5File& f, const FlowResult& r, continuum::Line
   f.write("/solver/picard_iterations", r.solver.picard_iterations, "1");
   f.write("/solver/newton_iterations", r.solver.newton_iterations, "1");
   f.write("/solver/line_search_halvings", r.solver.line_search_halvings, "1");
+  f.write("/solver/rejected_newton_steps", r.solver.rejected_newton_steps, "1");
   f.write("/solver/linear_iterations", r.solver.linear_iterations, "1");
+  f.write("/solver/linear_iteration_history", std::vector<double>(r.solver.linear_iteration_history.begin(),
+                                                                  r.solver.linear_iteration_history.end()), "1");
   f.write("/solver/relative_residual", r.solver.relative_residual(), "1");
   f.write("/solver/reference_residual", r.solver.reference_residual);
   f.write("/solver/residual_history", r.solver.residual_history, "1");

@@ -76,7 +76,10 @@ ChuteResult solve_chute(const ChuteSettings& settings, const MuOfIRheology& rheo
       result.solver.picard_iterations += s.picard_iterations;
       result.solver.newton_iterations += s.newton_iterations;
       result.solver.line_search_halvings += s.line_search_halvings;
+      result.solver.rejected_newton_steps += s.rejected_newton_steps;
       result.solver.linear_iterations += s.linear_iterations;
+      result.solver.linear_iteration_history.insert(result.solver.linear_iteration_history.end(),
+                                                    s.linear_iteration_history.begin(), s.linear_iteration_history.end());
       result.solver.reference_residual = s.reference_residual;
       result.solver.residual_history = s.residual_history;
       result.solver.converged = s.converged;

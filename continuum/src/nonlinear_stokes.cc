@@ -368,6 +368,16 @@ double NonlinearStokesSolver<dim>::residual_norm(const TrilinosWrappers::MPI::Bl
 // out) to a loose tolerance. FGMRES is used because this inner CG makes the preconditioner vary from one
 // application to the next. Everything here is independent of the partition except the AMG hierarchy, so
 // the iteration counts, not the converged solution, change with the number of processes.
+//
+// Measured on the chute (FGMRES iterations per linear solve, Refinement 4, 5, 6, i.e. 4.9e3 to 7.5e4 unknowns): 29,
+// 30, 35 for the Picard systems and 71, 87, 106 for the Newton ones (at Refinement 6 the same total on 2 processes).
+// At Refinement 3 it takes 1 or 2: the coarse AMG is then all but an exact solve. ASPECT's variant, the AMG built on
+// a component-diagonal Picard matrix 2 eta (eps(phi_i) : eps(phi_j)) instead of the Newton A block, took 15-30% more
+// at every size; adding the SPD-limited Newton term to it did not beat A itself. The growth is mild at a fixed
+// viscosity contrast; the contrast is what limits this preconditioner: the hopper's dead zones and free-fall region
+// (eta from mu p_min / gamma_dot to mu p / gamma_r, by our estimate a contrast of about 1e6 at the default
+// regularisation) leave FGMRES unconverged after 1000 iterations, and with 100 times larger gamma_r and p_min it
+// needs 41-183 per solve at Refinement 0 and again fails at Refinement 1.
 namespace {
 
 class BlockTriangularPreconditioner {
@@ -513,9 +523,14 @@ double newton_forcing_term(const std::vector<double>& residuals, double previous
 //    pressure of the right size.
 // 2. Picard iterations (eta frozen) until the relative residual drops below the switch tolerance, or at most
 //    `max_picard_iterations` of them: the fixed point converges from far away, if only linearly.
-// 3. Newton iterations with a backtracking line search on the residual norm (step-57). If no step length
-//    down to 2^-max_line_search_steps reduces the residual, the step is rejected and one Picard step is taken
-//    instead.
+// 3. Newton iterations with a backtracking line search on the residual norm (step-57): the step lengths
+//    1, 1/2, ..., 2^-max_line_search_steps are tried in turn, and the first that reduces the residual by the
+//    sufficient-decrease (Armijo) factor 1 - 1e-4 t is taken. With the exact Jacobian and an accurate linear
+//    solve the Newton step is a descent direction of |R|^2, so a short enough step always passes; where none of
+//    the tried ones does (a state so far from the solution that the viscosity changes by orders of magnitude
+//    along the step), the Newton step is rejected and a Picard step is taken instead, with the same line
+//    search: the iteration never moves to a state with a larger residual. If the Picard step cannot reduce
+//    the residual either, the iteration has stalled and says so.
 // The residual is measured relative to that of the steady problem at rest (the load). On failure the
 // exception carries the residual history, and the caller must not use the state.
 template <int dim>
@@ -555,7 +570,9 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(
 
   const auto solve_linearised_system = [&] {
     try {
-      statistics.linear_iterations += solve_linear_system(update);
+      const unsigned int iterations = solve_linear_system(update);
+      statistics.linear_iterations += iterations;
+      statistics.linear_iteration_history.push_back(iterations);
     } catch (const SolverControl::NoConvergence& e) {
       std::ostringstream why;
       why << "stopped: the linear solver did not converge in " << e.last_step << " iterations (residual "
@@ -571,6 +588,21 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(
     state_ += update;
   }
 
+  // The first step length along `update` that gives sufficient decrease, if any; the state moves there.
+  const auto line_search = [&](double relative) {
+    double step = 1.0;
+    for (unsigned int halving = 0; halving <= settings.max_line_search_steps; ++halving, step *= 0.5) {
+      trial = state_;
+      trial.add(step, update);
+      if (residual_norm(trial) / statistics.reference_residual < (1.0 - 1e-4 * step) * relative) {
+        state_ = trial;
+        return true;
+      }
+      ++statistics.line_search_halvings;
+    }
+    return false;
+  };
+
   bool newton_rejected = false, newton = false;
   for (unsigned int iteration = 0;; ++iteration) {
     const double relative = residual_norm(state_) / statistics.reference_residual;
@@ -582,31 +614,29 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(
     if (relative <= settings.tolerance) break;
     if (iteration == settings.max_iterations) throw failure("did not converge");
 
-    newton = !newton_rejected && (relative < settings.newton_switch_tolerance ||
-                                             statistics.picard_iterations >= settings.max_picard_iterations);
+    const bool fallback = newton_rejected;
+    newton = !fallback && (relative < settings.newton_switch_tolerance ||
+                           statistics.picard_iterations >= settings.max_picard_iterations);
     linear_tolerance_ = newton ? newton_forcing_term(statistics.residual_history, linear_tolerance_, settings)
                                : settings.linear_tolerance;
     assemble(state_, newton ? Linearization::newton : Linearization::picard, true);
     solve_linearised_system();
     newton_rejected = false;
-    if (!newton) {
+    if (!newton && !fallback) {  // the warm-up: the fixed-point iteration, undamped
       state_ += update;
       ++statistics.picard_iterations;
       continue;
     }
-
-    ++statistics.newton_iterations;
-    double step = 1.0;
-    for (unsigned int halving = 0; halving <= settings.max_line_search_steps; ++halving, step *= 0.5) {
-      trial = state_;
-      trial.add(step, update);
-      if (residual_norm(trial) / statistics.reference_residual < (1.0 - 1e-4 * step) * relative) {
-        state_ = trial;
-        break;
-      }
-      ++statistics.line_search_halvings;
-      if (halving == settings.max_line_search_steps) newton_rejected = true;
+    if (newton) {
+      ++statistics.newton_iterations;
+      newton_rejected = !line_search(relative);
+      if (newton_rejected) ++statistics.rejected_newton_steps;
+      continue;
     }
+    ++statistics.picard_iterations;
+    if (!line_search(relative))
+      throw failure("stalled: neither the Newton step nor the Picard step reduces the residual, at any step length "
+                    "down to 2^-" + std::to_string(settings.max_line_search_steps));
   }
   statistics.converged = true;
   has_state_ = true;

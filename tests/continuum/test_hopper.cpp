@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "bagnold/continuum/hopper_flow.h"
 #include "../support/mpi_environment.h"
@@ -130,6 +133,37 @@ TEST(Hopper, SteepWedgeHopperDischargesFasterThanTheFlatSilo) {
 TEST(Hopper, NonConvergenceReportsTheResidualHistoryAndWritesNothing) {
   bagnold::test::expect_non_convergence_reported_and_nothing_written(
       coarse_silo(), "hopper", [](const auto& s) { bc::run_hopper(s, glass_beads(s)); });
+}
+
+// The line search never moves to a state with a larger residual. Newton starts at once (no Picard warm-up)
+// from the Newtonian flow, and each step may be halved only once, so that Newton steps fail the
+// sufficient-decrease test and are replaced by Picard steps, which are line-searched too. In this silo, 12.5 D
+// high with the orifice rim graded three times, the former undamped Picard fallback raised the relative
+// residual seven times (first from 0.409 to 0.438, in iteration 10). Now each Picard step either reduces the
+// residual or, if neither step does at either length, the iteration stops and says it has stalled. A
+// rejected Newton step leaves the state, hence the residual, as it was, so the history may repeat an entry
+// but never grow.
+TEST(Hopper, LineSearchNeverAcceptsAStepThatRaisesTheResidual) {
+  bc::HopperSettings s = coarse_silo();
+  s.height = 12.5 * s.orifice_width;
+  s.orifice_refinement = 3;
+  s.solver.max_picard_iterations = 0;
+  s.solver.max_line_search_steps = 1;
+  bc::NonlinearSolverStatistics statistics;
+  try {
+    statistics = bc::run_hopper(s, glass_beads(s)).solver;
+  } catch (const bc::NonlinearSolverFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("stalled: neither the Newton step nor the Picard step"), std::string::npos)
+        << e.what();
+    statistics = e.statistics();
+  }
+  const std::vector<double>& history = statistics.residual_history;
+  std::printf("%zu iterations, %u Newton steps rejected, %u damped Picard steps, relative residual %.2e\n",
+              history.size() - 1, statistics.rejected_newton_steps, statistics.picard_iterations,
+              statistics.relative_residual());
+  EXPECT_GE(statistics.picard_iterations, 1u);  // fallbacks that did reduce the residual
+  EXPECT_GE(statistics.rejected_newton_steps, statistics.picard_iterations);
+  for (std::size_t k = 1; k < history.size(); ++k) EXPECT_LE(history[k], history[k - 1]) << "iteration " << k;
 }
 
 // Geometries that cannot be meshed are refused before any work.

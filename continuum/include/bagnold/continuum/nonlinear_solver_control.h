@@ -34,7 +34,8 @@ struct NonlinearSolverSettings {
   /// (a decreasing fitted curve); ASPECT's 0.9 also cuts tangents below 0.1 eta, i.e. every state with
   /// nu < 0.1 (low I), and Newton then converges only linearly (rate ~0.8 in the chute start-up).
   double spd_safety_factor = 1.0;
-  unsigned int max_line_search_steps = 10;  ///< step halvings before a Newton step is given up for a Picard step
+  /// step halvings of the line search before a Newton step is given up for a Picard step (which gets as many)
+  unsigned int max_line_search_steps = 10;
   LinearSolver linear_solver = LinearSolver::direct;
   double linear_tolerance = 1e-8;           ///< iterative: residual reduction of each linear solve
   /// iterative: Newton steps solve their linear system only as accurately as the nonlinear residual's
@@ -53,7 +54,13 @@ struct NonlinearSolverStatistics {
   unsigned int picard_iterations = 0;
   unsigned int newton_iterations = 0;
   unsigned int line_search_halvings = 0;
+  /// Newton steps that no tried step length let reduce the residual; each was replaced by a Picard step with
+  /// the same line search.
+  unsigned int rejected_newton_steps = 0;
   unsigned int linear_iterations = 0;  ///< FGMRES iterations of all linear solves (0 for the direct solver)
+  /// FGMRES iterations of each linear solve in turn (the Newtonian start's first, if there was one): how the
+  /// preconditioner copes as the mesh is refined or the iteration moves from Picard to Newton.
+  std::vector<unsigned int> linear_iteration_history;
   double reference_residual = 0.0;  ///< residual norm of the steady problem at rest (the load): the divisor
   std::vector<double> residual_history;
   double relative_residual() const { return residual_history.empty() ? 0.0 : residual_history.back(); }
