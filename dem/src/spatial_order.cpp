@@ -8,8 +8,11 @@ std::vector<std::uint32_t> cell_order(const ParticleStore& particles, const Vec3
   const std::size_t n = particles.size();
   const int nx = std::max(1, int(L.x / cell_width)), ny = std::max(1, int(L.y / cell_width)),
             nz = std::max(1, int(L.z / cell_width));
+  // Clamped before the conversion to int: a position thrown out of the box (or not finite) by an
+  // unstable step must reach the list build, which names it, without undefined behaviour here.
   const auto bin = [](double x, double length, int cells) {
-    return std::clamp(int(x / length * cells), 0, cells - 1);
+    const double c = x / length * cells;
+    return c >= 0.0 ? (c < cells ? int(c) : cells - 1) : 0;
   };
   // Counting sort by cell, stable.
   std::vector<std::uint32_t> cell(n), start(std::size_t(nx) * ny * nz + 1, 0);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 #include <utility>
@@ -77,6 +78,19 @@ TEST(SpatialOrder, CellOrderSortsByCellAndIsStable) {
   }
   const std::vector<std::uint32_t> inverse = inverse_permutation(order);
   for (std::uint32_t k = 0; k < order.size(); ++k) EXPECT_EQ(inverse[order[k]], k);
+}
+
+TEST(SpatialOrder, PositionsThrownOutOfTheBoxAreBinnedAtItsEdges) {
+  // An unstable step can leave a position outside the box or not finite; the order must still be
+  // a permutation (the list build then names the particle), with no undefined conversion to int
+  // (the sanitizer build's float-cast-overflow check).
+  Packing gas = bagnold::test::random_gas(50, 0.2, d, 1.0, 4);
+  gas.particles.position[3].y = std::numeric_limits<double>::quiet_NaN();
+  gas.particles.position[7].x = 1e300;
+  gas.particles.position[9].z = -1e300;
+  std::vector<std::uint32_t> order = cell_order(gas.particles, gas.box_lengths, 1.5 * d);
+  std::sort(order.begin(), order.end());
+  for (std::uint32_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k) << "a permutation";
 }
 
 TEST(SpatialOrder, ReorderMovesEveryAttribute) {
