@@ -31,8 +31,10 @@ add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-
 # PETSc are not built with the sanitizers, and a sanitized solve would take minutes.
 option(BAGNOLD_SANITIZE "Build with -fsanitize=address,undefined, without the deal.II parts" OFF)
 if(BAGNOLD_SANITIZE)
+  # -g1 (line tables) overrides the build type's -g: the reports' stack traces need only files and
+  # lines, and full debug info costs compile time and memory in every translation unit.
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+                      -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 

@@ -16,7 +16,9 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(invariants)
-add_subdirectory(validation)
+if(NOT BAGNOLD_SANITIZE)  # .ci/sanitize runs unit, invariants and fuzz only
+  add_subdirectory(validation)
+endif()
 add_subdirectory(fuzz)
 if(NOT BAGNOLD_SANITIZE)  # the deal.II parts are not built with the sanitizers
   add_subdirectory(continuum)
