@@ -60,7 +60,8 @@ void NeighborList::renumber(const std::vector<std::uint32_t>& new_index) {
               [](const Pair& p, const Pair& q) { return p.j < q.j; });
     for (std::uint32_t k = row_begin[r]; k < row_begin[r + 1]; ++k) {
       neighbor[k] = pairs[k].j;
-      std::copy_n(&history_[std::size_t(pairs[k].old_slot) * h], h, &history[std::size_t(k) * h]);
+      // Pointers, not elements: a law without history (h = 0) has an empty history to index.
+      std::copy_n(history_.data() + std::size_t(pairs[k].old_slot) * h, h, history.data() + std::size_t(k) * h);
     }
   }
   std::vector<Vec3> displacement(n);

@@ -141,6 +141,22 @@ TEST(NeighborListRenumber, RemovedParticlesTakeTheirPairsAlong) {
   EXPECT_EQ(pairs_by_tag(t.list, t.gas.particles), expected);
 }
 
+// A contact law without history (frictionless spheres) keeps none: renumbering moves the pairs alone
+// (it used to take a reference into the empty history, which the sanitizer build reports).
+TEST(NeighborListRenumber, ListWithoutHistoryFollowsAPermutation) {
+  Packing gas = bagnold::test::random_gas(600, 0.3, d, 1.0, 5);
+  const LeesEdwardsBox box{gas.box_lengths, 100.0};
+  NeighborList list{0, 0.3 * d};
+  list.build(gas.particles, box);
+  const auto before = pairs_by_tag(list, gas.particles);
+  ASSERT_GT(before.size(), 1000u);
+  const std::vector<std::uint32_t> order = cell_order(gas.particles, gas.box_lengths, 1.3 * d);
+  gas.particles.reorder(order);
+  list.renumber(inverse_permutation(order));
+  EXPECT_EQ(pairs_by_tag(list, gas.particles), before);
+  EXPECT_TRUE(list.history().empty());
+}
+
 TEST(NeighborListRenumber, RejectsAMapOfTheWrongSize) {
   TaggedList t;
   EXPECT_THROW(t.list.renumber(std::vector<std::uint32_t>(3, 0)), std::invalid_argument);
