@@ -4,6 +4,8 @@
 // The scene has every kind of wall, moving ones among them, and spheres sliding across a bumpy
 // triangle mesh, so that mesh contacts move from triangle to triangle and hand their springs over.
 // The sphere pair loop runs on one thread in every run: only the wall loop's threads change.
+// The same for rigid bodies (walls/rigid_wall_contacts.h): cylinders falling onto the turning bumpy
+// mesh, tumbling, against the plane and the belt (cone walls do not take rigid bodies).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +14,9 @@
 #include "../support/glass.h"
 #include "bagnold/dem/contact/presets.h"
 #include "bagnold/dem/gravity.h"
+#include "bagnold/dem/rigid/rigid_body_simulation.h"
 #include "bagnold/dem/sphere_simulation.h"
+#include "bagnold/dem/walls/rigid_wall_contacts.h"
 #include "bagnold/dem/walls/wall_contacts.h"
 
 namespace {
@@ -37,13 +41,13 @@ TriangleMesh bumpy_floor(int n) {
   return weld(soup);
 }
 
-std::vector<Wall> walls() {
+std::vector<Wall> walls(double mesh_reach = r) {
   WallMotion turning;  // the floor turns slowly about the vertical through the box's centre
   turning.angular_velocity = {0, 2.0, 0};
   turning.pivot = {0.5 * L, 0, 0.5 * L};
   WallMotion sliding;  // a belt
   sliding.velocity = {0, 0, 0.05};
-  return {Wall{MeshWall(bumpy_floor(16), r), turning},
+  return {Wall{MeshWall(bumpy_floor(16), mesh_reach), turning},
           Wall{PlaneWall{{2 * d, 0, 0}, {1, 0, 0}}},
           Wall{RectangleWall{{L - 1.5 * d, floor_y + 2 * d, 0.5 * L}, {0, 2 * d, 0}, {0, 0, 0.5 * L}}, sliding},
           Wall{ConeWall{{0.5 * L, 0, 0.5 * L}, {0, 1, 0}, 0.0, 0.4 * L, H, 0.4 * L}}};
@@ -105,6 +109,65 @@ TEST(WallContactThreads, OneTwoAndThreeThreadsGiveBitwiseEqualTrajectoriesAndLoa
     expect_bitwise(many.loads.force, one.loads.force, "wall load");
     EXPECT_EQ(many.loads.contacts, one.loads.contacts);
     EXPECT_EQ(many.loads.max_overlap_ratio, one.loads.max_overlap_ratio);
+    EXPECT_EQ(many.history_entries, one.history_entries);
+  }
+}
+
+struct RigidOutcome {
+  RigidBodyStore bodies;
+  WallLoads loads;
+  std::size_t history_entries;
+  std::vector<int> steps_loaded;
+};
+
+// 40 rods (true cylinders, AR 2) of random orientation and spin just above the floor, pressed onto
+// it by a strong gravity, for 3000 steps.
+RigidOutcome run_rigid(int wall_threads) {
+  const auto shape = CylinderBody::from_equivalent_diameter(d, 2.0);
+  const double R = shape.bounding_radius(), spacing = 2.05 * R;
+  RigidBodyStore s;
+  s.inertia = shape.principal_inertia(2500.0);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // Layers of 5 x 5 from the plane (x = 2 d) to the belt (x = L - 1.5 d), the outer columns
+  // moving towards them.
+  for (int k = 0; s.size() < 40; ++k) {
+    const Vec3 x{2 * d + R + (k % 5) * spacing, floor_y + 0.2 * d + R + (k / 25) * spacing, 2 * d + R + (k / 5 % 5) * spacing};
+    s.add_body(x, normalized(Quaternion{u(rng), u(rng), u(rng), u(rng)}), 2500.0 * shape.volume(), R);
+    s.bodies.velocity.back() = {(k % 5 == 0 ? -0.5 : (k % 5 == 4 ? 0.5 : 0.3 * u(rng))), -0.3 + 0.1 * u(rng), 0.3 * u(rng)};
+    s.set_angular_velocity(s.size() - 1, {300 * u(rng), 300 * u(rng), 300 * u(rng)});
+  }
+  const auto law = std::get<HertzMindlin>(make_contact_law(NormalModel::hertz, bagnold::test::glass(0.3, 0.4), 0));
+  RigidBodySimulation<CylinderBody, HertzMindlin> sim(std::move(s), shape, LeesEdwardsBox({L, H, L}, 0.0), law, 5e-7,
+                                                      0.2 * d, 1);
+  std::vector<Wall> rigid_walls = walls(R);
+  rigid_walls.pop_back();  // the cone
+  auto contacts = std::make_shared<RigidWallContacts<CylinderBody, HertzMindlin>>(rigid_walls, shape, law, wall_threads);
+  const Gravity gravity{{0, -1000.0, 0}};
+  auto loaded = std::make_shared<std::vector<int>>(contacts->walls().size());
+  sim.add_external_force([contacts, gravity, loaded](RigidBodyStore& b, double t) {
+    contacts->apply(b, 5e-7, t);
+    gravity.apply(b.bodies);
+    for (std::size_t w = 0; w < loaded->size(); ++w) (*loaded)[w] += norm(contacts->loads().force[w]) > 0.0;
+  });
+  for (int k = 0; k < 3000; ++k) sim.step();
+  return {sim.state(), contacts->loads(), contacts->history_entries(), *loaded};
+}
+
+TEST(WallContactThreads, RigidBodiesGiveBitwiseEqualTrajectoriesAndLoadsOnOneTwoAndThreeThreads) {
+  const RigidOutcome one = run_rigid(1);
+  // Not vacuous: at the end a third of the rods lie on the mesh with springs (measured 15 contacts),
+  // and every wall was touched through the run.
+  EXPECT_GT(one.loads.contacts, 10u);
+  EXPECT_GT(one.history_entries, 10u);
+  for (std::size_t w = 0; w < one.steps_loaded.size(); ++w) EXPECT_GT(one.steps_loaded[w], 100) << "wall " << w;
+  for (int threads : {2, 3}) {
+    const RigidOutcome many = run_rigid(threads);
+    expect_bitwise(many.bodies.bodies.position, one.bodies.bodies.position, "position");
+    expect_bitwise(many.bodies.bodies.velocity, one.bodies.bodies.velocity, "velocity");
+    expect_bitwise(many.bodies.angular_momentum, one.bodies.angular_momentum, "angular momentum");
+    expect_bitwise(many.loads.force, one.loads.force, "wall load");
+    EXPECT_EQ(many.loads.contacts, one.loads.contacts);
     EXPECT_EQ(many.history_entries, one.history_entries);
   }
 }

@@ -90,11 +90,8 @@ MeshWall::MeshWall(TriangleMesh mesh, double reach) {
 void MeshWall::touches(const Vec3& x, double r, std::vector<MeshTouch>& out) const {
   const Data& d = *data_;
   if (r > d.reach) throw std::invalid_argument("a sphere larger than the mesh wall's reach asked for its contacts");
-  const Vec3 u = (1.0 / d.cell) * (x - d.origin);
-  // Written so that a NaN (a sphere at NaN, or 0 * inf for a grid of one infinite cell) is outside too:
-  // converting it to an index would be undefined.
-  if (!(u.x >= 0 && u.y >= 0 && u.z >= 0 && u.x < d.nx && u.y < d.ny && u.z < d.nz)) return;
-  const std::size_t c = (std::size_t(u.y) * d.nz + std::size_t(u.z)) * d.nx + std::size_t(u.x);
+  std::size_t c;
+  if (!cell_index(x, c)) return;
 
   struct Candidate {
     double dist2;

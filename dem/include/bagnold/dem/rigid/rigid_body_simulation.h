@@ -7,6 +7,7 @@
 // by the shape's narrow-phase state (the cylinder's tracked direction), or the sub-contact slots of
 // glued spheres (pair_contacts.h).
 #include <functional>
+#include <vector>
 
 #include "bagnold/dem/rigid/rigid_body_verlet.h"
 #include "bagnold/dem/rigid/rigid_contact_force_loop.h"
@@ -21,7 +22,7 @@ class RigidBodySimulation {
       : state_(std::move(bodies)), shape_(shape), box_(box), law_(law),
         list_(pair_history_size<Law>(shape), skin, threads), dt_(dt), threads_(threads) {
     list_.build(state_.bodies, box_);
-    compute_forces(false);
+    compute_forces(false, 0.0);
   }
 
   // As SphereSimulation::step: `before_forces` sees the state the forces are computed from.
@@ -30,7 +31,7 @@ class RigidBodySimulation {
     rigid_body_verlet_first_half(state_, box_, list_, dt_, threads_);
     if (list_.needs_rebuild(box_)) list_.build(state_.bodies, box_);
     if (before_forces) before_forces(*this);
-    compute_forces(gather);
+    compute_forces(gather, double(steps_ + 1) * dt_);
     rigid_body_verlet_second_half(state_, dt_, threads_);
     ++steps_;
   }
@@ -49,6 +50,13 @@ class RigidBodySimulation {
     steps_ = steps;
   }
 
+  // External forces and torques (walls, gravity), added after the contact forces in the order added,
+  // as SphereSimulation::add_external_force: each gets the bodies and the time t = steps * dt.
+  void add_external_force(std::function<void(RigidBodyStore&, double)> f) {
+    f(state_, double(steps_) * dt_);
+    external_forces_.push_back(std::move(f));
+  }
+
   const RigidBodyStore& state() const { return state_; }
   RigidBodyStore& state() { return state_; }
   // The centre-of-mass columns, as the sphere path's particles() (stresses, temperature).
@@ -62,12 +70,13 @@ class RigidBodySimulation {
   std::uint64_t steps() const { return steps_; }
 
  private:
-  void compute_forces(bool gather) {
+  void compute_forces(bool gather, double time) {
     if (gather)
       compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
     else
       compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_,
                                                       nullptr);
+    for (auto& f : external_forces_) f(state_, time);
   }
 
   RigidBodyStore state_;
@@ -77,6 +86,7 @@ class RigidBodySimulation {
   NeighborList list_;
   ForceScratch scratch_;
   ContactSums sums_;
+  std::vector<std::function<void(RigidBodyStore&, double)>> external_forces_;
   double dt_;
   int threads_;
   std::uint64_t steps_ = 0;

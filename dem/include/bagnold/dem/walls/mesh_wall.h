@@ -51,6 +51,15 @@ class MeshWall {
   const std::uint32_t* neighbours_begin(std::uint32_t t) const { return &data_->adjacent[data_->adjacent_begin[t]]; }
   const std::uint32_t* neighbours_end(std::uint32_t t) const { return &data_->adjacent[data_->adjacent_begin[t + 1]]; }
 
+  // Calls f(t) for every triangle t binned in the grid cell of x, in ascending order: all those
+  // within reach() of x, and some farther (rigid bodies' candidates: walls/rigid_wall_contacts.h).
+  template <class F>
+  void for_each_triangle_near(const Vec3& x, F&& f) const {
+    std::size_t c;
+    if (!cell_index(x, c)) return;
+    for (std::uint32_t k = data_->cell_begin[c]; k < data_->cell_begin[c + 1]; ++k) f(data_->cell_triangles[k]);
+  }
+
   const TriangleMesh& mesh() const { return data_->mesh; }
   double reach() const { return data_->reach; }
 
@@ -65,6 +74,16 @@ class MeshWall {
     std::vector<std::uint32_t> cell_begin, cell_triangles;  // CSR
   };
   std::shared_ptr<const Data> data_;  // shared: walls are copied by value
+
+  // The grid cell of x; false outside the grid. Written so that a NaN (a centre at NaN, or 0 * inf
+  // for a grid of one infinite cell) is outside too: converting it to an index would be undefined.
+  bool cell_index(const Vec3& x, std::size_t& c) const {
+    const Data& d = *data_;
+    const Vec3 u = (1.0 / d.cell) * (x - d.origin);
+    if (!(u.x >= 0 && u.y >= 0 && u.z >= 0 && u.x < d.nx && u.y < d.ny && u.z < d.nz)) return false;
+    c = (std::size_t(u.y) * d.nz + std::size_t(u.z)) * d.nx + std::size_t(u.x);
+    return true;
+  }
 };
 
 // A mesh at time t of its motion: the sphere centre is carried back to the mesh's position at t = 0,

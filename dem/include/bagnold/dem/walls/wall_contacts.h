@@ -16,10 +16,7 @@
 // the two parallel phases, serially, in a pass over the contacts found (few against the distance
 // tests of every particle with every wall). The walls' loads are summed afterwards, serially, in
 // particle order. Trajectories and loads are therefore bitwise the same for every thread count.
-#include <omp.h>
-
 #include <algorithm>
-#include <exception>
 #include <vector>
 
 #include "bagnold/dem/contact/geometry.h"
@@ -27,6 +24,9 @@
 #include "bagnold/dem/thread_blocks.h"
 #include "bagnold/dem/walls/wall.h"
 #include "bagnold/dem/walls/wall_contact_history.h"
+#include "bagnold/dem/walls/wall_contact_law.h"
+#include "bagnold/dem/walls/wall_contact_phases.h"
+#include "bagnold/dem/walls/wall_history_attachment.h"
 
 namespace bagnold::dem {
 
@@ -54,8 +54,8 @@ class WallContacts {
     const ThreadBlocks blocks = equal_blocks(p.size(), threads_);
     found_.resize(std::size_t(blocks.count()));
     history_.begin();
-    run_phases(
-        blocks, [&](int b) { find_touches(p, blocks.first(b), blocks.last(b), found_[std::size_t(b)]); },
+    run_wall_contact_phases(
+        blocks, errors_, [&](int b) { find_touches(p, blocks.first(b), blocks.last(b), found_[std::size_t(b)]); },
         [&] {
           for (auto& block : found_) attach_history(p, block);
         },
@@ -90,43 +90,6 @@ class WallContacts {
     Vec3 force;
   };
 
-  // Runs find(b) for every block, then serial(), then evaluate(b) for every block, in one parallel
-  // region (one fork and join per evaluation). An exception must not leave an OpenMP region: the
-  // exception of the first block that threw (in block order) is rethrown after it, and once one
-  // has thrown no later phase runs.
-  template <class Find, class Serial, class Evaluate>
-  void run_phases(const ThreadBlocks& blocks, Find&& find, Serial&& serial, Evaluate&& evaluate) {
-    if (blocks.count() == 1) {  // no parallel region to open and close
-      find(0);
-      serial();
-      evaluate(0);
-      return;
-    }
-    errors_.assign(std::size_t(blocks.count()) + 1, nullptr);  // the last for the serial phase
-    const auto guarded = [&](std::size_t slot, auto&& f) {
-      try {
-        f();
-      } catch (...) {
-        errors_[slot] = std::current_exception();
-      }
-    };
-    const auto failed = [&] { return std::any_of(errors_.begin(), errors_.end(), [](const auto& e) { return bool(e); }); };
-#pragma omp parallel num_threads(blocks.count())
-    {
-      const int stride = omp_get_num_threads();
-      for (int b = omp_get_thread_num(); b < blocks.count(); b += stride) guarded(std::size_t(b), [&] { find(b); });
-#pragma omp barrier
-#pragma omp single
-      if (!failed()) guarded(errors_.size() - 1, serial);
-      // (the end of single is a barrier)
-      if (!failed())
-        for (int b = omp_get_thread_num(); b < blocks.count(); b += stride)
-          guarded(std::size_t(b), [&] { evaluate(b); });
-    }
-    for (const std::exception_ptr& e : errors_)
-      if (e) std::rethrow_exception(e);
-  }
-
   // The touches of particles [first, last), wall by wall.
   void find_touches(const ParticleStore& p, std::size_t first, std::size_t last, std::vector<Pending>& out) const {
     out.clear();
@@ -150,30 +113,16 @@ class WallContacts {
           placed_[w]);
   }
 
-  // The springs of each contact. A mesh's contacts with one particle (consecutive in `found`) look
-  // up their continuing contacts first and create the new ones after, so that a new contact may take
-  // over the springs of a neighbouring triangle's contact that ended (wall_contact_history.h).
+  // The springs of each contact (wall_history_attachment.h); a new mesh contact may inherit those of
+  // a triangle sharing a vertex with its own.
   void attach_history(const ParticleStore& p, std::vector<Pending>& found) {
-    if constexpr (Law::history_size > 0) {
-      for (std::size_t k = 0; k < found.size();) {
-        std::size_t end = k + 1;
-        while (end < found.size() && found[end].particle == found[k].particle && found[end].wall == found[k].wall) ++end;
-        const std::uint64_t tag = p.tag[found[k].particle];
-        const std::uint32_t wall = found[k].wall;
-        if (const auto* mesh = std::get_if<PlacedMesh>(&placed_[wall])) {
-          for (std::size_t j = k; j < end; ++j) found[j].history = history_.find(tag, wall, found[j].feature);
-          for (std::size_t j = k; j < end; ++j) {
-            const std::uint32_t tri = found[j].feature;
-            if (!found[j].history)
-              found[j].history =
-                  history_.create(tag, wall, tri, mesh->mesh->neighbours_begin(tri), mesh->mesh->neighbours_end(tri));
-          }
-        } else {
-          for (std::size_t j = k; j < end; ++j) found[j].history = history_.touch(tag, wall);
-        }
-        k = end;
-      }
-    }
+    if constexpr (Law::history_size > 0)
+      attach_wall_history(
+          history_, p.tag, found, placed_,
+          [](const MeshWall& mesh, std::uint32_t tri, std::vector<std::uint32_t>& out) {
+            out.assign(mesh.neighbours_begin(tri), mesh.neighbours_end(tri));
+          },
+          related_);
   }
 
   // Adds the contact's force and torque to its particle; returns the force.
@@ -189,12 +138,8 @@ class WallContacts {
     const double a = r - 0.5 * g.overlap;
     const Vec3 point = p.position[i] - a * g.normal;
     const Vec3 vc = p.velocity[i] - cross(a * p.angular_velocity[i], g.normal) - motion.surface_velocity(point, t);
-    g.normal_velocity = dot(vc, g.normal);
-    g.tangential_velocity = vc - g.normal_velocity * g.normal;
-    g.relative_angular_velocity = p.angular_velocity[i] - motion.angular_velocity;
-    g.dt = dt;
-    double scratch[Law::history_size > 0 ? Law::history_size : 1] = {};
-    const contact::ContactForce f = law_.evaluate(g, c.history ? c.history : scratch);
+    const contact::ContactForce f =
+        evaluate_wall_contact(law_, g, vc, p.angular_velocity[i] - motion.angular_velocity, dt, c.history);
     p.force[i] += f.force;
     p.torque[i] += a * f.tangential_lever + f.rolling_torque;
     return f.force;
@@ -208,6 +153,7 @@ class WallContacts {
   std::vector<PlacedShape> placed_;              // the walls at the time of the evaluation
   std::vector<std::vector<Pending>> found_;      // per block, kept between evaluations
   std::vector<std::exception_ptr> errors_;       // per block, and one for the serial phase
+  std::vector<std::uint32_t> related_;           // a new mesh contact's neighbouring triangles
 };
 
 }  // namespace bagnold::dem

@@ -7,7 +7,7 @@
 // in its own plane (a conveyor belt) keeps its geometry and only drags particles by that velocity.
 #include <cmath>
 
-#include "bagnold/dem/vec3.h"
+#include "bagnold/dem/quaternion.h"
 
 namespace bagnold::dem {
 
@@ -25,6 +25,13 @@ struct WallMotion {
     const Vec3 k = (1.0 / rate) * angular_velocity;
     const double c = std::cos(rate * t), s = std::sin(rate * t);
     return c * d + s * cross(k, d) + ((1.0 - c) * dot(k, d)) * k;
+  }
+
+  // R(t) as a unit quaternion, to turn an orientation.
+  Quaternion rotation(double t) const {
+    const double rate = norm(angular_velocity);
+    if (rate == 0.0) return {};
+    return quaternion_from_axis_angle((1.0 / rate) * angular_velocity, rate * t);
   }
 
   Vec3 place(const Vec3& x0, double t) const { return pivot_at(t) + rotate(x0 - pivot, t); }

@@ -1,0 +1,197 @@
+#pragma once
+// The wall-contact loop of rigid non-spherical bodies of one shape, the counterpart of the spheres'
+// WallContacts (wall_contacts.h) and run, like it, after the pair loop. Where each body touches each
+// wall is rigid_wall_touches.h (several contacts per body and wall: a rod lying flat touches a plane
+// at both ends of its bottom line, a glued rod through each of its spheres). Each contact is then
+// what a rigid pair contact is (rigid/rigid_pair_contact.h) with a body j of infinite mass and
+// inertia that moves with the wall:
+//   lever arm b = c - x, c the contact point (the middle of the overlap), x the centre of mass;
+//   relative velocity v_c = v + w x b - v_wall(c), relative spin w - w_wall;
+//   1/m* = 1/m + (b x n) . I^-1 (b x n),   R* = min(R*_contact, r)  (r the cross-section radius,
+//   the cap of the pairs: a flat face on a plane is a conformal contact, R* infinite);
+//   force F on the body, torque b x F (+ the rolling torque).
+// The law is the pairs' law with the wall material's parameters. Spring history is kept per (body
+// tag, wall, feature) exactly as for spheres, the feature naming the body point and, on a mesh, the
+// triangle, so that a contact moving onto a neighbouring triangle keeps its springs.
+//
+// Threads, as for spheres: the bodies are cut into contiguous blocks, one per thread; each body's
+// contacts are found and evaluated by the thread of its block, which alone writes its force and
+// torque, in the same order (wall by wall, in each wall the features in order) whatever the number
+// of threads; the history is attached serially in between; the walls' loads are summed serially in
+// body order. Trajectories and loads are bitwise the same for every thread count.
+#include <algorithm>
+#include <stdexcept>
+#include <variant>
+#include <vector>
+
+#include "bagnold/dem/contact/geometry.h"
+#include "bagnold/dem/rigid/rigid_bodies.h"
+#include "bagnold/dem/walls/rigid_wall_touches.h"
+#include "bagnold/dem/walls/wall.h"
+#include "bagnold/dem/walls/wall_contact_history.h"
+#include "bagnold/dem/walls/wall_contact_law.h"
+#include "bagnold/dem/walls/wall_contact_phases.h"
+#include "bagnold/dem/walls/wall_history_attachment.h"
+#include "bagnold/dem/walls/wall_contacts.h"
+
+namespace bagnold::dem {
+
+template <class Shape, class Law>
+class RigidWallContacts {
+ public:
+  // Throws std::invalid_argument for a cone wall (its contacts with rigid bodies are not
+  // implemented) and for a mesh whose reach is below the shape's bounding radius.
+  RigidWallContacts(std::vector<Wall> walls, const Shape& shape, Law law, int threads = 1)
+      : walls_(std::move(walls)), shape_(shape), law_(law), threads_(std::max(1, threads)) {
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      if (std::holds_alternative<ConeWall>(walls_[w].shape))
+        throw std::invalid_argument("wall " + std::to_string(w + 1) +
+                                    " is a cone or cylinder wall: rigid (non-spherical) bodies touch plane, "
+                                    "rectangle and mesh walls only");
+      if (const auto* m = std::get_if<MeshWall>(&walls_[w].shape); m && m->reach() < shape_.bounding_radius())
+        throw std::invalid_argument("mesh wall " + std::to_string(w + 1) + " has a reach of " +
+                                    std::to_string(m->reach()) + " m, below the bodies' bounding radius " +
+                                    std::to_string(shape_.bounding_radius()) + " m");
+    }
+    loads_.force.resize(walls_.size());
+  }
+
+  // Adds the wall forces and torques on the bodies at time t (the walls placed by their motion);
+  // dt is the time step the springs are incremented by.
+  void apply(RigidBodyStore& s, double dt, double t) {
+    placed_.clear();
+    for (const Wall& w : walls_)
+      std::visit(
+          [&](const auto& shape) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(shape)>, ConeWall>)
+              placed_.emplace_back(placed(shape, w.motion, t));
+          },
+          w.shape);
+    const ThreadBlocks blocks = equal_blocks(s.size(), threads_);
+    found_.resize(std::size_t(blocks.count()));
+    history_.begin();
+    run_wall_contact_phases(
+        blocks, errors_, [&](int b) { find_touches(s, blocks.first(b), blocks.last(b), found_[std::size_t(b)]); },
+        [&] {
+          for (auto& block : found_) attach_history(s.bodies, block);
+        },
+        [&](int b) {
+          for (Pending& c : found_[std::size_t(b)]) c.force = add_contact(s, c, dt, t);
+        });
+    history_.end();
+    loads_.contacts = 0;
+    loads_.max_overlap_ratio = 0.0;
+    std::fill(loads_.force.begin(), loads_.force.end(), Vec3{});
+    const double smallest = shape_.smallest_dimension();
+    for (const auto& block : found_)
+      for (const Pending& c : block) {
+        loads_.force[c.wall] -= c.force;
+        ++loads_.contacts;
+        loads_.max_overlap_ratio = std::max(loads_.max_overlap_ratio, c.contact.overlap / smallest);
+      }
+  }
+
+  const std::vector<Wall>& walls() const { return walls_; }
+  // As for spheres; max_overlap_ratio is over the shape's smallest dimension.
+  const WallLoads& loads() const { return loads_; }
+  std::size_t history_entries() const { return history_.size(); }
+
+ private:
+  using PlacedShape = std::variant<PlaneWall, RectangleWall, PlacedMesh>;
+
+  struct Pending {
+    std::uint32_t particle, wall, feature;  // particle: the body's index
+    shapes::ShapeContact contact;
+    double* history = nullptr;
+    Vec3 force;
+  };
+
+  // The touches of bodies [first, last), wall by wall.
+  void find_touches(const RigidBodyStore& s, std::size_t first, std::size_t last, std::vector<Pending>& out) const {
+    out.clear();
+    const double reach = shape_.bounding_radius();
+    for (std::size_t w = 0; w < placed_.size(); ++w)
+      std::visit(
+          [&](const auto& wall) {
+            for (std::size_t i = first; i < last; ++i) {
+              const Vec3& x = s.bodies.position[i];
+              const auto push = [&](std::uint32_t feature, const shapes::ShapeContact& c) {
+                out.push_back({std::uint32_t(i), std::uint32_t(w), feature, c, nullptr, {}});
+              };
+              using W = std::decay_t<decltype(wall)>;
+              if constexpr (std::is_same_v<W, PlacedMesh>) {
+                // The body carried back to the mesh's frame at t = 0, the contacts forward from it.
+                const WallMotion& motion = wall.motion;
+                const Vec3 x0 = motion.pivot + motion.rotate(x - motion.pivot_at(wall.t), -wall.t);
+                const Quaternion q0 = motion.rotation(-wall.t) * s.orientation[i];
+                rigid_touches(*wall.mesh, shape_.posed(x0, q0), reach, [&](std::uint32_t f, shapes::ShapeContact c) {
+                  c.normal = motion.rotate(c.normal, wall.t);
+                  c.point = motion.place(c.point, wall.t);
+                  push(f, c);
+                });
+              } else {
+                if constexpr (std::is_same_v<W, PlaneWall>) {
+                  if (dot(x - wall.point, wall.normal) >= reach) continue;  // out of reach: the common case
+                } else {
+                  if (norm2(x - wall.nearest_point(x)) >= reach * reach) continue;
+                }
+                rigid_touches(wall, shape_.posed(x, s.orientation[i]),
+                              [&](int k, const shapes::ShapeContact& c) { push(std::uint32_t(k), c); });
+              }
+            }
+          },
+          placed_[w]);
+  }
+
+  // The springs of each contact (wall_history_attachment.h); a new mesh contact may inherit those of
+  // the same body point on a triangle sharing a vertex with its own.
+  void attach_history(const ParticleStore& p, std::vector<Pending>& found) {
+    if constexpr (Law::history_size > 0) {
+      const std::uint32_t slots = std::uint32_t(feature_slots());
+      attach_wall_history(
+          history_, p.tag, found, placed_,
+          [slots](const MeshWall& mesh, std::uint32_t feature, std::vector<std::uint32_t>& out) {
+            const std::uint32_t tri = feature / slots, point = feature % slots;
+            for (auto u = mesh.neighbours_begin(tri); u != mesh.neighbours_end(tri); ++u) out.push_back(*u * slots + point);
+          },
+          related_);
+    }
+  }
+
+  int feature_slots() const {
+    return shapes::half_space_contact_slots(shape_.posed(Vec3{}, Quaternion{1, 0, 0, 0}));
+  }
+
+  // Adds the contact's force and torque to its body; returns the force.
+  Vec3 add_contact(RigidBodyStore& s, const Pending& c, double dt, double t) const {
+    const WallMotion& motion = walls_[c.wall].motion;
+    ParticleStore& p = s.bodies;
+    const std::size_t i = c.particle;
+    const shapes::ShapeContact& sc = c.contact;
+    const Vec3 b = sc.point - p.position[i];
+    contact::ContactGeometry g;
+    g.normal = sc.normal;
+    g.overlap = sc.overlap;
+    g.r_eff = std::min(sc.r_eff, shape_.radius);
+    g.m_eff = 1.0 / (1.0 / p.mass[i] + inverse_inertia_quadratic_form(s.orientation[i], s.inertia, cross(b, sc.normal)));
+    const Vec3 vc = p.velocity[i] + cross(p.angular_velocity[i], b) - motion.surface_velocity(sc.point, t);
+    const contact::ContactForce f =
+        evaluate_wall_contact(law_, g, vc, p.angular_velocity[i] - motion.angular_velocity, dt, c.history);
+    p.force[i] += f.force;
+    p.torque[i] += cross(b, f.force) + f.rolling_torque;
+    return f.force;
+  }
+
+  std::vector<Wall> walls_;
+  Shape shape_;
+  Law law_;
+  int threads_;
+  WallContactHistory<(Law::history_size > 0 ? Law::history_size : 1)> history_;
+  WallLoads loads_;
+  std::vector<PlacedShape> placed_;          // the walls at the time of the evaluation
+  std::vector<std::vector<Pending>> found_;  // per block, kept between evaluations
+  std::vector<std::exception_ptr> errors_;   // per block, and one for the serial phase
+  std::vector<std::uint32_t> related_;       // a new mesh contact's neighbouring features
+};
+
+}  // namespace bagnold::dem
