@@ -128,6 +128,11 @@ set_tests_properties(studies.chute_dem PROPERTIES LABELS studies)
 add_test(NAME cli.dem_hopper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_hopper.sh $<TARGET_FILE:bagnold>
          ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)
 set_tests_properties(cli.dem_hopper PROPERTIES LABELS invariants)
+# A slot hopper of rods (true cylinders, AR 3) discharges with mass balance; scenes that rigid
+# bodies cannot take are refused (seconds).
+add_test(NAME cli.dem_rigid_hopper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_rigid_hopper.sh
+         $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)
+set_tests_properties(cli.dem_rigid_hopper PROPERTIES LABELS invariants)
 # The flat-bottomed and conical cylindrical silos discharge with overlaps under 3% of d (seconds).
 add_test(NAME cli.dem_cylinder_silo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_cylinder_silo.sh
          $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)

@@ -8,7 +8,7 @@ add_library(bagnold_app_io hdf5_file.cpp narrow_phase_failure_output.cpp homogen
             shear_cell_output.cpp shear_cell_parameters.cpp microstructure_parameters.cpp shear_cell_command.cpp homogenize_command.cpp saved_snapshot.cpp sweep_definition.cpp
             sweep_table.cpp sweep_runner.cpp scene_advice.cpp shape_advice.cpp material_parameters.cpp output_folder.cpp
              dem_chute_parameters.cpp dem_chute_output.cpp dem_command.cpp dem_scene_parameters.cpp
-             dem_scene_output.cpp shape_report.cpp)
+             dem_scene_output.cpp shape_report.cpp particle_shape_parameters.cpp)
 target_include_directories(bagnold_app_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bagnold_app_io PUBLIC bagnold_shear_cell bagnold_cli bagnold::hdf5
                       PRIVATE nlohmann_json::nlohmann_json MPI::MPI_CXX)

@@ -1,5 +1,7 @@
 #include "dem_chute_parameters.h"
 
+#include "particle_shape_parameters.h"
+
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -20,7 +22,9 @@ void declare_dem_parameters(cli::ParameterHandler& prm) {
   prm.leave_subsection();
 
   prm.enter_subsection("Particles");
-  prm.declare_entry("Equivalent diameter", "1e-3", Pattern::real(0, inf, true), "Sphere diameter d.", "m");
+  declare_particle_shape_parameters(prm);
+  prm.declare_entry("Equivalent diameter", "1e-3", Pattern::real(0, inf, true),
+                    "Sphere diameter d (of the sphere of equal volume for non-spherical shapes).", "m");
   prm.declare_entry("Density", "2500", Pattern::real(0, inf, true), "Material density of the particles.", "kg/m^3");
   prm.leave_subsection();
 
@@ -80,6 +84,9 @@ DemChuteSettings parse_dem_chute_parameters(const cli::ParameterHandler& prm) {
   };
   DemChuteSettings s;
   s.diameter = prm.get_double("Particles/Equivalent diameter");
+  if (parse_particle_shape_parameters(prm, s.diameter).shape != ParticleShape::sphere)
+    fail("Particles/Shape", "is not allowed for Scene/Preset = chute (allowed: sphere; the chute's rough base of "
+                            "fixed spheres does not touch rigid bodies); hopper and none take every shape");
   const MaterialSettings material = parse_material_parameters(prm);
   s.material = material.material;
   s.material.density = prm.get_double("Particles/Density");

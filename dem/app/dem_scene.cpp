@@ -11,6 +11,9 @@
 #include "bagnold/dem/outflow.h"
 #include "bagnold/dem/sphere_simulation.h"
 #include "bagnold/dem/time_step.h"
+#include "bagnold/dem/random_orientation.h"
+#include "bagnold/dem/rigid/rigid_body_simulation.h"
+#include "bagnold/dem/walls/rigid_wall_contacts.h"
 #include "bagnold/dem/walls/wall_contacts.h"
 #include "bagnold/homogenization/time_series_statistics.h"
 #include "shear_cell.h"
@@ -49,26 +52,144 @@ void discharge_statistics(const DemScene& sc, double interval, DemSceneResult& r
   r.window_end = double(end) * interval;
 }
 
+// The scene's law with the wall material: the walls' friction.
 template <class Law>
-DemSceneResult run_with_law(const DemScene& sc, const DemSceneRun& run, const Law& law, DemSceneResult res,
+Law wall_law(const DemScene& sc, Law law) {
+  if constexpr (requires { law.tangential.friction; }) law.tangential.friction = sc.wall_friction;
+  return law;
+}
+
+// The time step from the shortest contact (effective mass m*, radius R*) at the free-fall speed
+// across the box height, and the law.
+dem::contact::PresetLaw choose_time_step_and_law(const DemScene& sc, const DemSceneRun& run, double m_eff,
+                                                 double r_eff, DemSceneResult& res) {
+  const double e_star = dem::contact::effective_modulus(run.material);
+  res.impact_speed_scale = std::sqrt(2.0 * norm(sc.gravity) * sc.box.y);
+  double k_n = 0.0;
+  if (run.normal_model == dem::contact::NormalModel::hertz) {
+    res.contact_time = dem::hertz_contact_time(m_eff, r_eff, e_star, res.impact_speed_scale);
+  } else {
+    k_n = run.normal_stiffness > 0.0 ? run.normal_stiffness
+                                     : dem::hertz_equivalent_stiffness(m_eff, r_eff, e_star, res.impact_speed_scale);
+    res.contact_time = dem::linear_contact_time(m_eff, k_n);
+  }
+  res.time_step = run.time_step > 0.0 ? run.time_step : run.time_step_factor * res.contact_time;
+  const dem::contact::PresetLaw law = dem::contact::make_contact_law(run.normal_model, run.material, k_n);
+  res.contact_law = dem::contact::describe(law);
+  return law;
+}
+
+// The spheres' engine of a scene: the sphere simulation with its wall loops (the walls and the
+// gate, which opens at the discharge) and gravity as external forces.
+template <class Law>
+class SphereEngine {
+ public:
+  SphereEngine(const DemScene& sc, const DemSceneRun& run, const Law& law, double dt, double d)
+      : sim_(dem::ParticleStore{}, dem::LeesEdwardsBox(sc.box, 0.0), law, dt, run.neighbor_skin * d, run.threads),
+        walls_(std::make_shared<dem::WallContacts<Law>>(sc.walls, wall_law(sc, law), run.threads)),
+        gate_(std::make_shared<dem::WallContacts<Law>>(sc.gate, wall_law(sc, law), run.threads)) {
+    sim_.add_external_force([walls = walls_, gate = gate_, open = gate_open_, gravity = dem::Gravity{sc.gravity},
+                             dt](dem::ParticleStore& p, double t) {
+      walls->apply(p, dt, t);
+      if (!*open) gate->apply(p, dt, t);
+      gravity.apply(p);
+    });
+  }
+
+  void step(bool sample) { sim_.step(sample); }
+  std::uint64_t steps() const { return sim_.steps(); }
+  std::uint64_t neighbor_builds() const { return sim_.neighbors().builds(); }
+  dem::ParticleStore& particles() { return sim_.particles(); }
+  double max_overlap_ratio() const {
+    return std::max(sim_.contact_sums().max_overlap_ratio,
+                    std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio));
+  }
+  void open_gate() { *gate_open_ = true; }
+  std::size_t remove(dem::Outflow& outflow, double t) { return outflow.remove(sim_.particles(), sim_.neighbors(), t); }
+  void insert(dem::Inserter& in, double t) { in.insert(sim_.particles(), sim_.neighbors(), sim_.box(), t); }
+
+ private:
+  dem::SphereSimulation<Law> sim_;
+  std::shared_ptr<dem::WallContacts<Law>> walls_, gate_;
+  std::shared_ptr<bool> gate_open_ = std::make_shared<bool>(false);
+};
+
+// The rigid bodies' engine: the same for bodies of one shape, which are poured as their bounding
+// spheres (run_dem_scene) with random orientations drawn from the insertion's seed.
+template <class Shape, class Law>
+class RigidEngine {
+ public:
+  RigidEngine(const DemScene& sc, const DemSceneRun& run, const Shape& shape, double density, const Law& law, double dt,
+              double d)
+      : sim_(empty_store(shape, density), shape, dem::LeesEdwardsBox(sc.box, 0.0), law, dt, run.neighbor_skin * d,
+             run.threads),
+        walls_(std::make_shared<dem::RigidWallContacts<Shape, Law>>(sc.walls, shape, wall_law(sc, law), run.threads)),
+        gate_(std::make_shared<dem::RigidWallContacts<Shape, Law>>(sc.gate, shape, wall_law(sc, law), run.threads)),
+        random_(sc.insertions.front().seed + 7) {
+    sim_.add_external_force([walls = walls_, gate = gate_, open = gate_open_, gravity = dem::Gravity{sc.gravity},
+                             dt](dem::RigidBodyStore& s, double t) {
+      walls->apply(s, dt, t);
+      if (!*open) gate->apply(s, dt, t);
+      gravity.apply(s.bodies);
+    });
+  }
+
+  void step(bool sample) { sim_.step(sample); }
+  std::uint64_t steps() const { return sim_.steps(); }
+  std::uint64_t neighbor_builds() const { return sim_.neighbors().builds(); }
+  dem::ParticleStore& particles() { return sim_.state().bodies; }
+  double max_overlap_ratio() const {
+    return std::max(sim_.contact_sums().max_overlap_ratio,
+                    std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio));
+  }
+  void open_gate() { *gate_open_ = true; }
+  // The outflow removes the centre-of-mass columns; the orientations and angular momenta of the
+  // same bodies go with them.
+  std::size_t remove(dem::Outflow& outflow, double t) {
+    dem::RigidBodyStore& s = sim_.state();
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (std::none_of(outflow.regions().begin(), outflow.regions().end(),
+                       [&](const dem::Region& r) { return r.contains(s.bodies.position[i]); })) {
+        s.orientation[kept] = s.orientation[i];
+        s.angular_momentum[kept] = s.angular_momentum[i];
+        ++kept;
+      }
+    s.orientation.resize(kept);
+    s.angular_momentum.resize(kept);
+    return outflow.remove(s.bodies, sim_.neighbors(), t);
+  }
+  void insert(dem::Inserter& in, double t) {
+    dem::RigidBodyStore& s = sim_.state();
+    const std::size_t first = s.size();
+    in.insert(s.bodies, sim_.neighbors(), sim_.box(), t);
+    for (std::size_t i = first; i < s.size(); ++i) {
+      s.orientation.push_back(dem::random_orientation(random_));
+      s.angular_momentum.push_back({});
+    }
+  }
+
+ private:
+  static dem::RigidBodyStore empty_store(const Shape& shape, double density) {
+    dem::RigidBodyStore s;
+    s.inertia = shape.principal_inertia(density);
+    return s;
+  }
+
+  dem::RigidBodySimulation<Shape, Law> sim_;
+  std::shared_ptr<dem::RigidWallContacts<Shape, Law>> walls_, gate_;
+  std::shared_ptr<bool> gate_open_ = std::make_shared<bool>(false);
+  dem::Random random_;
+};
+
+// Fill, settle and discharge (dem_scene.h) with either engine.
+template <class Engine>
+DemSceneResult run_protocol(const DemScene& sc, const DemSceneRun& run, Engine& sim, DemSceneResult res,
                             const std::function<void(const DemSceneProgress&)>& progress) {
   const Clock::time_point start = Clock::now();
   const double d = res.max_diameter, dt = res.time_step;
   const double g = norm(sc.gravity);
   const double tau = std::sqrt(d / g);
-  dem::SphereSimulation<Law> sim(dem::ParticleStore{}, dem::LeesEdwardsBox(sc.box, 0.0), law, dt,
-                                 run.neighbor_skin * d, run.threads);
-  Law wall_law = law;
-  if constexpr (requires { wall_law.tangential.friction; }) wall_law.tangential.friction = sc.wall_friction;
-  auto walls = std::make_shared<dem::WallContacts<Law>>(sc.walls, wall_law, run.threads);
-  auto gate = std::make_shared<dem::WallContacts<Law>>(sc.gate, wall_law, run.threads);
-  auto gate_open = std::make_shared<bool>(false);
-  const dem::Gravity gravity{sc.gravity};
-  sim.add_external_force([walls, gate, gate_open, gravity, dt](dem::ParticleStore& p, double t) {
-    walls->apply(p, dt, t);
-    if (!*gate_open) gate->apply(p, dt, t);
-    gravity.apply(p);
-  });
 
   std::vector<dem::Inserter> inserters;
   for (const auto& q : sc.insertions) inserters.emplace_back(q);
@@ -87,8 +208,7 @@ DemSceneResult run_with_law(const DemScene& sc, const DemSceneRun& run, const La
   Clock::time_point last_report = start;
 
   const auto check = [&](const dem::ParticleStore& p) {
-    const double overlap = std::max(sim.contact_sums().max_overlap_ratio,
-                                    std::max(walls->loads().max_overlap_ratio, gate->loads().max_overlap_ratio));
+    const double overlap = sim.max_overlap_ratio();
     res.max_overlap = std::max(res.max_overlap, overlap);
     bool finite = true;
     for (const Vec3& v : p.velocity) finite = finite && std::isfinite(v.x + v.y + v.z);
@@ -111,11 +231,11 @@ DemSceneResult run_with_law(const DemScene& sc, const DemSceneRun& run, const La
     const double t = double(sim.steps()) * dt;
     dem::ParticleStore& p = sim.particles();
     if (sim.steps() % exchange_steps == 0) {
-      const std::size_t left = outflow.remove(p, sim.neighbors(), t);
+      const std::size_t left = sim.remove(outflow, t);
       if (phase == Phase::discharge && sc.refill && left > 0 && !inserters.empty()) inserters[0].add_to_count(left);
       for (auto& in : inserters) {
         const std::size_t first = p.size();
-        in.insert(p, sim.neighbors(), sim.box(), t);
+        sim.insert(in, t);
         for (std::size_t i = first; i < p.size(); ++i) res.inserted_mass_by_type[p.type[i]] += p.mass[i];
       }
     }
@@ -134,7 +254,7 @@ DemSceneResult run_with_law(const DemScene& sc, const DemSceneRun& run, const La
       if (still || t - phase_start > run.settle_time * tau) {
         phase = Phase::discharge;
         phase_start = res.settle_end_time = t;
-        *gate_open = true;
+        sim.open_gate();
         removed_before = outflow.removed_mass();
         departures_before = first_departure = outflow.departures().size();
         res.filled_particles = p.size();
@@ -174,7 +294,7 @@ DemSceneResult run_with_law(const DemScene& sc, const DemSceneRun& run, const La
   }
   res.removed = outflow.departures().size();
   res.steps = sim.steps();
-  res.neighbor_builds = sim.neighbors().builds();
+  res.neighbor_builds = sim.neighbor_builds();
   res.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
   res.particle_steps_per_second = particle_steps / res.wall_time;
   return res;
@@ -188,33 +308,50 @@ DemSceneResult run_dem_scene(const DemScene& sc, const DemSceneRun& run,
   if (!(norm(sc.gravity) > 0.0)) throw std::invalid_argument("a DEM scene needs gravity (its time unit is sqrt(d/g))");
   DemSceneResult res;
   double d_min = std::numeric_limits<double>::infinity(), rho_min = std::numeric_limits<double>::infinity();
+  double rho_max = 0.0;
   for (const auto& q : sc.insertions) {
     const dem::DiameterRange range = dem::diameter_range(q.sizes);
     d_min = std::min(d_min, range.min);
     res.max_diameter = std::max(res.max_diameter, range.max);
     if (const auto* mix = std::get_if<dem::DiscreteMix>(&q.sizes))
-      for (const auto& k : mix->kinds) rho_min = std::min(rho_min, k.density);
+      for (const auto& k : mix->kinds) rho_min = std::min(rho_min, k.density), rho_max = std::max(rho_max, k.density);
     else
-      rho_min = std::min(rho_min, q.density);
+      rho_min = std::min(rho_min, q.density), rho_max = std::max(rho_max, q.density);
   }
-  // Time step from the shortest contact: a pair of the smallest, lightest spheres meeting at the
-  // free-fall speed across the box height.
-  const double m = rho_min * std::numbers::pi / 6.0 * d_min * d_min * d_min;
-  const double e_star = dem::contact::effective_modulus(run.material);
-  res.impact_speed_scale = std::sqrt(2.0 * norm(sc.gravity) * sc.box.y);
-  double k_n = 0.0;
-  if (run.normal_model == dem::contact::NormalModel::hertz) {
-    res.contact_time = dem::hertz_contact_time(0.5 * m, 0.25 * d_min, e_star, res.impact_speed_scale);
-  } else {
-    k_n = run.normal_stiffness > 0.0
-              ? run.normal_stiffness
-              : dem::hertz_equivalent_stiffness(0.5 * m, 0.25 * d_min, e_star, res.impact_speed_scale);
-    res.contact_time = dem::linear_contact_time(0.5 * m, k_n);
+  if (run.shape.shape == ParticleShape::sphere) {
+    // The shortest contact: a pair of the smallest, lightest spheres.
+    const double m = rho_min * std::numbers::pi / 6.0 * d_min * d_min * d_min;
+    const dem::contact::PresetLaw law = choose_time_step_and_law(sc, run, 0.5 * m, 0.25 * d_min, res);
+    return std::visit(
+        [&](const auto& l) {
+          SphereEngine engine(sc, run, l, res.time_step, res.max_diameter);
+          return run_protocol(sc, run, engine, std::move(res), progress);
+        },
+        law);
   }
-  res.time_step = run.time_step > 0.0 ? run.time_step : run.time_step_factor * res.contact_time;
-  const dem::contact::PresetLaw law = dem::contact::make_contact_law(run.normal_model, run.material, k_n);
-  res.contact_law = dem::contact::describe(law);
-  return std::visit([&](const auto& l) { return run_with_law(sc, run, l, std::move(res), progress); }, law);
+  if (d_min != res.max_diameter || rho_min != rho_max)
+    throw std::invalid_argument("non-spherical bodies are poured at one size and density (the insertions ask for "
+                                "diameters " + std::to_string(d_min) + " to " + std::to_string(res.max_diameter) + " m)");
+  // Rigid bodies of equivalent diameter d: the scene's lengths and times are in d, the insertions
+  // pour bounding spheres of the bodies' mass (so that the inserters' and outflows' mass balance
+  // holds), and the shortest contact is that of the shear cell: two bodies meeting at their tips,
+  // 1/m* = 2/m + 2 b^2 / I_1 (b the bounding radius), R* the cross-section radius (the cap).
+  return with_body_shape(run.shape, d_min, [&](const auto& shape) {
+    const double rho = rho_min, m = rho * shape.volume(), b = shape.bounding_radius();
+    const dem::PrincipalInertia inertia = shape.principal_inertia(rho);
+    const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / inertia.moments.x);
+    const dem::contact::PresetLaw law = choose_time_step_and_law(sc, run, m_eff, shape.radius, res);
+    res.contact_law += std::string(" on ") + std::decay_t<decltype(shape)>::name + "s";
+    DemScene bodies = sc;
+    for (dem::InsertionRequest& q : bodies.insertions)
+      q.sizes = dem::DiscreteMix{{{2.0 * b, m / (4.0 / 3.0 * std::numbers::pi * b * b * b), 0}}, {1.0}};
+    return std::visit(
+        [&](const auto& l) {
+          RigidEngine engine(bodies, run, shape, rho, l, res.time_step, res.max_diameter);
+          return run_protocol(bodies, run, engine, std::move(res), progress);
+        },
+        law);
+  });
 }
 
 }  // namespace bagnold::app

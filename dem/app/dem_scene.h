@@ -25,6 +25,7 @@
 #include "bagnold/dem/insertion.h"
 #include "bagnold/dem/outflow.h"
 #include "bagnold/dem/walls/wall.h"
+#include "particle_shape.h"
 
 namespace bagnold::app {
 
@@ -53,6 +54,10 @@ struct DemSceneRun {
   double settle_time = 50.0, discharge_time = 100.0, sample_interval = 1.0;  // sqrt(d/g)
   double exchange_interval = 0.05;          // between insertions and removals, sqrt(d/g)
   int threads = 1;
+  // Spheres, or rigid bodies of this shape with the insertions' (one) diameter as their equivalent
+  // diameter d, poured with random orientations; they touch plane, rectangle and mesh walls only
+  // (walls/rigid_wall_touches.h).
+  ParticleShapeSettings shape;
 };
 
 struct DemSceneResult {
@@ -85,8 +90,9 @@ struct DemSceneProgress {
   const char* phase;
 };
 
-// Throws NumericalInstability (shear_cell.h) when an overlap exceeds 5% of a diameter or a
-// velocity is not finite, std::invalid_argument for a scene the engine cannot hold.
+// Throws NumericalInstability (shear_cell.h) when an overlap exceeds 5% of a diameter (of the
+// smallest dimension for rigid bodies) or a velocity is not finite, std::invalid_argument for a
+// scene the engine cannot hold (rigid bodies: a cone wall, several sizes or densities).
 DemSceneResult run_dem_scene(const DemScene& scene, const DemSceneRun& run,
                              const std::function<void(const DemSceneProgress&)>& progress = {});
 

@@ -6,6 +6,7 @@
 
 #include "bagnold/dem/walls/stl_reader.h"
 #include "material_parameters.h"
+#include "particle_shape_parameters.h"
 
 namespace bagnold::app {
 
@@ -30,7 +31,7 @@ dem::Vec3 vec(const std::vector<double>& v, std::size_t k) { return {v[k], v[k +
 // One wall of Parts/Walls: "plane px py pz nx ny nz", "rectangle c a b", "cylinder base axis radius
 // length [inside|outside]", "cone base axis a0 r0 a1 r1 [inside|outside]", "stl FILE [scale]".
 dem::Wall parse_wall(const cli::ParameterHandler& prm, const std::string& key, const std::string& text,
-                     const std::filesystem::path& folder, double reach) {
+                     const std::filesystem::path& folder, double reach, bool rigid) {
   std::istringstream in(text);
   std::string kind;
   in >> kind;
@@ -60,6 +61,9 @@ dem::Wall parse_wall(const cli::ParameterHandler& prm, const std::string& key, c
       fail(prm, key, "has a rectangle whose half-edges are not orthogonal: " + text);
     return {dem::RectangleWall{vec(v, 0), vec(v, 3), vec(v, 6)}};
   }
+  if ((kind == "cylinder" || kind == "cone") && rigid)
+    fail(prm, key, "has a '" + kind + "' wall, which rigid (non-spherical) bodies do not touch yet (allowed with "
+                   "Particles/Shape other than sphere: plane, rectangle, stl): " + text);
   if (kind == "cylinder") {
     const auto v = numbers(8);
     return {dem::cylinder_wall(vec(v, 0), unit(vec(v, 3)), v[6], v[7], side())};
@@ -89,19 +93,39 @@ dem::Wall parse_wall(const cli::ParameterHandler& prm, const std::string& key, c
   fail(prm, key, "has a wall '" + kind + "' (plane, rectangle, cylinder, cone or stl)");
 }
 
+// `reach`: the largest particle radius (the bounding radius of rigid bodies).
 std::vector<dem::Wall> parse_walls(const cli::ParameterHandler& prm, const std::string& key,
-                                   const std::filesystem::path& folder, double reach) {
+                                   const std::filesystem::path& folder, double reach, bool rigid) {
   std::vector<dem::Wall> walls;
   std::istringstream in(prm.get(key));
   std::string item;
   while (std::getline(in, item, ';'))
-    if (item.find_first_not_of(" \t") != std::string::npos) walls.push_back(parse_wall(prm, key, item, folder, reach));
+    if (item.find_first_not_of(" \t") != std::string::npos) walls.push_back(parse_wall(prm, key, item, folder, reach, rigid));
   return walls;
+}
+
+ParticleShapeSettings particle_shape(const cli::ParameterHandler& prm) {
+  return parse_particle_shape_parameters(prm, prm.get_double("Particles/Equivalent diameter"));
+}
+
+// The largest particle diameter of the sizes: of the bounding sphere for rigid bodies.
+double largest_diameter(const cli::ParameterHandler& prm, const dem::SizeDistribution& sizes) {
+  const double d = dem::diameter_range(sizes).max;
+  const ParticleShapeSettings shape = particle_shape(prm);
+  if (shape.shape == ParticleShape::sphere) return d;
+  return with_body_shape(shape, d, [](const auto& body) { return 2.0 * body.bounding_radius(); });
 }
 
 dem::SizeDistribution parse_sizes(const cli::ParameterHandler& prm) {
   const double d = prm.get_double("Particles/Equivalent diameter"), rho = prm.get_double("Particles/Density");
   const std::string kind = prm.get("Insertion/Size distribution");
+  if (particle_shape(prm).shape != ParticleShape::sphere) {  // one size: the bodies share one inertia tensor
+    if (kind != "uniform")
+      fail(prm, "Insertion/Size distribution", "must be uniform, with Diameter spread = 0, for non-spherical shapes");
+    if (prm.get_double("Insertion/Diameter spread") != 0.0)
+      fail(prm, "Insertion/Diameter spread", "must be 0 for non-spherical shapes (one size)");
+    return dem::UniformDiameters{d, d};
+  }
   if (kind == "uniform") {
     const double s = prm.get_double("Insertion/Diameter spread");
     return dem::UniformDiameters{d * (1 - s), d * (1 + s)};
@@ -229,8 +253,11 @@ HopperSettings parse_hopper_parameters(const cli::ParameterHandler& prm) {
   s.sizes = parse_sizes(prm);
   s.seed = std::uint64_t(prm.get_integer("Run/Seed"));
   if (s.orifice >= s.width) fail(prm, "Hopper/Orifice width", "must be below Hopper/Width");
+  if (s.geometry == HopperSettings::Geometry::cylinder && particle_shape(prm).shape != ParticleShape::sphere)
+    fail(prm, "Hopper/Geometry", "must be slot for non-spherical shapes (allowed: slot; the cylinder's cone and "
+                                 "cylinder walls do not touch rigid bodies yet)");
   if (s.fill_height > s.height - 6) fail(prm, "Hopper/Fill height", "must be at most Hopper/Height - 6 (the pouring band)");
-  const double d_max = dem::diameter_range(s.sizes).max / s.diameter;
+  const double d_max = largest_diameter(prm, s.sizes) / s.diameter;
   const double needed = 2.0 * (d_max + prm.get_double("Run/Neighbor skin") * d_max);
   if (s.geometry == HopperSettings::Geometry::slot && s.depth <= needed)
     fail(prm, "Hopper/Depth", "must exceed " + std::to_string(needed) + " d (twice the pair range d_max + skin)");
@@ -254,12 +281,16 @@ DemScene parse_scene_parts(const cli::ParameterHandler& prm, const std::filesyst
   pour.rate = prm.get_double("Parts/Insertion rate");
   pour.seed = std::uint64_t(prm.get_integer("Run/Seed"));
   const dem::Vec3 size = pour.region.size();
-  const double d_max = dem::diameter_range(pour.sizes).max;
+  const double d_max = largest_diameter(prm, pour.sizes);
   if (!(size.x > d_max && size.y > d_max && size.z > d_max))
-    fail(prm, "Parts/Insertion region", "must be wider than the largest diameter in every direction");
+    fail(prm, "Parts/Insertion region", "must be wider than the largest diameter (of the bounding sphere for "
+                                        "non-spherical shapes) in every direction");
   sc.insertions.push_back(pour);
-  sc.walls = parse_walls(prm, "Parts/Walls", folder, 0.5 * d_max);
-  sc.gate = parse_walls(prm, "Parts/Gate walls", folder, 0.5 * d_max);
+  const ParticleShapeSettings shape = particle_shape(prm);
+  const bool rigid = shape.shape != ParticleShape::sphere;
+  const double reach = 0.5 * d_max;
+  sc.walls = parse_walls(prm, "Parts/Walls", folder, reach, rigid);
+  sc.gate = parse_walls(prm, "Parts/Gate walls", folder, reach, rigid);
   sc.wall_friction = prm.get_double("Parts/Wall friction");
   sc.refill = prm.get_bool("Parts/Refill");
   std::istringstream in(prm.get("Parts/Outflow regions"));
@@ -291,6 +322,7 @@ DemSceneRun parse_scene_run(const cli::ParameterHandler& prm) {
   r.settle_time = prm.get_double("Discharge/Settle time");
   r.discharge_time = prm.get_double("Discharge/Discharge time");
   r.sample_interval = prm.get_double("Discharge/Sample interval");
+  r.shape = particle_shape(prm);
   return r;
 }
 

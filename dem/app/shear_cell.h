@@ -14,6 +14,7 @@
 #include "bagnold/dem/rigid/body_shape.h"
 #include "bagnold/dem/rigid/narrow_phase_failure.h"
 #include "bagnold/dem/vec3.h"
+#include "particle_shape.h"
 #include "shear_cell_microstructure.h"
 
 namespace bagnold::app {
@@ -22,9 +23,6 @@ using dem::Tensor3;
 using dem::Vec3;
 
 enum class ShearControl { fixed_solid_fraction, fixed_pressure };
-
-// Spheres take the sphere path; the others are rigid bodies (dem/rigid/).
-enum class ParticleShape { sphere, spherocylinder, cylinder, glued_spheres, superquadric };
 
 struct ShearCellSettings {
   // Particles

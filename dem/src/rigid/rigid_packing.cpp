@@ -9,19 +9,13 @@
 
 #include "bagnold/dem/contact/restitution.h"
 #include "bagnold/dem/random.h"
+#include "bagnold/dem/random_orientation.h"
 #include "bagnold/dem/rigid/rigid_body_simulation.h"
 
 namespace bagnold::dem {
 namespace {
 
 constexpr double rsa_fraction = 0.25;
-
-// Uniform random rotation (Shoemake 1992, Graphics Gems III): a unit quaternion from three uniforms.
-Quaternion random_orientation(Random& rng) {
-  const double u1 = rng.uniform(), u2 = 2.0 * std::numbers::pi * rng.uniform(), u3 = 2.0 * std::numbers::pi * rng.uniform();
-  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-  return {a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)};
-}
 
 template <class Shape>
 RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number, double density, const Vec3& L,

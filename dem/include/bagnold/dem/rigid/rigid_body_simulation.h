@@ -64,6 +64,7 @@ class RigidBodySimulation {
   const Shape& shape() const { return shape_; }
   const LeesEdwardsBox& box() const { return box_; }
   const NeighborList& neighbors() const { return list_; }
+  NeighborList& neighbors() { return list_; }  // insertions and removals tell it
   const ContactSums& contact_sums() const { return sums_; }
   const Law& law() const { return law_; }
   double time_step() const { return dt_; }
