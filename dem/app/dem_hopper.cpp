@@ -71,7 +71,9 @@ DemScene hopper_scene(const HopperSettings& s) {
       const Vec3 from{xc + side * half_o, yo, zc};
       const double run = half_w - half_o + overhang;
       const Vec3 to{xc + side * (half_o + run), yo + run * t, zc};
-      sc.walls.push_back({dem::RectangleWall{0.5 * (from + to), 0.5 * (to - from), {0, 0, 0.5 * lz}}});
+      // Twice the period deep: the bottom has no edge across z, where a rigid body crossing the
+      // periodic faces would find one (a sphere's centre is always inside, so spheres see the same).
+      sc.walls.push_back({dem::RectangleWall{0.5 * (from + to), 0.5 * (to - from), {0, 0, lz}}});
     }
   } else {
     const Vec3 axis_base{xc, yo, zc};

@@ -3,12 +3,13 @@
 # of aspect ratio 3) pours, settles and discharges, with the rods touching the silo's plane and
 # rectangle walls, and conserves mass: inserted = in the silo + removed, to round-off. Scenes whose
 # walls or sizes rigid bodies cannot take exit with 2, naming the parameter and what is allowed. The
-# rods are ten times stiffer than tiny_hopper.prm's spheres: their overlaps are measured on their
-# diameter (0.6 d), the limit of 5% of it is crossed at the pouring impacts of the softer material.
+# rods are three times stiffer than tiny_hopper.prm's spheres: their overlaps are measured on their
+# diameter (0.6 d), and the limit of 5% of it is crossed at the pouring impacts of the softer material.
 source "$(dirname "$0")/command_test_setup.sh"
 prm=$2
-rods=(--set "Material/Young modulus=1e8" --set "Particles/Shape=cylinder" --set "Particles/Aspect ratio=3" --set "Insertion/Diameter spread=0"
-      --set "Hopper/Width=12" --set "Hopper/Depth=5" --set "Hopper/Orifice width=7" --set "Hopper/Fill height=6")
+rods=(--set "Material/Young modulus=3e7" --set "Particles/Shape=cylinder" --set "Particles/Aspect ratio=3"
+      --set "Insertion/Diameter spread=0" --set "Hopper/Width=12" --set "Hopper/Depth=5" --set "Hopper/Height=9"
+      --set "Hopper/Orifice width=7" --set "Hopper/Fill height=3" --set "Discharge/Discharge time=6")
 expect chute 2 "Particles/Shape" "allowed: sphere" -- dem "$prm" "${rods[@]}" --set "Scene/Preset=chute" --output bad
 expect cylinder_silo 2 "Hopper/Geometry" "must be slot" -- dem "$prm" "${rods[@]}" --set "Hopper/Geometry=cylinder" --output bad
 expect spread 2 "Insertion/Diameter spread" "must be 0" -- dem "$prm" "${rods[@]}" --set "Insertion/Diameter spread=0.1" --output bad
@@ -25,7 +26,7 @@ with h5py.File(sys.argv[1]) as f:
     s = f["summary"]
     inserted, inside, removed = s["inserted_mass"][()], s["mass_in_scene"][()], s["removed_mass"][()]
     assert abs(inserted - inside - removed) <= 1e-12 * inserted, (inserted, inside, removed)
-    assert s["inserted_particles"][()] >= 100, s["inserted_particles"][()]
+    assert s["inserted_particles"][()] >= 150, s["inserted_particles"][()]
     m = f["timeseries/discharged_mass"][()]
     assert np.all(np.diff(m) >= 0) and m[-1] > 0.2 * s["fill_mass"][()], ("the silo did not discharge", m[-1], s["fill_mass"][()])
 print("ok   rods discharged, mass balanced")

@@ -27,9 +27,11 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "bagnold/dem/rigid/body_shape.h"
+#include "bagnold/dem/shapes/edge_contact.h"
 #include "bagnold/dem/walls/rigid_wall_touches.h"
 
 namespace bagnold::dem {
@@ -110,7 +112,13 @@ std::vector<Vec3> samples(const SuperquadricBody& s) {
 
 // ---- distance of a body-frame point from the surface (zero on it) -----------------------------
 
-double surface_distance(const CylinderBody& s, const Vec3& x) {  // a contact point is a rim point
+double surface_distance(const CylinderBody& s, const Vec3& x) {
+  const double rho = std::hypot(x.x, x.y), z = std::abs(x.z);
+  return std::min(std::abs(rho - s.radius) + std::max(0.0, z - s.half_length),   // the side
+                  std::abs(z - s.half_length) + std::max(0.0, rho - s.radius));  // a face
+}
+// Of the half-space contacts: a rim point.
+double rim_distance(const CylinderBody& s, const Vec3& x) {
   return std::abs(std::hypot(x.x, x.y) - s.radius) + std::abs(std::abs(x.z) - s.half_length);
 }
 double surface_distance(const SpherocylinderBody& s, const Vec3& x) {
@@ -128,6 +136,12 @@ double surface_distance(const SuperquadricBody& s, const Vec3& x) {
   const double n = s.blockiness;
   const double f = std::pow(std::abs(x.x / a.x), n) + std::pow(std::abs(x.y / a.y), n) + std::pow(std::abs(x.z / a.z), n);
   return std::abs(std::pow(f, 1.0 / n) - 1.0) * std::min(a.x, a.z);  // a gauge error, scaled to a length
+}
+
+template <class Shape>
+double contact_point_distance(const Shape& s, const Vec3& x) {
+  if constexpr (std::is_same_v<Shape, CylinderBody>) return rim_distance(s, x);
+  else return surface_distance(s, x);
 }
 
 struct Contact {
@@ -182,7 +196,7 @@ void check_against_samples(const Shape& shape, int poses, std::uint64_t seed) {
       ASSERT_GT(c.c.overlap, 0.0);
       EXPECT_NEAR(norm(c.c.normal - n), 0.0, 1e-15);
       const Vec3 on_body = rotate_inverse(q, c.c.point - (0.5 * c.c.overlap) * n - centre);
-      EXPECT_LT(surface_distance(shape, on_body), 1e-9 * R) << "pose " << pose;
+      EXPECT_LT(contact_point_distance(shape, on_body), 1e-9 * R) << "pose " << pose;
       deepest = std::max(deepest, c.c.overlap);
     }
     if (cs.empty()) {
@@ -288,7 +302,7 @@ void check_flat_mesh_is_the_plane(const Shape& shape, std::uint64_t seed, double
     ASSERT_EQ(on_mesh.size(), on_plane.size()) << "pose " << pose;
     const int slots = shapes::half_space_contact_slots(shape.posed(centre, q));
     for (std::size_t k = 0; k < on_plane.size(); ++k) {
-      const auto match = std::find_if(on_mesh.begin(), on_mesh.end(), [&](const Contact& m) { return m.feature % slots == on_plane[k].feature; });
+      const auto match = std::find_if(on_mesh.begin(), on_mesh.end(), [&](const Contact& m) { return m.feature % (slots + 3) == on_plane[k].feature; });
       ASSERT_NE(match, on_mesh.end()) << "pose " << pose;
       EXPECT_NEAR(match->c.overlap, on_plane[k].c.overlap, 1e-12 * R);
       EXPECT_LT(norm(match->c.point - on_plane[k].c.point), point_tolerance * R);
@@ -315,13 +329,101 @@ TEST(RigidRectangleContacts, KeepsThePlanesContactsOverTheFaceOnly) {
   const Vec3 centre{0, rod.radius - 0.01 * rod.radius, 0};
   const auto touches = [&](const RectangleWall& w) {
     int n = 0;
-    rigid_touches(w, rod.posed(centre, lying), [&](int, const shapes::ShapeContact&) { ++n; });
+    rigid_touches(w, rod.posed(centre, lying), R, [&](int, const shapes::ShapeContact&) { ++n; });
     return n;
   };
   EXPECT_EQ(touches(RectangleWall{{0, 0, 0}, {2 * R, 0, 0}, {0, 0, 2 * R}}), 2);        // both rims over it
   EXPECT_EQ(touches(RectangleWall{{R, 0, 0}, {R, 0, 0}, {0, 0, 2 * R}}), 1);            // one end over it
   EXPECT_EQ(touches(RectangleWall{{0, 0, 0}, {2 * R, 0, 0}, {0, 0, 0.1 * R}}), 2);      // a strip under it
   EXPECT_EQ(touches(RectangleWall{{0, 0, 3 * R}, {2 * R, 0, 0}, {0, 0, 0.5 * R}}), 0);  // beside it
+}
+
+// The support functions of the edge contacts against the sampled surfaces: h(u) never below the
+// samples' largest x . u and above it by at most the sampling's error; the point attains h(u).
+template <class Shape>
+void check_support(const Shape& shape, std::uint64_t seed) {
+  const std::vector<Vec3> body = samples(shape);
+  const double R = shape.bounding_radius();
+  std::mt19937_64 rng(seed);
+  for (int k = 0; k < 100; ++k) {
+    const Quaternion q = random_orientation(rng);
+    const Vec3 centre{1e-3, 2e-3, -1e-3};
+    const Vec3 u = k % 5 == 0 ? body_axis(q) : (k % 5 == 1 ? unit(cross(body_axis(q), random_direction(rng))) : random_direction(rng));
+    const shapes::Support h = shapes::support(shape.posed(centre, q), u);
+    double sampled = -std::numeric_limits<double>::infinity();
+    const Vec3 ub = rotate_inverse(q, u);
+    for (const Vec3& x : body) sampled = std::max(sampled, dot(x, ub));
+    sampled += dot(centre, u);
+    EXPECT_GE(h.value, sampled - 1e-12 * R) << Shape::name << " " << k;
+    EXPECT_LE(h.value, sampled + 1e-3 * R) << Shape::name << " " << k;
+    EXPECT_NEAR(dot(h.point, u), h.value, 1e-12 * R);
+    EXPECT_LT(surface_distance(shape, rotate_inverse(q, h.point - centre)), 1e-9 * R);
+  }
+}
+
+TEST(RigidEdgeContacts, SupportFunctionsAgreeWithSampledSurfaces) {
+  check_support(CylinderBody::from_equivalent_diameter(d_eq, 3.0), 31);
+  check_support(CylinderBody::from_equivalent_diameter(d_eq, 0.4), 32);
+  check_support(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), 33);
+  check_support(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), 34);
+  check_support(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 4.0), 35);
+}
+
+// A body hanging over the edge x = 0 of the half-plane sheet x < 0 (the rectangle's edge, the
+// sheet's normal +y): the edge contact's overlap is the minimum over the edge's cone of
+// h_B(-u) + v . u, here found by a scan of 2e4 directions (never below the narrow phase's, and
+// above it by at most the scan's resolution), and where the body's deepest point
+// crosses the edge the face contact hands over to it: their deepest overlap is continuous.
+template <class Shape>
+void check_edge(const Shape& shape, std::uint64_t seed) {
+  const double R = shape.bounding_radius();
+  const RectangleWall sheet{{-10 * R, 0, 0}, {10 * R, 0, 0}, {0, 0, 10 * R}};  // x in [-20R, 0]
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  int edges = 0;
+  for (int pose = 0; pose < 100; ++pose) {
+    const Quaternion q = random_orientation(rng);
+    const Vec3 centre{R * (u(rng) - 0.2), R * (0.2 + 0.8 * u(rng)), 0.0};
+    double deepest_edge = 0.0;
+    int n_edge = 0;
+    rigid_touches(sheet, shape.posed(centre, q), R, [&](int k, const shapes::ShapeContact& c) {
+      ASSERT_TRUE(std::isfinite(c.overlap) && std::isfinite(norm(c.point)) && std::isfinite(norm(c.normal)));
+      if (k >= shapes::half_space_contact_slots(shape.posed(centre, q))) deepest_edge = std::max(deepest_edge, c.overlap), ++n_edge;
+    });
+    if (n_edge == 0) continue;
+    ++edges;
+    double scanned = std::numeric_limits<double>::infinity();
+    for (int j = 0; j <= 20000; ++j) {
+      const double theta = std::numbers::pi * j / 20000;
+      const Vec3 dir{std::sin(theta), std::cos(theta), 0.0};
+      scanned = std::min(scanned, shapes::support(shape.posed(centre, q), -1.0 * dir).value);
+    }
+    // The scan's directions are pi / 2e4 apart: its minimum is above the cone's by at most about
+    // that times the lever R (a kinked minimum), 1.6e-4 R.
+    EXPECT_LE(deepest_edge, scanned + 1e-12 * R) << "pose " << pose;
+    EXPECT_GE(deepest_edge, scanned - 2e-4 * R) << "pose " << pose;
+  }
+  EXPECT_GT(edges, 10);
+  // The handover: a body (fixed orientation) moved across the edge in steps of 1e-6 R.
+  const Quaternion q = random_orientation(rng);
+  const shapes::Support low = shapes::support(shape.posed({}, q), {0, -1, 0});
+  double previous = -1.0;
+  for (int k = -2000; k <= 2000; ++k) {
+    // The deepest point at x = 1e-6 R k, 0.02 R below the sheet's plane.
+    const Vec3 c{1e-6 * R * k - low.point.x, -low.point.y - 0.02 * R, -low.point.z};
+    double deepest = 0.0;
+    rigid_touches(sheet, shape.posed(c, q), R, [&](int, const shapes::ShapeContact& contact) { deepest = std::max(deepest, contact.overlap); });
+    if (previous >= 0.0) EXPECT_NEAR(deepest, previous, 1e-4 * R) << k;
+    previous = deepest;
+  }
+}
+
+TEST(RigidEdgeContacts, EdgeContactIsTheConesMinimumAndTakesOverFromTheFace) {
+  check_edge(CylinderBody::from_equivalent_diameter(d_eq, 3.0), 41);
+  check_edge(CylinderBody::from_equivalent_diameter(d_eq, 0.4), 42);
+  check_edge(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), 43);
+  check_edge(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), 44);
+  check_edge(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 4.0), 45);
 }
 
 }  // namespace

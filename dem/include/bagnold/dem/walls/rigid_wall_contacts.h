@@ -135,8 +135,11 @@ class RigidWallContacts {
                 } else {
                   if (norm2(x - wall.nearest_point(x)) >= reach * reach) continue;
                 }
-                rigid_touches(wall, shape_.posed(x, s.orientation[i]),
-                              [&](int k, const shapes::ShapeContact& c) { push(std::uint32_t(k), c); });
+                const auto touched = [&](int k, const shapes::ShapeContact& c) { push(std::uint32_t(k), c); };
+                if constexpr (std::is_same_v<W, PlaneWall>)
+                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), touched);
+                else
+                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, touched);
               }
             }
           },
@@ -144,15 +147,16 @@ class RigidWallContacts {
   }
 
   // The springs of each contact (wall_history_attachment.h); a new mesh contact may inherit those of
-  // the same body point on a triangle sharing a vertex with its own.
+  // the same body point on a triangle sharing a vertex with its own (an edge's contact does not).
   void attach_history(const ParticleStore& p, std::vector<Pending>& found) {
     if constexpr (Law::history_size > 0) {
-      const std::uint32_t slots = std::uint32_t(feature_slots());
+      const std::uint32_t slots = std::uint32_t(feature_slots()), stride = slots + 3;  // rigid_wall_touches.h
       attach_wall_history(
           history_, p.tag, found, placed_,
-          [slots](const MeshWall& mesh, std::uint32_t feature, std::vector<std::uint32_t>& out) {
-            const std::uint32_t tri = feature / slots, point = feature % slots;
-            for (auto u = mesh.neighbours_begin(tri); u != mesh.neighbours_end(tri); ++u) out.push_back(*u * slots + point);
+          [slots, stride](const MeshWall& mesh, std::uint32_t feature, std::vector<std::uint32_t>& out) {
+            const std::uint32_t tri = feature / stride, point = feature % stride;
+            if (point >= slots) return;  // an edge's contact starts afresh
+            for (auto u = mesh.neighbours_begin(tri); u != mesh.neighbours_end(tri); ++u) out.push_back(*u * stride + point);
           },
           related_);
     }

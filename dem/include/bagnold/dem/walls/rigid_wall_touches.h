@@ -9,22 +9,31 @@
 //  * Rectangle and mesh triangle: two-sided sheets. The body is on the side of its centre, and over
 //    the face the sheet acts as the half-space below its plane on that side: the kernel's contacts
 //    with that half-space, kept where the contact point lies over the face (its projection inside
-//    the closed rectangle or triangle). Exact for a body whose contact points lie over the face.
+//    the closed rectangle or triangle) and the body reaches it through the face (plane_crossing).
+//    Exact for a body whose contact points lie over the face.
 //    A mesh's triangles are taken together: where several triangles' planes coincide (a flat
 //    mesh), a body point over their shared edge or vertex is kept once, so a flat mesh gives the
 //    plane's contacts and a body slides across its edges without a bump or a snag; in a
 //    concave crease a body point may touch both faces, each with its own plane (as two plane
 //    walls). Feature t * slots + k for body point k on triangle t, so that a contact moving onto
 //    a neighbouring triangle may inherit its springs (wall_contact_history.h).
-// What the sheets do not give: contacts of a body point beyond a free edge or a convex crease
-// (the rim of a rectangle or of a mesh's boundary, the ridge between two faces turning away from
-// the body). A body whose points hang over such an edge is held only by those over the faces.
-// Cone walls do not touch rigid bodies (the caller refuses them).
+//  * Edges: where a rectangle or a mesh ends (a free edge) and along a mesh's convex creases (the
+//    neighbouring face turns away from the body), the edge pokes into a body that hangs over it:
+//    edge_contact (shapes/edge_contact.h), exact, with its one support point; the face contacts
+//    hand over to it continuously as the body's deepest point crosses the edge. Feature slots + e
+//    for edge e (of the rectangle; of triangle t on a mesh: t * (slots + 3) + slots + e, and body
+//    point k on triangle t is t * (slots + 3) + k).
+// What is not made: contacts at a vertex (a body past the end of an edge, at a rectangle's corner or
+// a mesh's convex vertex). Cone walls do not touch rigid bodies (the caller refuses them).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <stdexcept>
 
+#include "bagnold/dem/shapes/edge_contact.h"
 #include "bagnold/dem/shapes/half_space_contacts.h"
+#include "bagnold/dem/shapes/segment_closest_points.h"
 #include "bagnold/dem/walls/mesh_wall.h"
 #include "bagnold/dem/walls/plane_wall.h"
 #include "bagnold/dem/walls/rectangle_wall.h"
@@ -41,15 +50,49 @@ inline shapes::HalfSpace sheet_half_space(const Vec3& point, const Vec3& n, cons
   return {point, dot(c - point, n) >= 0.0 ? n : -n};
 }
 
+// Where the segment from the body's centre c to its contact point x (beyond the plane of h, on the
+// far side from c) crosses that plane. The body reaches x through the face only if this point
+// lies over the face: a rod leaning over a sheet's free edge into an opening, its centre already
+// below the sheet's level, reaches over the face from above, and must not be pushed down there.
+// Allowing the crossing point |crossing - x| beyond the face keeps every ordinary contact (whose
+// crossing point is within about the overlap of x) whatever the rounding at the face's rim.
+inline Vec3 plane_crossing(const Vec3& c, const Vec3& x, const shapes::HalfSpace& h) {
+  const double above = dot(c - h.point, h.normal), below = dot(h.point - x, h.normal);
+  return above + below > 0.0 ? c + (above / (above + below)) * (x - c) : c;
+}
+
+// Distance from x to the segment [a, b].
+inline double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
+  const Vec3 e = b - a;
+  const double t = std::clamp(dot(x - a, e) / norm2(e), 0.0, 1.0);
+  return norm(x - (a + t * e));
+}
+
+// `reach`: the body's bounding radius (farther edges are passed over).
 template <class Posed, class F>
-void rigid_touches(const RectangleWall& w, const Posed& body, F&& touching) {
+void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& touching) {
   const Vec3 axb = cross(w.half_edge_a, w.half_edge_b);
   const shapes::HalfSpace h = sheet_half_space(w.centre, (1.0 / norm(axb)) * axb, body.centre);
   const double aa = norm2(w.half_edge_a), bb = norm2(w.half_edge_b);
+  const double la = std::sqrt(aa), lb = std::sqrt(bb);
+  const auto over_face = [&](const Vec3& x, double widened) {
+    const Vec3 d = x - w.centre;
+    return std::abs(dot(d, w.half_edge_a)) <= aa + widened * la && std::abs(dot(d, w.half_edge_b)) <= bb + widened * lb;
+  };
   shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& c) {
-    const Vec3 d = c.point - w.centre;
-    if (std::abs(dot(d, w.half_edge_a)) <= aa && std::abs(dot(d, w.half_edge_b)) <= bb) touching(k, c);
+    const Vec3 x = c.point - (0.5 * c.overlap) * h.normal, crossing = plane_crossing(body.centre, x, h);
+    if (over_face(c.point, 0.0) && over_face(crossing, norm(crossing - x))) touching(k, c);
   });
+  const int slots = shapes::half_space_contact_slots(body);
+  const Vec3 &a = w.half_edge_a, &b = w.half_edge_b;
+  const Vec3 corner[4] = {w.centre - a - b, w.centre + a - b, w.centre + a + b, w.centre - a + b};
+  const Vec3 out[4] = {(-1.0 / std::sqrt(bb)) * b, (1.0 / std::sqrt(aa)) * a, (1.0 / std::sqrt(bb)) * b,
+                       (-1.0 / std::sqrt(aa)) * a};
+  for (int e = 0; e < 4; ++e) {
+    const Vec3 &v0 = corner[e], &v1 = corner[(e + 1) % 4];
+    if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
+    if (const auto c = shapes::edge_contact(body, v0, v1, h.normal, out[e], std::numbers::pi)) touching(slots + e, *c);
+  }
 }
 
 // A mesh, in its frame at t = 0 (the caller carries the body there and the contacts back, as for
@@ -59,6 +102,7 @@ template <class Posed, class F>
 void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& touching) {
   const TriangleMesh& m = mesh.mesh();
   const int slots = shapes::half_space_contact_slots(body);
+  const std::uint32_t stride = std::uint32_t(slots) + 3;
   // Coplanar triangles (unit normals parallel within 1e-12, offsets equal within 1e-12 of the reach)
   // share one plane, the first of them met: its half-space gives the contacts of all, so that a
   // body point over their shared edge is the same point for each (computed from each triangle's own
@@ -97,16 +141,49 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
       // edge's length times the reach: a point on an edge shared by two triangles is then inside
       // both despite round-off, and kept once below).
       const Vec3& x = contact.point;
-      const auto outside = [&](const Vec3& from, const Vec3& to) {
-        return dot(cross(to - from, x - from), np) < -1e-12 * norm(to - from) * reach;
+      const auto outside = [&](const Vec3& y, double widened, const Vec3& from, const Vec3& to) {
+        return dot(cross(to - from, y - from), np) < -(1e-12 * reach + widened) * norm(to - from);
       };
-      if (outside(a, b) || outside(b, c) || outside(c, a)) return;
+      if (outside(x, 0.0, a, b) || outside(x, 0.0, b, c) || outside(x, 0.0, c, a)) return;
+      const Vec3 deepest = x - (0.5 * contact.overlap) * h.normal, crossing = plane_crossing(body.centre, deepest, h);
+      const double widened = norm(crossing - deepest);
+      if (outside(crossing, widened, a, b) || outside(crossing, widened, b, c) || outside(crossing, widened, c, a)) return;
       for (int j = 0; j < n_kept; ++j)
         if (kept[j].k == k && kept[j].plane == plane) return;
       if (n_kept == 64) too_many();
       kept[n_kept++] = {k, plane};
-      touching(t * std::uint32_t(slots) + std::uint32_t(k), contact);
+      touching(t * stride + std::uint32_t(k), contact);
     });
+    // The edges of t that the body reaches: free ones, and convex creases once (from their
+    // lower-numbered triangle), whose cone turns from this face's normal to the neighbour's.
+    const Vec3 corner[3] = {a, b, c};
+    for (int e = 0; e < 3; ++e) {
+      const Vec3 &v0 = corner[e], &v1 = corner[(e + 1) % 3];
+      if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
+      const std::uint32_t i0 = tri[e], i1 = tri[(e + 1) % 3];
+      const Vec3 along = v1 - v0;
+      Vec3 out = cross(along, h.normal);  // in the face's plane, perpendicular to the edge
+      out = (dot(out, corner[(e + 2) % 3] - v0) > 0.0 ? -1.0 : 1.0) / norm(out) * out;  // away from the face
+      double theta_max = std::numbers::pi;
+      bool crease_elsewhere = false;
+      for (auto u = mesh.neighbours_begin(t); u != mesh.neighbours_end(t); ++u) {
+        const auto& o = m.triangles[*u];
+        const bool has0 = o[0] == i0 || o[1] == i0 || o[2] == i0, has1 = o[0] == i1 || o[1] == i1 || o[2] == i1;
+        if (!has0 || !has1) continue;
+        const Vec3& w3 = m.vertices[o[0] != i0 && o[0] != i1 ? o[0] : (o[1] != i0 && o[1] != i1 ? o[1] : o[2])];
+        // Convex seen from the body: the neighbour's third corner lies below this face's plane.
+        // Its face normal, turned to the body's side of its plane, closes the cone.
+        const Vec3 no = cross(m.vertices[o[1]] - m.vertices[o[0]], m.vertices[o[2]] - m.vertices[o[0]]);
+        Vec3 n2 = (1.0 / norm(no)) * no;
+        if (dot(body.centre - v0, n2) < 0.0) n2 = -n2;
+        const double turn = std::atan2(dot(n2, out), dot(n2, h.normal));
+        if (!(dot(w3 - v0, h.normal) < -1e-9 * norm(w3 - v0)) || *u < t || !(turn > 1e-9)) crease_elsewhere = true;
+        theta_max = std::min(theta_max, turn);
+      }
+      if (crease_elsewhere) continue;  // flat, concave, or taken from the neighbour
+      if (const auto contact = shapes::edge_contact(body, v0, v1, h.normal, out, theta_max))
+        touching(t * stride + std::uint32_t(slots + e), *contact);
+    }
   });
 }
 

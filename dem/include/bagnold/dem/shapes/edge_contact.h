@@ -1,0 +1,124 @@
+#pragma once
+// Contact of a convex rigid body with a straight edge of a wall: the free edge of a rectangle or of
+// a mesh, or a mesh's convex crease (walls/rigid_wall_touches.h), where the face contacts of
+// half_space_contacts.h stop. Exact for every convex shape, from its support function alone.
+//
+// For convex bodies B and E the shortest translation of B along a unit u that separates them is
+//   delta(u) = h_B(-u) + h_E(u),   h the support function (max over the body of x . u),
+// and the penetration depth is its minimum over u (the pair tests' reference,
+// test_pair_contacts_brute_force.cpp). Near an edge through v with direction e the directions that
+// matter are those of the edge's normal cone, u(theta) = cos(theta) n + sin(theta) m, perpendicular
+// to e, from the face normal n (towards the body) over the in-plane outward normal m, for theta in
+// [0, theta_max] (pi for a free edge of a two-sided sheet, the turn from one face's normal to the
+// other's for a crease); there h_E(u) = v . u. The minimum over theta is found by a scan of 32
+// directions and golden-section refinement around the best to 1e-10 rad.
+//
+// The edge carries the contact only where the minimum lies inside the cone: while the body's
+// deepest point s lies over the face, d delta / d theta = (v - s) . m > 0 at theta = 0, the
+// minimum is there and the face contact holds the body; as that point crosses the edge the
+// minimum leaves theta = 0 continuously, with the face contact's overlap. The contact point is the middle of the
+// overlap along u from the body's support point; it must lie within the edge's length (a body past
+// an end of the edge is a vertex contact, which is not made).
+//
+// The body's points are one: a flat face or a side lying across an edge touches it through its
+// single support point, so a flat-lying rod crossing a free edge is held over the face by its rim
+// point there and, once tilted over the edge, at the edge; between the two its support at the edge
+// appears with the face contact's overlap (the documented discontinuity of a flat body on an edge).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "bagnold/dem/shapes/half_space_contacts.h"
+
+namespace bagnold::dem::shapes {
+
+// The support function h(u) of the body and a point attaining it, for a unit u.
+struct Support {
+  double value;
+  Vec3 point;
+};
+
+inline Support support(const Sphere& s, const Vec3& u) { return {dot(s.centre, u) + s.radius, s.centre + s.radius * u}; }
+
+inline Support support(const Spherocylinder& s, const Vec3& u) {
+  const Vec3 end = s.centre + (dot(s.axis, u) >= 0.0 ? s.half_length : -s.half_length) * s.axis;
+  return {dot(end, u) + s.radius, end + s.radius * u};
+}
+
+inline Support support(const Cylinder& c, const Vec3& u) {
+  const double along = dot(c.axis, u);
+  const Vec3 radial = u - along * c.axis;
+  const double rn = norm(radial);
+  // Along the axis (rn below 1e-12, round-off with no direction) the face's centre: h(u) is then
+  // missed by r rn < 1e-12 r.
+  const Vec3 x = c.centre + (along >= 0.0 ? c.half_length : -c.half_length) * c.axis +
+                 (rn > 1e-12 ? c.radius / rn : 0.0) * radial;
+  return {dot(x, u), x};
+}
+
+inline Support support(const SphereChain& c, const Vec3& u) {
+  // The support is linear along the chain: its end sphere in the direction of u.
+  const Vec3 end = c.sphere_centre(dot(c.axis, u) >= 0.0 ? c.count - 1 : 0);
+  return {dot(end, u) + c.radius, end + c.radius * u};
+}
+
+inline Support support(const Superquadric& s, const Vec3& u) {
+  const Vec3 x = s.centre + rotate(s.orientation, superquadric_support_point(s.half_axes, s.blockiness,
+                                                                              rotate_inverse(s.orientation, u)));
+  return {dot(x, u), x};
+}
+
+// The contact of `body` with the edge from v0 to v1 of a wall whose face has unit normal n (towards
+// the body) and whose unit in-plane normal m points out of the face across the edge; the cone
+// spans theta in [0, theta_max]. Empty when apart or when the face or a vertex carries the contact.
+template <class Posed>
+std::optional<ShapeContact> edge_contact(const Posed& body, const Vec3& v0, const Vec3& v1, const Vec3& n,
+                                         const Vec3& m, double theta_max) {
+  const auto direction = [&](double theta) { return std::cos(theta) * n + std::sin(theta) * m; };
+  const auto overlap = [&](double theta) {
+    const Vec3 u = direction(theta);
+    return support(body, -1.0 * u).value + dot(v0, u);
+  };
+  // The face holds the body unless its deepest point lies beyond the edge, d delta / d theta < 0
+  // at theta = 0+; the support point just inside the cone breaks a tie (a side or a face lying
+  // parallel to the face) towards the face, which then carries it.
+  if (dot(support(body, -1.0 * direction(1e-9)).point - v0, m) <= 0.0) return {};
+  constexpr int scan = 32;
+  int best = 0;
+  double best_overlap = overlap(0.0);
+  for (int k = 1; k <= scan; ++k) {
+    const double o = overlap(theta_max * k / scan);
+    if (o < best_overlap) best = k, best_overlap = o;
+  }
+  if (best == scan || best_overlap <= 0.0) return {};  // the other face carries it, or apart
+  // Golden section on the scan's bracket around the best direction.
+  constexpr double golden = 0.61803398874989485;
+  double lo = theta_max * std::max(best - 1, 0) / scan, hi = theta_max * (best + 1) / scan;
+  double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo), fa = overlap(a), fb = overlap(b);
+  while (hi - lo > 1e-10) {
+    if (fa < fb) {
+      hi = b, b = a, fb = fa, a = hi - golden * (hi - lo), fa = overlap(a);
+    } else {
+      lo = a, a = b, fa = fb, b = lo + golden * (hi - lo), fb = overlap(b);
+    }
+  }
+  const double theta = 0.5 * (lo + hi);
+  const Vec3 u = direction(theta);
+  const Support s = support(body, -1.0 * u);
+  ShapeContact c;
+  c.overlap = s.value + dot(v0, u);
+  if (!(c.overlap > 0.0)) return {};
+  const Vec3 e = v1 - v0;
+  const double t = dot(s.point - v0, e) / norm2(e);
+  if (t < 0.0 || t > 1.0) return {};  // beyond an end: a vertex's contact
+  c.touching = true;
+  c.normal = u;
+  c.point = s.point + (0.5 * c.overlap) * u;
+  c.r_eff = std::numeric_limits<double>::infinity();  // a sharp edge: capped by the caller
+  c.feature_i = SurfaceFeature::side;
+  c.feature_j = SurfaceFeature::edge;
+  return c;
+}
+
+}  // namespace bagnold::dem::shapes
