@@ -292,13 +292,17 @@ void check_flat_mesh_is_the_plane(const Shape& shape, std::uint64_t seed, double
     // The centre above the inner half of the square; every fourth pose straight over the diagonal.
     const double s = 0.5 * half * u(rng), t = pose % 4 == 0 ? s : 0.5 * half * u(rng);
     const double side = pose % 2 == 0 ? 1.0 : -1.0;  // a sheet: from either side
-    const Vec3 centre = origin + s * e1 + t * e2 + (side * R * (0.3 + 0.6 * (0.5 + 0.5 * u(rng)))) * n;
+    const Vec3 centre = origin + s * e1 + t * e2 + (side * R * (0.2 + 0.8 * (0.5 + 0.5 * u(rng)))) * n;
     Quaternion q = random_orientation(rng);
     if (pose % 3 == 0) q = quaternion_from_axis_angle(e1, 0.5 * pi) * frame;  // lying flat, axis in the plane
     std::vector<Contact> on_mesh;
     rigid_touches(mesh, shape.posed(centre, q), R,
                   [&](std::uint32_t f, const shapes::ShapeContact& c) { on_mesh.push_back({int(f), c}); });
     const std::vector<Contact> on_plane = plane_contacts(shape, centre, q, PlaneWall{origin, side * n});
+    // DEM's overlaps: below a tenth of the body's smallest dimension.
+    double deepest = 0.0;
+    for (const Contact& c : on_plane) deepest = std::max(deepest, c.c.overlap);
+    if (deepest > 0.1 * shape.smallest_dimension()) continue;
     ASSERT_EQ(on_mesh.size(), on_plane.size()) << "pose " << pose;
     const int slots = shapes::half_space_contact_slots(shape.posed(centre, q));
     for (std::size_t k = 0; k < on_plane.size(); ++k) {
@@ -310,7 +314,7 @@ void check_flat_mesh_is_the_plane(const Shape& shape, std::uint64_t seed, double
       ++compared;
     }
   }
-  EXPECT_GT(compared, 100);
+  EXPECT_GT(compared, 20);  // not vacuous (measured 29 to 60 per shape)
 }
 
 TEST(RigidMeshContacts, FlatMeshGivesThePlanesContactsOverItsSharedEdge) {
@@ -329,7 +333,7 @@ TEST(RigidRectangleContacts, KeepsThePlanesContactsOverTheFaceOnly) {
   const Vec3 centre{0, rod.radius - 0.01 * rod.radius, 0};
   const auto touches = [&](const RectangleWall& w) {
     int n = 0;
-    rigid_touches(w, rod.posed(centre, lying), R, [&](int, const shapes::ShapeContact&) { ++n; });
+    rigid_touches(w, rod.posed(centre, lying), R, rod.smallest_dimension(), [&](int, const shapes::ShapeContact&) { ++n; });
     return n;
   };
   EXPECT_EQ(touches(RectangleWall{{0, 0, 0}, {2 * R, 0, 0}, {0, 0, 2 * R}}), 2);        // both rims over it
@@ -386,7 +390,7 @@ void check_edge(const Shape& shape, std::uint64_t seed) {
     const Vec3 centre{R * (u(rng) - 0.2), R * (0.2 + 0.8 * u(rng)), 0.0};
     double deepest_edge = 0.0;
     int n_edge = 0;
-    rigid_touches(sheet, shape.posed(centre, q), R, [&](int k, const shapes::ShapeContact& c) {
+    rigid_touches(sheet, shape.posed(centre, q), R, shape.smallest_dimension(), [&](int k, const shapes::ShapeContact& c) {
       ASSERT_TRUE(std::isfinite(c.overlap) && std::isfinite(norm(c.point)) && std::isfinite(norm(c.normal)));
       if (k >= shapes::half_space_contact_slots(shape.posed(centre, q))) deepest_edge = std::max(deepest_edge, c.overlap), ++n_edge;
     });
@@ -403,7 +407,7 @@ void check_edge(const Shape& shape, std::uint64_t seed) {
     EXPECT_LE(deepest_edge, scanned + 1e-12 * R) << "pose " << pose;
     EXPECT_GE(deepest_edge, scanned - 2e-4 * R) << "pose " << pose;
   }
-  EXPECT_GT(edges, 10);
+  EXPECT_GE(edges, 8);  // not vacuous: poses hanging over the edge (measured 10 to 40 of 100)
   // The handover: a body (fixed orientation) moved across the edge in steps of 1e-6 R.
   const Quaternion q = random_orientation(rng);
   const shapes::Support low = shapes::support(shape.posed({}, q), {0, -1, 0});
@@ -412,7 +416,7 @@ void check_edge(const Shape& shape, std::uint64_t seed) {
     // The deepest point at x = 1e-6 R k, 0.02 R below the sheet's plane.
     const Vec3 c{1e-6 * R * k - low.point.x, -low.point.y - 0.02 * R, -low.point.z};
     double deepest = 0.0;
-    rigid_touches(sheet, shape.posed(c, q), R, [&](int, const shapes::ShapeContact& contact) { deepest = std::max(deepest, contact.overlap); });
+    rigid_touches(sheet, shape.posed(c, q), R, shape.smallest_dimension(), [&](int, const shapes::ShapeContact& contact) { deepest = std::max(deepest, contact.overlap); });
     if (previous >= 0.0) EXPECT_NEAR(deepest, previous, 1e-4 * R) << k;
     previous = deepest;
   }

@@ -139,7 +139,7 @@ class RigidWallContacts {
                 if constexpr (std::is_same_v<W, PlaneWall>)
                   rigid_touches(wall, shape_.posed(x, s.orientation[i]), touched);
                 else
-                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, touched);
+                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, shape_.smallest_dimension(), touched);
               }
             }
           },

@@ -6,10 +6,11 @@
 // the contact for its spring history.
 //
 //  * Plane: a half-space; the kernel's contacts, exact. Feature k: the body point k of the kernel.
-//  * Rectangle and mesh triangle: two-sided sheets. The body is on the side of its centre, and over
-//    the face the sheet acts as the half-space below its plane on that side: the kernel's contacts
+//  * Rectangle and mesh triangle: two-sided sheets. Over the face the sheet acts as the half-space
+//    beyond its plane on the body's side: the kernel's contacts
 //    with that half-space, kept where the contact point lies over the face (its projection inside
-//    the closed rectangle or triangle) and the body reaches it through the face (plane_crossing).
+//    the closed rectangle or triangle); the side is the one whose contacts over the face are
+//    shallower (touching_side), not the centre's, which may lie beyond a free edge.
 //    Exact for a body whose contact points lie over the face.
 //    A mesh's triangles are taken together: where several triangles' planes coincide (a flat
 //    mesh), a body point over their shared edge or vertex is kept once, so a flat mesh gives the
@@ -23,8 +24,11 @@
 //    hand over to it continuously as the body's deepest point crosses the edge. Feature slots + e
 //    for edge e (of the rectangle; of triangle t on a mesh: t * (slots + 3) + slots + e, and body
 //    point k on triangle t is t * (slots + 3) + k).
-// What is not made: contacts at a vertex (a body past the end of an edge, at a rectangle's corner or
-// a mesh's convex vertex). Cone walls do not touch rigid bodies (the caller refuses them).
+// Not made: contacts at a vertex (a body past the end of an edge, at a rectangle's corner or a
+// mesh's convex vertex). Known fault: on a mesh, a body whose centre has passed below a face's
+// level through an opening while it still reaches over that face from above is pushed down there
+// (rectangles are not: touching_side). Cone walls do not touch rigid bodies
+// (the caller refuses them).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -50,15 +54,21 @@ inline shapes::HalfSpace sheet_half_space(const Vec3& point, const Vec3& n, cons
   return {point, dot(c - point, n) >= 0.0 ? n : -n};
 }
 
-// Where the segment from the body's centre c to its contact point x (beyond the plane of h, on the
-// far side from c) crosses that plane. The body reaches x through the face only if this point
-// lies over the face: a rod leaning over a sheet's free edge into an opening, its centre already
-// below the sheet's level, reaches over the face from above, and must not be pushed down there.
-// Allowing the crossing point |crossing - x| beyond the face keeps every ordinary contact (whose
-// crossing point is within about the overlap of x) whatever the rounding at the face's rim.
-inline Vec3 plane_crossing(const Vec3& c, const Vec3& x, const shapes::HalfSpace& h) {
-  const double above = dot(c - h.point, h.normal), below = dot(h.point - x, h.normal);
-  return above + below > 0.0 ? c + (above / (above + below)) * (x - c) : c;
+// The side of a rectangle (a face through `point` with unit normal n) that touches the body: the
+// side of its centre, unless the centre is not over the face (over(centre) false) and the contacts
+// from that side over the face reach deeper than half the body's smallest dimension `thickness`.
+// No contact does (the run stops at overlaps of 5% of it): it is the far side of a body that passed
+// the face's level beyond the face, a rod leaning over a free edge into an opening with its centre
+// already below, which reaches over the face from above and is held by the edge, not pushed down.
+template <class Posed, class Over>
+shapes::HalfSpace touching_side(const Posed& body, const Vec3& point, const Vec3& n, double thickness, Over&& over) {
+  const shapes::HalfSpace centre_side = sheet_half_space(point, n, body.centre);
+  if (over(body.centre)) return centre_side;
+  double deepest = 0.0;
+  shapes::for_each_half_space_contact(body, centre_side, [&](int, const shapes::ShapeContact& c) {
+    if (over(c.point)) deepest = std::max(deepest, c.overlap);
+  });
+  return deepest > 0.5 * thickness ? shapes::HalfSpace{point, -1.0 * centre_side.normal} : centre_side;
 }
 
 // Distance from x to the segment [a, b].
@@ -68,20 +78,19 @@ inline double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
   return norm(x - (a + t * e));
 }
 
-// `reach`: the body's bounding radius (farther edges are passed over).
+// `reach`: the body's bounding radius (farther edges are passed over); `thickness`: its smallest
+// dimension (touching_side).
 template <class Posed, class F>
-void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& touching) {
+void rigid_touches(const RectangleWall& w, const Posed& body, double reach, double thickness, F&& touching) {
   const Vec3 axb = cross(w.half_edge_a, w.half_edge_b);
-  const shapes::HalfSpace h = sheet_half_space(w.centre, (1.0 / norm(axb)) * axb, body.centre);
   const double aa = norm2(w.half_edge_a), bb = norm2(w.half_edge_b);
-  const double la = std::sqrt(aa), lb = std::sqrt(bb);
-  const auto over_face = [&](const Vec3& x, double widened) {
+  const auto over_face = [&](const Vec3& x) {
     const Vec3 d = x - w.centre;
-    return std::abs(dot(d, w.half_edge_a)) <= aa + widened * la && std::abs(dot(d, w.half_edge_b)) <= bb + widened * lb;
+    return std::abs(dot(d, w.half_edge_a)) <= aa && std::abs(dot(d, w.half_edge_b)) <= bb;
   };
+  const shapes::HalfSpace h = touching_side(body, w.centre, (1.0 / norm(axb)) * axb, thickness, over_face);
   shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& c) {
-    const Vec3 x = c.point - (0.5 * c.overlap) * h.normal, crossing = plane_crossing(body.centre, x, h);
-    if (over_face(c.point, 0.0) && over_face(crossing, norm(crossing - x))) touching(k, c);
+    if (over_face(c.point)) touching(k, c);
   });
   const int slots = shapes::half_space_contact_slots(body);
   const Vec3 &a = w.half_edge_a, &b = w.half_edge_b;
@@ -135,19 +144,18 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
       if (n_planes == 64) too_many();
       planes[n_planes++] = {np, a};
     }
+    // Over the closed triangle: the contact point on the inner side of each edge (by -1e-12 of the
+    // edge's length times the reach: a point on an edge shared by two triangles is then inside
+    // both despite round-off, and kept once below).
+    const auto over_triangle = [&](const Vec3& x) {
+      const auto outside = [&](const Vec3& from, const Vec3& to) {
+        return dot(cross(to - from, x - from), np) < -1e-12 * norm(to - from) * reach;
+      };
+      return !(outside(a, b) || outside(b, c) || outside(c, a));
+    };
     const shapes::HalfSpace h = sheet_half_space(planes[plane].point, planes[plane].normal, body.centre);
     shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& contact) {
-      // Over the closed triangle: the contact point on the inner side of each edge (by -1e-12 of the
-      // edge's length times the reach: a point on an edge shared by two triangles is then inside
-      // both despite round-off, and kept once below).
-      const Vec3& x = contact.point;
-      const auto outside = [&](const Vec3& y, double widened, const Vec3& from, const Vec3& to) {
-        return dot(cross(to - from, y - from), np) < -(1e-12 * reach + widened) * norm(to - from);
-      };
-      if (outside(x, 0.0, a, b) || outside(x, 0.0, b, c) || outside(x, 0.0, c, a)) return;
-      const Vec3 deepest = x - (0.5 * contact.overlap) * h.normal, crossing = plane_crossing(body.centre, deepest, h);
-      const double widened = norm(crossing - deepest);
-      if (outside(crossing, widened, a, b) || outside(crossing, widened, b, c) || outside(crossing, widened, c, a)) return;
+      if (!over_triangle(contact.point)) return;
       for (int j = 0; j < n_kept; ++j)
         if (kept[j].k == k && kept[j].plane == plane) return;
       if (n_kept == 64) too_many();
