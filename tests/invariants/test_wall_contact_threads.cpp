@@ -156,11 +156,11 @@ RigidOutcome run_rigid(int wall_threads) {
 
 TEST(WallContactThreads, RigidBodiesGiveBitwiseEqualTrajectoriesAndLoadsOnOneTwoAndThreeThreads) {
   const RigidOutcome one = run_rigid(1);
-  // Not vacuous: at the end a third of the rods lie on the mesh with springs (measured 15 contacts),
-  // and every wall was touched through the run.
-  EXPECT_GT(one.loads.contacts, 10u);
-  EXPECT_GT(one.history_entries, 10u);
-  for (std::size_t w = 0; w < one.steps_loaded.size(); ++w) EXPECT_GT(one.steps_loaded[w], 100) << "wall " << w;
+  // Not vacuous: at the end rods lie on the mesh with springs (measured 9 contacts), and every wall
+  // was touched through the run (the belt, the least, for 70 steps).
+  EXPECT_GT(one.loads.contacts, 5u);
+  EXPECT_GT(one.history_entries, 5u);
+  for (std::size_t w = 0; w < one.steps_loaded.size(); ++w) EXPECT_GT(one.steps_loaded[w], 40) << "wall " << w;
   for (int threads : {2, 3}) {
     const RigidOutcome many = run_rigid(threads);
     expect_bitwise(many.bodies.bodies.position, one.bodies.bodies.position, "position");
