@@ -14,6 +14,7 @@
 // follow body 0 and body 1).
 #include <algorithm>
 #include <functional>
+#include <vector>
 
 #include "bagnold/dem/rigid/rigid_body_verlet.h"
 #include "bagnold/dem/rigid/rigid_contact_force_loop.h"
@@ -31,7 +32,7 @@ class RigidBodySimulation {
       : state_(std::move(bodies)), shape_(shape), box_(box), law_(law),
         list_(pair_history_size<Law>(shape), skin, threads), dt_(dt), threads_(threads), order_(order) {
     rebuild();
-    compute_forces(false);
+    compute_forces(false, 0.0);
   }
 
   // As SphereSimulation::step: `before_forces` sees the state the forces are computed from.
@@ -40,7 +41,7 @@ class RigidBodySimulation {
     rigid_body_verlet_first_half(state_, box_, list_, dt_, threads_);
     if (list_.needs_rebuild(box_)) rebuild();
     if (before_forces) before_forces(*this);
-    compute_forces(gather);
+    compute_forces(gather, double(steps_ + 1) * dt_);
     rigid_body_verlet_second_half(state_, dt_, threads_);
     ++steps_;
   }
@@ -59,6 +60,13 @@ class RigidBodySimulation {
     steps_ = steps;
   }
 
+  // External forces and torques (walls, gravity), added after the contact forces in the order added,
+  // as SphereSimulation::add_external_force: each gets the bodies and the time t = steps * dt.
+  void add_external_force(std::function<void(RigidBodyStore&, double)> f) {
+    f(state_, double(steps_) * dt_);
+    external_forces_.push_back(std::move(f));
+  }
+
   const RigidBodyStore& state() const { return state_; }
   RigidBodyStore& state() { return state_; }
   // The centre-of-mass columns, as the sphere path's particles() (stresses, temperature).
@@ -66,6 +74,7 @@ class RigidBodySimulation {
   const Shape& shape() const { return shape_; }
   const LeesEdwardsBox& box() const { return box_; }
   const NeighborList& neighbors() const { return list_; }
+  NeighborList& neighbors() { return list_; }  // insertions and removals tell it
   const ContactSums& contact_sums() const { return sums_; }
   const Law& law() const { return law_; }
   double time_step() const { return dt_; }
@@ -78,12 +87,13 @@ class RigidBodySimulation {
                              [this](const std::vector<std::uint32_t>& order) { state_.reorder(order); });
   }
 
-  void compute_forces(bool gather) {
+  void compute_forces(bool gather, double time) {
     if (gather)
       compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
     else
       compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_,
                                                       nullptr);
+    for (auto& f : external_forces_) f(state_, time);
   }
 
   RigidBodyStore state_;
@@ -93,6 +103,7 @@ class RigidBodySimulation {
   NeighborList list_;
   ForceScratch scratch_;
   ContactSums sums_;
+  std::vector<std::function<void(RigidBodyStore&, double)>> external_forces_;
   double dt_;
   int threads_;
   Order order_;

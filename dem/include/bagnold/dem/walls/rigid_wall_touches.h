@@ -1,0 +1,198 @@
+#pragma once
+// Where a rigid body (a posed shape of shapes/shapes.h) touches each kind of wall: the narrow phase
+// of the rigid-body wall contacts (walls/rigid_wall_contacts.h), built on the half-space kernel
+// (shapes/half_space_contacts.h). Each wall calls touching(feature, contact) for every contact,
+// with the body as i and the wall as j (the normal from the wall into the body), `feature` naming
+// the contact for its spring history.
+//
+//  * Plane: a half-space; the kernel's contacts, exact. Feature k: the body point k of the kernel.
+//  * Rectangle and mesh triangle: two-sided sheets. Over the face the sheet acts as the half-space
+//    beyond its plane on the body's side: the kernel's contacts
+//    with that half-space, kept where the contact point lies over the face (its projection inside
+//    the closed rectangle or triangle); the side is the one whose contacts over the face are
+//    shallower (touching_side), not the centre's, which may lie beyond a free edge.
+//    Exact for a body whose contact points lie over the face.
+//    A mesh's triangles are taken together: where several triangles' planes coincide (a flat
+//    mesh), a body point over their shared edge or vertex is kept once, so a flat mesh gives the
+//    plane's contacts and a body slides across its edges without a bump or a snag; in a
+//    concave crease a body point may touch both faces, each with its own plane (as two plane
+//    walls). Feature t * slots + k for body point k on triangle t, so that a contact moving onto
+//    a neighbouring triangle may inherit its springs (wall_contact_history.h).
+//  * Edges: where a rectangle or a mesh ends (a free edge) and along a mesh's convex creases (the
+//    neighbouring face turns away from the body), the edge pokes into a body that hangs over it:
+//    edge_contact (shapes/edge_contact.h), exact, with its one support point; the face contacts
+//    hand over to it continuously as the body's deepest point crosses the edge. Feature slots + e
+//    for edge e (of the rectangle; of triangle t on a mesh: t * (slots + 3) + slots + e, and body
+//    point k on triangle t is t * (slots + 3) + k).
+// Not made: contacts at a vertex (a body past the end of an edge, at a rectangle's corner or a
+// mesh's convex vertex). Known fault: on a mesh, a body whose centre has passed below a face's
+// level through an opening while it still reaches over that face from above is pushed down there
+// (rectangles are not: touching_side). Cone walls do not touch rigid bodies
+// (the caller refuses them).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <stdexcept>
+
+#include "bagnold/dem/shapes/edge_contact.h"
+#include "bagnold/dem/shapes/half_space_contacts.h"
+#include "bagnold/dem/shapes/segment_closest_points.h"
+#include "bagnold/dem/walls/mesh_wall.h"
+#include "bagnold/dem/walls/plane_wall.h"
+#include "bagnold/dem/walls/rectangle_wall.h"
+
+namespace bagnold::dem {
+
+template <class Posed, class F>
+void rigid_touches(const PlaneWall& w, const Posed& body, F&& touching) {
+  shapes::for_each_half_space_contact(body, shapes::HalfSpace{w.point, w.normal}, touching);
+}
+
+// The half-space of a sheet through `point` with unit normal n seen from the body centre c.
+inline shapes::HalfSpace sheet_half_space(const Vec3& point, const Vec3& n, const Vec3& c) {
+  return {point, dot(c - point, n) >= 0.0 ? n : -n};
+}
+
+// The side of a rectangle (a face through `point` with unit normal n) that touches the body: the
+// side of its centre, unless the centre is not over the face (over(centre) false) and the contacts
+// from that side over the face reach deeper than half the body's smallest dimension `thickness`.
+// No contact does (the run stops at overlaps of 5% of it): it is the far side of a body that passed
+// the face's level beyond the face, a rod leaning over a free edge into an opening with its centre
+// already below, which reaches over the face from above and is held by the edge, not pushed down.
+template <class Posed, class Over>
+shapes::HalfSpace touching_side(const Posed& body, const Vec3& point, const Vec3& n, double thickness, Over&& over) {
+  const shapes::HalfSpace centre_side = sheet_half_space(point, n, body.centre);
+  if (over(body.centre)) return centre_side;
+  double deepest = 0.0;
+  shapes::for_each_half_space_contact(body, centre_side, [&](int, const shapes::ShapeContact& c) {
+    if (over(c.point)) deepest = std::max(deepest, c.overlap);
+  });
+  return deepest > 0.5 * thickness ? shapes::HalfSpace{point, -1.0 * centre_side.normal} : centre_side;
+}
+
+// Distance from x to the segment [a, b].
+inline double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
+  const Vec3 e = b - a;
+  const double t = std::clamp(dot(x - a, e) / norm2(e), 0.0, 1.0);
+  return norm(x - (a + t * e));
+}
+
+// `reach`: the body's bounding radius (farther edges are passed over); `thickness`: its smallest
+// dimension (touching_side).
+template <class Posed, class F>
+void rigid_touches(const RectangleWall& w, const Posed& body, double reach, double thickness, F&& touching) {
+  const Vec3 axb = cross(w.half_edge_a, w.half_edge_b);
+  const double aa = norm2(w.half_edge_a), bb = norm2(w.half_edge_b);
+  const auto over_face = [&](const Vec3& x) {
+    const Vec3 d = x - w.centre;
+    return std::abs(dot(d, w.half_edge_a)) <= aa && std::abs(dot(d, w.half_edge_b)) <= bb;
+  };
+  const shapes::HalfSpace h = touching_side(body, w.centre, (1.0 / norm(axb)) * axb, thickness, over_face);
+  shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& c) {
+    if (over_face(c.point)) touching(k, c);
+  });
+  const int slots = shapes::half_space_contact_slots(body);
+  const Vec3 &a = w.half_edge_a, &b = w.half_edge_b;
+  const Vec3 corner[4] = {w.centre - a - b, w.centre + a - b, w.centre + a + b, w.centre - a + b};
+  const Vec3 out[4] = {(-1.0 / std::sqrt(bb)) * b, (1.0 / std::sqrt(aa)) * a, (1.0 / std::sqrt(bb)) * b,
+                       (-1.0 / std::sqrt(aa)) * a};
+  for (int e = 0; e < 4; ++e) {
+    const Vec3 &v0 = corner[e], &v1 = corner[(e + 1) % 4];
+    if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
+    if (const auto c = shapes::edge_contact(body, v0, v1, h.normal, out[e], std::numbers::pi)) touching(slots + e, *c);
+  }
+}
+
+// A mesh, in its frame at t = 0 (the caller carries the body there and the contacts back, as for
+// spheres: PlacedMesh). `reach` bounds the distance from the body's centre to any of its points
+// (its bounding radius): farther triangles are passed over.
+template <class Posed, class F>
+void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& touching) {
+  const TriangleMesh& m = mesh.mesh();
+  const int slots = shapes::half_space_contact_slots(body);
+  const std::uint32_t stride = std::uint32_t(slots) + 3;
+  // Coplanar triangles (unit normals parallel within 1e-12, offsets equal within 1e-12 of the reach)
+  // share one plane, the first of them met: its half-space gives the contacts of all, so that a
+  // body point over their shared edge is the same point for each (computed from each triangle's own
+  // normal, it would move with the normals' round-off, and for a blocky superquadric, whose support
+  // point moves as that round-off to the power 1/(n-1), by 1e-9 of its size: it could then fall
+  // outside both triangles, or inside both twice). Each body point is kept once per plane.
+  struct Plane {
+    Vec3 normal, point;
+  };
+  struct Kept {
+    int k, plane;
+  };
+  Plane planes[64];
+  Kept kept[64];
+  int n_planes = 0, n_kept = 0;
+  const auto too_many = [] {
+    throw std::runtime_error("a rigid body touches more than 64 mesh faces: the mesh is finer than the body");
+  };
+  mesh.for_each_triangle_near(body.centre, [&](std::uint32_t t) {
+    const auto& tri = m.triangles[t];
+    const Vec3 &a = m.vertices[tri[0]], &b = m.vertices[tri[1]], &c = m.vertices[tri[2]];
+    if (norm2(closest_point_on_triangle(body.centre, a, b, c).point - body.centre) >= reach * reach) return;
+    const Vec3 nabc = cross(b - a, c - a);
+    const Vec3 np = (1.0 / norm(nabc)) * nabc;
+    int plane = 0;
+    while (plane < n_planes && !(std::abs(dot(planes[plane].normal, np)) > 1.0 - 1e-12 &&
+                                 std::abs(dot(planes[plane].normal, a - planes[plane].point)) <= 1e-12 * reach))
+      ++plane;
+    if (plane == n_planes) {
+      if (n_planes == 64) too_many();
+      planes[n_planes++] = {np, a};
+    }
+    // Over the closed triangle: the contact point on the inner side of each edge (by -1e-12 of the
+    // edge's length times the reach: a point on an edge shared by two triangles is then inside
+    // both despite round-off, and kept once below).
+    const auto over_triangle = [&](const Vec3& x) {
+      const auto outside = [&](const Vec3& from, const Vec3& to) {
+        return dot(cross(to - from, x - from), np) < -1e-12 * norm(to - from) * reach;
+      };
+      return !(outside(a, b) || outside(b, c) || outside(c, a));
+    };
+    const shapes::HalfSpace h = sheet_half_space(planes[plane].point, planes[plane].normal, body.centre);
+    shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& contact) {
+      if (!over_triangle(contact.point)) return;
+      for (int j = 0; j < n_kept; ++j)
+        if (kept[j].k == k && kept[j].plane == plane) return;
+      if (n_kept == 64) too_many();
+      kept[n_kept++] = {k, plane};
+      touching(t * stride + std::uint32_t(k), contact);
+    });
+    // The edges of t that the body reaches: free ones, and convex creases once (from their
+    // lower-numbered triangle), whose cone turns from this face's normal to the neighbour's.
+    const Vec3 corner[3] = {a, b, c};
+    for (int e = 0; e < 3; ++e) {
+      const Vec3 &v0 = corner[e], &v1 = corner[(e + 1) % 3];
+      if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
+      const std::uint32_t i0 = tri[e], i1 = tri[(e + 1) % 3];
+      const Vec3 along = v1 - v0;
+      Vec3 out = cross(along, h.normal);  // in the face's plane, perpendicular to the edge
+      out = (dot(out, corner[(e + 2) % 3] - v0) > 0.0 ? -1.0 : 1.0) / norm(out) * out;  // away from the face
+      double theta_max = std::numbers::pi;
+      bool crease_elsewhere = false;
+      for (auto u = mesh.neighbours_begin(t); u != mesh.neighbours_end(t); ++u) {
+        const auto& o = m.triangles[*u];
+        const bool has0 = o[0] == i0 || o[1] == i0 || o[2] == i0, has1 = o[0] == i1 || o[1] == i1 || o[2] == i1;
+        if (!has0 || !has1) continue;
+        const Vec3& w3 = m.vertices[o[0] != i0 && o[0] != i1 ? o[0] : (o[1] != i0 && o[1] != i1 ? o[1] : o[2])];
+        // Convex seen from the body: the neighbour's third corner lies below this face's plane.
+        // Its face normal, turned to the body's side of its plane, closes the cone.
+        const Vec3 no = cross(m.vertices[o[1]] - m.vertices[o[0]], m.vertices[o[2]] - m.vertices[o[0]]);
+        Vec3 n2 = (1.0 / norm(no)) * no;
+        if (dot(body.centre - v0, n2) < 0.0) n2 = -n2;
+        const double turn = std::atan2(dot(n2, out), dot(n2, h.normal));
+        if (!(dot(w3 - v0, h.normal) < -1e-9 * norm(w3 - v0)) || *u < t || !(turn > 1e-9)) crease_elsewhere = true;
+        theta_max = std::min(theta_max, turn);
+      }
+      if (crease_elsewhere) continue;  // flat, concave, or taken from the neighbour
+      if (const auto contact = shapes::edge_contact(body, v0, v1, h.normal, out, theta_max))
+        touching(t * stride + std::uint32_t(slots + e), *contact);
+    }
+  });
+}
+
+}  // namespace bagnold::dem
