@@ -7,11 +7,13 @@
 // by the shape's narrow-phase state (the cylinder's tracked direction), or the sub-contact slots of
 // glued spheres (pair_contacts.h).
 //
-// At every rebuild the bodies are put in spatial order, as the spheres are (sphere_simulation.h):
-// the pair loop reads each neighbour's pose, velocities and mass, and in the order a packing leaves
-// them (random positions) nearly every such read missed the cache. Body indices change then;
-// ParticleStore::tag is the identity, and Order::keep keeps the caller's order (for tests that
-// follow body 0 and body 1).
+// Order::spatial puts the bodies in spatial order at every rebuild, as the spheres are
+// (sphere_simulation.h), so that the pair loop's reads of each neighbour hit the cache; body indices
+// change then (ParticleStore::tag is the identity). It is not the default: a re-sort can reverse
+// the order of a touching pair, and NeighborList::renumber carries the pair's history over
+// unchanged, while a rigid pair's history (its last separating direction, its sub-contacts) is
+// written for one order of the two bodies: a slot hopper of rods then blew up at the first
+// discharge (overlap 470%). Order::keep keeps the caller's order.
 #include <algorithm>
 #include <functional>
 #include <vector>
@@ -28,7 +30,7 @@ class RigidBodySimulation {
   enum class Order { spatial, keep };
 
   RigidBodySimulation(RigidBodyStore bodies, const Shape& shape, LeesEdwardsBox box, Law law, double dt, double skin,
-                      int threads, Order order = Order::spatial)
+                      int threads, Order order = Order::keep)
       : state_(std::move(bodies)), shape_(shape), box_(box), law_(law),
         list_(pair_history_size<Law>(shape), skin, threads), dt_(dt), threads_(threads), order_(order) {
     rebuild();
