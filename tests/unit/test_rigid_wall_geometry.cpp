@@ -345,13 +345,48 @@ TEST(RigidRectangleContacts, KeepsThePlanesContactsOverTheFaceOnly) {
   const Vec3 centre{0, rod.radius - 0.01 * rod.radius, 0};
   const auto touches = [&](const RectangleWall& w) {
     int n = 0;
-    rigid_touches(w, rod.posed(centre, lying), R, rod.smallest_dimension(), [&](int, const shapes::ShapeContact&) { ++n; });
+    rigid_touches(w, rod.posed(centre, lying), R, [&](int, const shapes::ShapeContact&) { ++n; });
     return n;
   };
   EXPECT_EQ(touches(RectangleWall{{0, 0, 0}, {2 * R, 0, 0}, {0, 0, 2 * R}}), 2);        // both rims over it
   EXPECT_EQ(touches(RectangleWall{{R, 0, 0}, {R, 0, 0}, {0, 0, 2 * R}}), 1);            // one end over it
   EXPECT_EQ(touches(RectangleWall{{0, 0, 0}, {2 * R, 0, 0}, {0, 0, 0.1 * R}}), 2);      // a strip under it
   EXPECT_EQ(touches(RectangleWall{{0, 0, 3 * R}, {2 * R, 0, 0}, {0, 0, 0.5 * R}}), 0);  // beside it
+}
+
+// A rod leaning over the free edge x = 0 of a sheet (x < 0, at y = 0) into the opening beside it,
+// tilted 30 degrees with its upper end over the face, its lower side resting on the edge with an
+// overlap of 1% of its radius and its centre already below the sheet's level (the pose at which a
+// rod slides into a hopper's orifice). It is held by the edge and touches the face, if at all, from
+// above: every contact pushes it up and out, none deeper than the edge's. Seen from its centre's
+// side, the part of its upper rim over the face (a quarter of its radius above it) would be
+// pushed down through the sheet; the hopper's rods were thrown out at 30% overlaps that way.
+TEST(RigidSheetContacts, RodLeaningIntoAnOpeningIsHeldByTheEdge) {
+  const auto rod = CylinderBody::from_equivalent_diameter(d_eq, 3.0);
+  const double r = rod.radius, R = rod.bounding_radius(), a = pi / 6.0, gap = 0.01 * r;
+  const Vec3 up_left{-std::cos(a), std::sin(a), 0}, above{std::sin(a), std::cos(a), 0};
+  const Vec3 centre = Vec3{0, -gap / std::cos(a), 0} + r * above - (2.5 * r) * up_left;
+  ASSERT_LT(centre.y, 0.0);
+  ASSERT_GT(centre.x, 0.0);
+  const Quaternion q = turning_axis_onto(up_left);
+  const auto check = [&](const char* wall, const auto& touches) {
+    int n = 0;
+    double deepest = 0.0;
+    touches([&](auto, const shapes::ShapeContact& c) {
+      ++n;
+      deepest = std::max(deepest, c.overlap);
+      EXPECT_GT(c.normal.y, 0.0) << wall << ": a contact pushes the rod down through the sheet";
+      EXPECT_GT(c.normal.x, -1e-12) << wall;
+    });
+    EXPECT_GE(n, 1) << wall << ": the edge holds the rod";
+    EXPECT_NEAR(deepest, gap, 1e-3 * gap) << wall;
+  };
+  const RectangleWall sheet{{-4 * R, 0, 0}, {4 * R, 0, 0}, {0, 0, 4 * R}};
+  check("rectangle", [&](auto&& f) { rigid_touches(sheet, rod.posed(centre, q), R, f); });
+  const std::vector<std::array<Vec3, 3>> soup = {{Vec3{-8 * R, 0, -4 * R}, Vec3{0, 0, 4 * R}, Vec3{0, 0, -4 * R}},
+                                                 {Vec3{-8 * R, 0, -4 * R}, Vec3{-8 * R, 0, 4 * R}, Vec3{0, 0, 4 * R}}};
+  const MeshWall mesh(weld(soup), R);
+  check("mesh", [&](auto&& f) { rigid_touches(mesh, rod.posed(centre, q), R, f); });
 }
 
 // The support functions of the edge contacts against the sampled surfaces: h(u) never below the
@@ -402,7 +437,7 @@ void check_edge(const Shape& shape, std::uint64_t seed) {
     const Vec3 centre{R * (u(rng) - 0.2), R * (0.2 + 0.8 * u(rng)), 0.0};
     double deepest_edge = 0.0;
     int n_edge = 0;
-    rigid_touches(sheet, shape.posed(centre, q), R, shape.smallest_dimension(), [&](int k, const shapes::ShapeContact& c) {
+    rigid_touches(sheet, shape.posed(centre, q), R, [&](int k, const shapes::ShapeContact& c) {
       ASSERT_TRUE(std::isfinite(c.overlap) && std::isfinite(norm(c.point)) && std::isfinite(norm(c.normal)));
       if (k >= shapes::half_space_contact_slots(shape.posed(centre, q))) deepest_edge = std::max(deepest_edge, c.overlap), ++n_edge;
     });
@@ -428,7 +463,7 @@ void check_edge(const Shape& shape, std::uint64_t seed) {
     // The deepest point at x = 1e-6 R k, 0.02 R below the sheet's plane.
     const Vec3 c{1e-6 * R * k - low.point.x, -low.point.y - 0.02 * R, -low.point.z};
     double deepest = 0.0;
-    rigid_touches(sheet, shape.posed(c, q), R, shape.smallest_dimension(), [&](int, const shapes::ShapeContact& contact) { deepest = std::max(deepest, contact.overlap); });
+    rigid_touches(sheet, shape.posed(c, q), R, [&](int, const shapes::ShapeContact& contact) { deepest = std::max(deepest, contact.overlap); });
     if (previous >= 0.0) {
       EXPECT_NEAR(deepest, previous, 1e-4 * R) << k;
     }

@@ -144,7 +144,7 @@ class RigidWallContacts {
                 else if constexpr (std::is_same_v<W, ConeWall>)
                   rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, touched);
                 else
-                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, shape_.smallest_dimension(), touched);
+                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, touched);
               }
             }
           },

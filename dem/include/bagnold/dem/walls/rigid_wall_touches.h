@@ -31,12 +31,11 @@
 //    side of its pseudo-normal (the angle-weighted mean of its faces' normals, the spheres'
 //    convention: mesh_wall.h) that the body's centre is on; a rectangle's corner c is feature
 //    slots + 4 + c.
-// Known fault: on a mesh, a body whose centre has passed below a face's
-// level through an opening while it still reaches over that face from above is pushed down there
-// (rectangles are not: touching_side). Cone walls: rigid_cone_touches.h.
+// Cone walls: rigid_cone_touches.h.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -60,21 +59,45 @@ inline shapes::HalfSpace sheet_half_space(const Vec3& point, const Vec3& n, cons
   return {point, dot(c - point, n) >= 0.0 ? n : -n};
 }
 
-// The side of a rectangle (a face through `point` with unit normal n) that touches the body: the
-// side of its centre, unless the centre is not over the face (over(centre) false) and the contacts
-// from that side over the face reach deeper than half the body's smallest dimension `thickness`.
-// No contact does (the run stops at overlaps of 5% of it): it is the far side of a body that passed
-// the face's level beyond the face, a rod leaning over a free edge into an opening with its centre
-// already below, which reaches over the face from above and is held by the edge, not pushed down.
-template <class Posed, class Over>
-shapes::HalfSpace touching_side(const Posed& body, const Vec3& point, const Vec3& n, double thickness, Over&& over) {
+// The side of a sheet's edge from v0 to v1 on which a body lies, for a face of unit normal n with
+// the unit in-plane normal m pointing out of the face across the edge: the sign of n . u at the
+// direction u of least separation delta(u) = h_B(-u) + v0 . u (the edge's contact function,
+// shapes/edge_contact.h) over the edge's normals u(theta) = cos(theta) n + sin(theta) m, theta in
+// [0, pi], taken from a scan pi / 64 apart. That direction points from the edge to the body's
+// nearest part whether the body touches the edge or not; 0 where it lies in the plane (a tie).
+template <class Posed>
+double side_across_edge(const Posed& body, const Vec3& v0, const Vec3& n, const Vec3& m) {
+  constexpr int scan = 64;
+  double best = std::numeric_limits<double>::infinity(), side = 0.0;
+  for (int k = 0; k <= scan; ++k) {
+    const double theta = std::numbers::pi * k / scan;
+    const Vec3 u = std::cos(theta) * n + std::sin(theta) * m;
+    const double delta = shapes::support(body, -1.0 * u).value + dot(v0, u);
+    if (delta < best) best = delta, side = 2 * k < scan ? 1.0 : (2 * k > scan ? -1.0 : 0.0);
+  }
+  return side;
+}
+
+// The side of a sheet (a face through `point` with unit normal n; over(x): x projects onto the
+// face) that touches the body: the side of its centre where the centre is over the face or where
+// nothing touches over the face from there; elsewhere the side of the body at the face's edge
+// nearest to its centre (edge_side(), side_across_edge). A body whose centre is beyond a free edge
+// may reach over the face from either side: a rod leaning over the edge of an opening, its centre
+// already below the face's level, reaches over the face from above and is held by the edge; seen
+// from its centre's side it would touch as deep as the part of it above the face, and be pushed
+// through the sheet.
+template <class Posed, class Over, class EdgeSide>
+shapes::HalfSpace touching_side(const Posed& body, const Vec3& point, const Vec3& n, Over&& over,
+                                EdgeSide&& edge_side) {
   const shapes::HalfSpace centre_side = sheet_half_space(point, n, body.centre);
   if (over(body.centre)) return centre_side;
-  double deepest = 0.0;
+  bool touches_over_face = false;
   shapes::for_each_half_space_contact(body, centre_side, [&](int, const shapes::ShapeContact& c) {
-    if (over(c.point)) deepest = std::max(deepest, c.overlap);
+    touches_over_face = touches_over_face || over(c.point);
   });
-  return deepest > 0.5 * thickness ? shapes::HalfSpace{point, -1.0 * centre_side.normal} : centre_side;
+  if (!touches_over_face) return centre_side;
+  const double side = edge_side();
+  return side == 0.0 ? centre_side : shapes::HalfSpace{point, side * n};
 }
 
 // Distance from x to the segment [a, b].
@@ -84,25 +107,32 @@ inline double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
   return norm(x - (a + t * e));
 }
 
-// `reach`: the body's bounding radius (farther edges are passed over); `thickness`: its smallest
-// dimension (touching_side).
+// `reach`: the body's bounding radius (farther edges are passed over).
 template <class Posed, class F>
-void rigid_touches(const RectangleWall& w, const Posed& body, double reach, double thickness, F&& touching) {
-  const Vec3 axb = cross(w.half_edge_a, w.half_edge_b);
-  const double aa = norm2(w.half_edge_a), bb = norm2(w.half_edge_b);
+void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& touching) {
+  const Vec3 &a = w.half_edge_a, &b = w.half_edge_b;
+  const Vec3 axb = cross(a, b), n = (1.0 / norm(axb)) * axb;
+  const double aa = norm2(a), bb = norm2(b);
   const auto over_face = [&](const Vec3& x) {
     const Vec3 d = x - w.centre;
-    return std::abs(dot(d, w.half_edge_a)) <= aa && std::abs(dot(d, w.half_edge_b)) <= bb;
+    return std::abs(dot(d, a)) <= aa && std::abs(dot(d, b)) <= bb;
   };
-  const shapes::HalfSpace h = touching_side(body, w.centre, (1.0 / norm(axb)) * axb, thickness, over_face);
+  const Vec3 corner[4] = {w.centre - a - b, w.centre + a - b, w.centre + a + b, w.centre - a + b};
+  const Vec3 out[4] = {(-1.0 / std::sqrt(bb)) * b, (1.0 / std::sqrt(aa)) * a, (1.0 / std::sqrt(bb)) * b,
+                       (-1.0 / std::sqrt(aa)) * a};
+  // The edge nearest to the centre's projection: the one it lies farthest beyond.
+  const auto nearest_edge_side = [&] {
+    int nearest = 0;
+    double beyond = -std::numeric_limits<double>::infinity();
+    for (int e = 0; e < 4; ++e)
+      if (const double o = dot(body.centre - corner[e], out[e]); o > beyond) beyond = o, nearest = e;
+    return side_across_edge(body, corner[nearest], n, out[nearest]);
+  };
+  const shapes::HalfSpace h = touching_side(body, w.centre, n, over_face, nearest_edge_side);
   shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& c) {
     if (over_face(c.point)) touching(k, c);
   });
   const int slots = shapes::half_space_contact_slots(body);
-  const Vec3 &a = w.half_edge_a, &b = w.half_edge_b;
-  const Vec3 corner[4] = {w.centre - a - b, w.centre + a - b, w.centre + a + b, w.centre - a + b};
-  const Vec3 out[4] = {(-1.0 / std::sqrt(bb)) * b, (1.0 / std::sqrt(aa)) * a, (1.0 / std::sqrt(bb)) * b,
-                       (-1.0 / std::sqrt(aa)) * a};
   for (int e = 0; e < 4; ++e) {
     const Vec3 &v0 = corner[e], &v1 = corner[(e + 1) % 4];
     if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
@@ -168,7 +198,19 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
       };
       return !(outside(a, b) || outside(b, c) || outside(c, a));
     };
-    const shapes::HalfSpace h = sheet_half_space(planes[plane].point, planes[plane].normal, body.centre);
+    const Vec3 corner[3] = {a, b, c};
+    // The in-plane unit normal out of the face across edge e.
+    const auto out_of_face = [&](int e, const Vec3& n) {
+      const Vec3 &v0 = corner[e], along = corner[(e + 1) % 3] - v0;
+      const Vec3 out = cross(along, n);
+      return (dot(out, corner[(e + 2) % 3] - v0) > 0.0 ? -1.0 : 1.0) / norm(out) * out;
+    };
+    const auto nearest_edge_side = [&] {  // the edge of the point nearest to the centre (of a corner: the next)
+      const TriangleFeature f = closest_point_on_triangle(body.centre, a, b, c).feature;
+      return side_across_edge(body, corner[f.index], planes[plane].normal, out_of_face(f.index, planes[plane].normal));
+    };
+    const shapes::HalfSpace h =
+        touching_side(body, planes[plane].point, planes[plane].normal, over_triangle, nearest_edge_side);
     shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& contact) {
       if (!over_triangle(contact.point)) return;
       for (int j = 0; j < n_kept; ++j)
@@ -179,14 +221,11 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
     });
     // The edges of t that the body reaches: free ones, and convex creases once (from their
     // lower-numbered triangle), whose cone turns from this face's normal to the neighbour's.
-    const Vec3 corner[3] = {a, b, c};
     for (int e = 0; e < 3; ++e) {
       const Vec3 &v0 = corner[e], &v1 = corner[(e + 1) % 3];
       if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
       const std::uint32_t i0 = tri[e], i1 = tri[(e + 1) % 3];
-      const Vec3 along = v1 - v0;
-      Vec3 out = cross(along, h.normal);  // in the face's plane, perpendicular to the edge
-      out = (dot(out, corner[(e + 2) % 3] - v0) > 0.0 ? -1.0 : 1.0) / norm(out) * out;  // away from the face
+      const Vec3 out = out_of_face(e, h.normal);
       double theta_max = std::numbers::pi;
       bool crease_elsewhere = false;
       for (auto u = mesh.neighbours_begin(t); u != mesh.neighbours_end(t); ++u) {
