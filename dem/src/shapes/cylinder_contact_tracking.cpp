@@ -277,21 +277,12 @@ ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double
   // 2. The bounding spherocylinders (the axis segments swept by the radii) contain the cylinders: if
   //    their axis segments are further apart than r_i + r_j, so are the cylinders, and the line of
   //    the closest points is a separating direction. Else that line, the centre line and the two
-  //    axes are tried as separating axes.
+  //    axes are tried as separating axes. The separating direction found replaces the stored one,
+  //    so that step 1 decides the next steps of a pair that stays apart.
   const SegmentParameters st = segment_closest_points(i.centre, i.axis, i.half_length, j.centre, j.axis, j.half_length);
   const Vec3 between = (i.centre + st.s * i.axis) - (j.centre + st.t * j.axis);
   const double distance = norm(between);
-  const auto keep_or = [&](const Vec3& m, double value) {
-    // A stored minimiser stays; a stored witness is replaced by the better one.
-    if (has_previous && was != witness) {
-      ShapeContact c;
-      c.overlap = value;
-      c.normal = m;
-      return c;
-    }
-    return apart(m, value, witness);
-  };
-  if (distance > i.radius + j.radius) return keep_or((1.0 / distance) * between, i.radius + j.radius - distance);
+  if (distance > i.radius + j.radius) return apart((1.0 / distance) * between, i.radius + j.radius - distance, witness);
   Direction lowest = has_previous ? Direction{previous, depth(previous)} : Direction{{}, infinity};
   const auto try_axis = [&](const Vec3& m) {
     if (const double g = depth(m); g < lowest.value) lowest = {m, g};
@@ -299,20 +290,29 @@ ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double
   if (distance > 0.0) try_axis((1.0 / distance) * between);
   if (norm2(depth.d) > 0.0) try_axis(unit(depth.d));
   for (const Cylinder* c : {&i, &j}) try_axis(dot(c->axis, depth.d) > 0.0 ? -1.0 * c->axis : c->axis);
-  if (lowest.value < 0.0) return keep_or(lowest.m, lowest.value);
+  if (lowest.value < 0.0) return apart(lowest.m, lowest.value, witness);
   // 3. Without a stored minimiser, the certified search from the lowest of those directions, with no
-  //    stratum to continue: a certified G < 0 proves separation (any G(m) < 0 does) and is kept as the
-  //    witness; otherwise the pair is touching or nearly, and the global search starts its tracking.
-  if (!has_previous || was == witness)
-    if (const Certified c = certified_local_search(depth, lowest.m, witness);
-        c.stratum != witness && c.direction.value < 0.0)
-      return apart(c.direction.m, c.direction.value, witness);
-  // 4. The certified local search from a stored minimiser; the slower warm search when it certifies
-  //    nothing, the global search for a pair without a minimiser.
+  //    stratum to continue. A certified G < 0 proves separation (any G(m) < 0 does) and is kept with
+  //    its stratum, so that the pair's tracking continues from it (step 4) when it closes; a
+  //    certified G >= 0 is the contact, accepted as a warm step's is. Only a pair whose local search
+  //    certifies nothing (touching or nearly, in a degenerate pose or a changing contact type) starts
+  //    its tracking with the global search. (Before, every new contact did: the global search was
+  //    the largest item of a cylinder step at nu = 0.5.)
   ShapeContact contact;
   Stratum stratum = witness;
   bool warm = false;
-  if (has_previous && was != witness) {
+  if (!has_previous || was == witness) {
+    if (const Certified c = certified_local_search(depth, lowest.m, witness); c.stratum != witness) {
+      if (c.direction.value < 0.0) return apart(c.direction.m, c.direction.value, c.stratum);
+      contact = cylinder_depth::contact_along(i, j, c.direction);
+      stratum = c.stratum;
+      warm = true;
+    } else {
+      contact = cylinder_cylinder_contact(i, j);
+    }
+  } else {
+    // 4. The certified local search from a stored minimiser; the slower warm search when it
+    //    certifies nothing.
     if (const Certified c = certified_local_search(depth, previous, was); c.stratum != witness) {
       contact = cylinder_depth::contact_along(i, j, c.direction);
       stratum = c.stratum;
@@ -320,8 +320,6 @@ ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double
       contact = cylinder_cylinder_contact(i, j, previous);
     }
     warm = true;
-  } else {
-    contact = cylinder_cylinder_contact(i, j);
   }
   // A local search can only overestimate the overlap (every G(m) is above the minimum); an overlap
   // beyond what a resolved contact reaches is checked by the global search.

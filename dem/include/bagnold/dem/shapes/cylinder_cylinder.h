@@ -55,8 +55,10 @@ ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j, con
 //      or either axis: each proves separation;
 //   2. otherwise the certified local search (cylinder_contact_tracking.cpp): Newton within the stored
 //      stratum and the isolated points, each local minimum checked by its closed-form optimality
-//      condition; the warm-started search above when nothing certifies (the minimiser changed kind),
-//      the global search for a pair without a stored minimiser;
+//      condition; the warm-started search above when nothing certifies (the minimiser changed kind).
+//      A pair without a stored minimiser starts from the best of the directions of step 1, and its
+//      certified local minimum is kept as the minimiser, whether apart or touching; only a pair
+//      whose local search certifies nothing goes to the global search;
 //   3. a warm overlap beyond 2% of the smallest body dimension (more than a resolved contact
 //      reaches) is re-checked by the global search, which removes the one failure mode of step 2.
 // A pair that is separated by step 1 reports touching = false with overlap = G(witness), an upper
