@@ -22,13 +22,11 @@
 //    and its minimiser is unique, the normals agree within 1e-4 rad, or G is flat between them
 //    (within 2e-9 s of the minimum 1e-4 rad from the search's towards the reported normal: both
 //    are minimisers, the direction is not determined to 1e-4 rad there);
-//  * the superquadric pair (midway point, superquadric_superquadric.h), which defines its overlap
-//    along the midway normal rather than as the shortest translation: at DEM-like overlaps (below
-//    2% of s) the two agree within 5% of the overlap plus 1e-6 s, the normals within 0.05 rad, and
-//    the contact is found (converged, touching) whenever min G > 1e-6 s. At coincident centres
-//    the midway point degenerates (it is the common centre, where both gauges vanish): there the
-//    narrow phase must not report overlapping bodies as converged and apart (it reports them
-//    unconverged, the documented fallback with no force, or resolves them);
+//  * the superquadric pair (midway point, superquadric_superquadric.h), which defines its normal
+//    and overlap by the bodies scaled about their centres rather than by the shortest
+//    translation: against its own definition, exactly (a duality certificate from the support
+//    functions, and the chord by bisection), and against the shortest translation where the two
+//    agree (see MidwayTally below, where the measured difference is given);
 //  * nothing is NaN or infinite (r_eff may be +infinity for conformal contacts).
 // BAGNOLD_BRUTE_FORCE_POSES poses per pair: 1e3 in the unit test, 1e5 in the validation one (which
 // also names the suite, BAGNOLD_BRUTE_FORCE_SUITE, so that the two binaries' ctest names differ).
@@ -320,61 +318,186 @@ TEST(BAGNOLD_BRUTE_FORCE_SUITE, CylinderCylinder) {
   expect_exact(check_exact_pair(5, &PoseSampler::cylinder, &PoseSampler::cylinder, contact), "cylinder_cylinder");
 }
 
-// The midway point against the shortest translation, at DEM-like overlaps: j is first moved along
-// the narrow phase's own normal to a depth drawn in [-1%, 2%] of s (the degenerate poses 4-7 keep
-// theirs), then compared with the brute-force minimum of G.
+// ---- the midway point's own definition (superquadric pair) ----------------------------------------
+
+// The gauge g(x) = (|u/a|^n + |v/b|^n + |w/c|^n)^(1/n) of x's body-frame offset (u, v, w): < 1 inside.
+double gauge(const Superquadric& s, const Vec3& x) {
+  const Vec3 u = rotate_inverse(s.orientation, x - s.centre);
+  const double n = s.blockiness;
+  return std::pow(std::pow(std::abs(u.x / s.half_axes.x), n) + std::pow(std::abs(u.y / s.half_axes.y), n) +
+                      std::pow(std::abs(u.z / s.half_axes.z), n),
+                  1.0 / n);
+}
+
+// The midway point X (kept in the pair's state, in i's body frame) minimises max(g_i, g_j), the
+// factor mu by which both bodies, scaled about their centres, just touch. Its dual is a maximum
+// over planes: the scaled bodies mu B_i and mu B_j are apart exactly when a plane of unit normal m
+// separates them, m.(c_i - c_j) > mu (h_i(m) + h_j(m)) with h the support about the centre (the
+// bodies are centrally symmetric). So for every point x and unit m (weak duality)
+//   R(m) = m.(c_i - c_j) / (h_i(m) + h_j(m)) <= mu* <= max(g_i(x), g_j(x)),
+// and a reported point and normal whose two sides agree are the midway point and its normal to
+// that gap, however they were found (the gap is dimensionless, mu being about 1 at contact).
+double midway_duality_gap(const Superquadric& i, const Superquadric& j, const Vec3& x, const Vec3& normal) {
+  const double h_i = support(i, normal) - dot(i.centre, normal), h_j = support(j, normal) - dot(j.centre, normal);
+  return std::max(gauge(i, x), gauge(j, x)) - dot(normal, i.centre - j.centre) / (h_i + h_j);
+}
+
+// The overlap the midway point defines: the chord of the line x + t n between the two surfaces,
+// each met by bisection on its gauge (convex along the line, below 1 at x, rising outwards).
+double midway_chord(const Superquadric& i, const Superquadric& j, const Vec3& x, const Vec3& normal) {
+  const auto exit = [&](const Superquadric& b, const Vec3& direction) {
+    double inside = 0.0, outside = 2.0 * bounding_radius(b);
+    for (int halving = 0; halving < 80; ++halving) {
+      const double t = 0.5 * (inside + outside);
+      (gauge(b, x + t * direction) < 1.0 ? inside : outside) = t;
+    }
+    return 0.5 * (inside + outside);
+  };
+  return exit(i, -1.0 * normal) + exit(j, normal);
+}
+
+// The midway point checked against its own definition (duality gap, chord), and its difference
+// from the shortest translation measured. The two definitions differ at finite overlap: the
+// midway normal is the common normal of the bodies scaled about their centres, the shortest
+// translation's that of the bodies moved, and the chord through X is shorter than the depth along
+// the normal when the deepest points lie off the line through X (tilted flat faces). Measured on
+// 1e5 poses at overlaps below 2% of s (validation): normals up to 0.128 rad apart and overlaps up
+// to 5.9% where n > 4 (the faces flatten, and a small overlap turns the normal far), up to 0.046
+// rad and 1.8% where n <= 4 (superquadric_superquadric.h). Asserted, with the worst values recorded:
+//  * the midway point and normal close the duality gap to 1e-9 (measured: 6e-11) and the overlap
+//    is the chord to 1e-9 s (3e-16 s), wherever a midway point was computed;
+//  * against the shortest translation, where n <= 4 (curved enough that the two definitions stay
+//    close): overlaps within 5% plus 1e-6 s and unique normals within 0.05 rad;
+//  * the contact is found (converged, touching) whenever min G > 1e-6 s;
+//  * at coincident centres (the midway point is the common centre, where both gauges vanish) the
+//    narrow phase does not report overlapping bodies as converged and apart.
+// j is first moved along the narrow phase's own normal to a depth drawn in [-1%, 2%] of s (the
+// degenerate poses 4-7 keep theirs).
+struct MidwayTally {
+  int not_finite = 0, unconverged = 0, missed = 0, checked = 0, unique = 0, coincident_resolved = 0, coincident_silent = 0;
+  int gap_off = 0, chord_off = 0, overlap_off = 0, normal_off = 0;
+  double worst_gap = 0.0, worst_chord = 0.0;
+  double worst_overlap[2] = {0.0, 0.0}, worst_angle[2] = {0.0, 0.0};  // against the shortest translation, n <= 4 and n > 4
+
+  void check(const Superquadric& i, const Superquadric& j, bool coincident) {
+    const double size = bounding_radius(i) + bounding_radius(j);
+    double state[superquadric_state_size] = {};
+    const ShapeContact c = superquadric_superquadric_contact(i, j, state);
+    if (!finite(c)) { ++not_finite; return; }
+    if (coincident) {
+      coincident_resolved += c.converged;
+      coincident_silent += c.converged && !c.touching;  // overlapping bodies may not pass as apart
+      return;
+    }
+    if (!c.converged) { ++unconverged; return; }
+    if (state[3] > 0.0) {  // a midway point was computed (not a pair proven apart beforehand)
+      const Vec3 x = i.centre + rotate(i.orientation, {state[0], state[1], state[2]});
+      const double gap = std::abs(midway_duality_gap(i, j, x, c.normal));
+      worst_gap = std::max(worst_gap, gap);
+      gap_off += gap > 1e-9;
+      if (c.touching) {
+        const double chord_error = std::abs(c.overlap - midway_chord(i, j, x, c.normal)) / size;
+        worst_chord = std::max(worst_chord, chord_error);
+        chord_off += chord_error > 1e-9;
+      }
+    }
+    const auto G = [&](const Vec3& m) { return support(i, -1.0 * m) + support(j, m); };
+    const Minimum reference = brute_force_minimum(G, size);
+    if (reference.value > 1e-6 * size) missed += !c.touching;
+    if (!c.touching || reference.value > 0.02 * size) return;
+    ++checked;
+    const bool flat = i.blockiness > 4.0 || j.blockiness > 4.0;
+    const double overlap_error = std::abs(c.overlap - reference.value);
+    worst_overlap[flat] = std::max(worst_overlap[flat], overlap_error / std::max(reference.value, 1e-6 * size));
+    overlap_off += !flat && overlap_error > 0.05 * reference.value + 1e-6 * size;
+    if (!reference.unique) return;
+    ++unique;
+    const double angle = std::acos(std::clamp(dot(c.normal, reference.direction), -1.0, 1.0));
+    worst_angle[flat] = std::max(worst_angle[flat], angle);
+    normal_off += !flat && angle > 0.05;
+  }
+
+  void expect() const {
+    testing::Test::RecordProperty("unconverged", unconverged);
+    testing::Test::RecordProperty("coincident_centres_resolved", coincident_resolved);
+    testing::Test::RecordProperty("checked", checked);
+    testing::Test::RecordProperty("unique_minimisers_compared", unique);
+    testing::Test::RecordProperty("worst_duality_gap", scientific(worst_gap));
+    testing::Test::RecordProperty("worst_chord_error", scientific(worst_chord));
+    testing::Test::RecordProperty("worst_relative_overlap_difference_n_le_4", scientific(worst_overlap[0]));
+    testing::Test::RecordProperty("worst_normal_angle_n_le_4", scientific(worst_angle[0]));
+    testing::Test::RecordProperty("worst_relative_overlap_difference_n_gt_4", scientific(worst_overlap[1]));
+    testing::Test::RecordProperty("worst_normal_angle_n_gt_4", scientific(worst_angle[1]));
+    EXPECT_EQ(not_finite, 0);
+    EXPECT_EQ(unconverged, 0);
+    EXPECT_EQ(coincident_silent, 0);
+    EXPECT_EQ(missed, 0);
+    EXPECT_EQ(gap_off, 0) << "worst " << worst_gap;
+    EXPECT_EQ(chord_off, 0) << "worst " << worst_chord;
+    EXPECT_EQ(overlap_off, 0) << "worst relative " << worst_overlap[0];
+    EXPECT_EQ(normal_off, 0) << "worst " << worst_angle[0];
+  }
+};
+
 TEST(BAGNOLD_BRUTE_FORCE_SUITE, SuperquadricSuperquadric) {
   PoseSampler p(6);
-  int not_finite = 0, unconverged = 0, missed = 0, checked = 0, overlap_off = 0, unique = 0, normal_off = 0;
-  int coincident_resolved = 0, coincident_silent = 0;
-  double worst_overlap = 0.0, worst_angle = 0.0;
+  MidwayTally t;
   for (int k = 0; k < poses; ++k) {
     Superquadric i = p.superquadric(), j = p.superquadric();
     j.blockiness = i.blockiness;
     place(k, p, i, j);
-    const double size = bounding_radius(i) + bounding_radius(j);
     if (k % 16 < 3 || k % 16 > 7) {
+      const double size = bounding_radius(i) + bounding_radius(j);
       double state[superquadric_state_size] = {};
       const ShapeContact first = superquadric_superquadric_contact(i, j, state);
       j.centre += (p.uniform(-0.01, 0.02) * size - first.overlap) * first.normal;  // towards i: deeper
     }
-    double state[superquadric_state_size] = {};
-    const ShapeContact c = superquadric_superquadric_contact(i, j, state);
-    if (!finite(c)) { ++not_finite; continue; }
-    if (k % 16 == 3) {  // coincident centres: the midway point is the centre itself, the gauges vanish
-      coincident_resolved += c.converged;
-      coincident_silent += c.converged && !c.touching;  // overlapping bodies may not pass as apart
-      continue;
-    }
-    if (!c.converged) { ++unconverged; continue; }
-    const auto G = [&](const Vec3& m) { return support(i, -1.0 * m) + support(j, m); };
-    const Minimum reference = brute_force_minimum(G, size);
-    if (reference.value > 1e-6 * size) missed += !c.touching;
-    if (!c.touching || reference.value > 0.02 * size) continue;
-    ++checked;
-    const double overlap_error = std::abs(c.overlap - reference.value);
-    worst_overlap = std::max(worst_overlap, overlap_error / std::max(reference.value, 1e-6 * size));
-    overlap_off += overlap_error > 0.05 * reference.value + 1e-6 * size;
-    if (!reference.unique) continue;
-    ++unique;
-    const double angle = std::acos(std::clamp(dot(c.normal, reference.direction), -1.0, 1.0));
-    worst_angle = std::max(worst_angle, angle);
-    normal_off += angle > 0.05;
+    t.check(i, j, k % 16 == 3);
   }
-  RecordProperty("unconverged", unconverged);
-  RecordProperty("coincident_centres_resolved", coincident_resolved);
-  RecordProperty("checked", checked);
-  RecordProperty("unique_minimisers_compared", unique);
-  RecordProperty("worst_relative_overlap_difference", scientific(worst_overlap));
-  RecordProperty("worst_normal_angle", scientific(worst_angle));
-  EXPECT_EQ(not_finite, 0);
-  EXPECT_EQ(unconverged, 0);
-  EXPECT_EQ(coincident_silent, 0);
-  EXPECT_EQ(missed, 0);
-  EXPECT_EQ(overlap_off, 0) << "worst relative " << worst_overlap;
-  EXPECT_EQ(normal_off, 0) << "worst " << worst_angle;
-  EXPECT_GT(checked, poses / 4);
-  EXPECT_GT(unique, poses / 4);
+  t.expect();
+  EXPECT_GT(t.checked, poses / 4);
+  EXPECT_GT(t.unique, poses / 4);
+}
+
+// The poses of the 1e5 (validation) where the midway point differs most from the shortest
+// translation, fixed: the two worst normals (0.128 and 0.117 rad, n = 7.4 and 8.3), the two worst
+// overlaps (5.9% of an overlap of 2e-4 s, 5.5% with the same normal: the chord is shorter than
+// the depth), and the two worst normals at n <= 4 (0.046 and 0.044 rad, asserted within 0.05).
+// These failed the former comparison with the shortest translation alone at n > 4, where the
+// definitions differ, and hold the midway point to its own definition.
+TEST(BAGNOLD_BRUTE_FORCE_SUITE, SuperquadricSuperquadricWorstPoses) {
+  const Superquadric poses_i_j[][2] = {
+      {{{0, 0, 0}, {0.53878320280149827, -0.0097669514867897555, -0.78614697012793811, -0.30263874239144761},
+        {0.39155311336143495, 0.39155311336143495, 0.96376566294074373}, 7.4135207022175553},
+       {{0.81709184619561515, 0.7178516700262273, -0.23813902964064593}, {0.78620763922941028, 0.30930861981495833, 0.53498198635606697, -0.0},
+        {0.48016641552053457, 0.48016641552053457, 0.86078297542699522}, 7.4135207022175553}},
+      {{{0, 0, 0}, {0.65446061997596228, -0.039054672641057012, 0.75407538972817412, 0.039068351025877628},
+        {0.3081951918090009, 0.3081951918090009, 0.82152073015097393}, 8.2770218437322143},
+       {{-0.24500222639753486, 0.58741121903769189, 0.62669227266874494}, {0.65562568524364728, -0.083920182710738811, 0.75040813147419594, 0.0},
+        {0.37975745709825021, 0.37975745709825021, 0.6593204126070028}, 8.2770218437322143}},
+      {{{0, 0, 0}, {0.90439765252036841, -0.27177747219109766, -0.31118005096285445, 0.10662489206474957},
+        {0.30247259447132469, 0.30247259447132469, 0.55658604329623718}, 9.8726271413016082},
+       {{0.41078325913681629, 1.0452573268102252, 1.1653701804941963}, {0.14576416846619841, 0.58858881567653221, 0.7878683416798713, -0.10760803608682887},
+        {0.48609685576224615, 0.48609685576224615, 1.3524213520580155}, 9.8726271413016082}},
+      {{{0, 0, 0}, {0.45812003519553895, -0.2982553877745045, 0.68160725187295335, -0.48639624917357105},
+        {0.28921871479301225, 0.28921871479301225, 0.54301560094261869}, 7.7926372494599869},
+       {{1.0032923858341709, -0.49439557097819353, -0.089222141657285897}, {0.68647706210285009, -0.67069616008301169, 0.28091974664758418, 0.0},
+        {0.49777116586849651, 0.49777116586849651, 1.3207555690997383}, 7.7926372494599869}},
+      {{{0, 0, 0}, {0.86857950500092873, -0.11883756085879299, 0.07274922497121683, -0.47555738653453966},
+        {0.28976053385696809, 0.28976053385696809, 0.15230484796140076}, 3.6304505270057015},
+       {{0.60632933353197205, -0.1989281352464832, -0.41537280913589258}, {0.13933705754313908, 0.4924995524989973, -0.85908636072487354, 0.0},
+        {0.45420005065915248, 0.45420005065915248, 0.23500314991812585}, 3.6304505270057015}},
+      {{{0, 0, 0}, {0.48007770230534624, -0.74712968101627208, 0.049429309591918533, -0.45703324041803478},
+        {0.4789477130306305, 0.4789477130306305, 1.4066172552326388}, 2.1440167869332556},
+       {{-0.99376261228428076, -1.6454132650381459, -0.38687911260532099}, {0.36432481068775846, 0.40037116260745881, 0.68869856868833312, -0.4823532377379901},
+        {0.42398055742241414, 0.42398055742241414, 0.94438216703901345}, 2.1440167869332556}},
+  };
+  MidwayTally t;
+  for (const auto& [i, j] : poses_i_j) t.check(i, j, false);
+  t.expect();
+  EXPECT_EQ(t.checked, 6);
+  EXPECT_EQ(t.unique, 6);
+  EXPECT_GT(t.worst_angle[1], 0.1);  // the definitions do differ there: the reason for the split
 }
 
 }  // namespace

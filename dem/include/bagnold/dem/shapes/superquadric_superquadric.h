@@ -19,6 +19,19 @@
 // bodies are apart (mu > 1) the reported gap is an estimate: the parts of the rays from the centres
 // through X outside the bodies, (1 - 1/mu) (|X - c_i| + |X - c_j|).
 //
+// What the overlap and normal are. They are the midway point's, not the shortest translation's
+// (the minimum over directions m of the support sum h_i(-m) + h_j(m), which the exact narrow
+// phases of the other shapes return): the normal is the common normal of the bodies scaled about
+// their centres, the overlap the chord through X. They agree for two spheres and as the overlap
+// vanishes; at finite overlap they differ, most where the faces flatten (a small overlap of nearly
+// flat faces turns the shortest translation's normal far), and the chord is shorter than the depth
+// along the normal when the deepest points lie off the line through X (tilted faces). Measured on
+// 1e5 random poses at overlaps up to 2% of the sum of the bounding radii, axis ratios 0.5 to 3
+// (validation_pair_contacts_brute_force): normals up to 0.046 rad apart and overlaps up to 1.8%
+// where n <= 4, up to 0.128 rad and 5.9% where 4 < n <= 10. The solve itself is exact to its
+// tolerance on those poses: since every plane bound m.(c_i - c_j) / (h_i(m) + h_j(m)) is below
+// every max(g_i, g_j) (weak duality), the reported X and normal close that gap to 6e-11.
+//
 // Most pairs the broad phase passes on are apart, and two checks prove it without iteration
 // (superquadric_superquadric_contact, before the midway point is sought): a pair apart at its last
 // solve is still apart while the tangent plane at its previous X separates the bodies, which their
