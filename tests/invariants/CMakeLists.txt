@@ -17,3 +17,4 @@ bagnold_add_test(invariants_insertion LABEL invariants SOURCES test_insertion.cp
 bagnold_add_test(invariants_wall_contact_threads LABEL invariants SOURCES test_wall_contact_threads.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_sliding_block LABEL invariants SOURCES test_sliding_block.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_rigid_walls LABEL invariants SOURCES test_rigid_walls.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_rigid_rough_base LABEL invariants SOURCES test_rigid_rough_base.cpp LIBS bagnold_dem)

@@ -4,7 +4,7 @@
 // wall is rigid_wall_touches.h (several contacts per body and wall: a rod lying flat touches a plane
 // at both ends of its bottom line, a glued rod through each of its spheres). Each contact is then
 // what a rigid pair contact is (rigid/rigid_pair_contact.h) with a body j of infinite mass and
-// inertia that moves with the wall:
+// inertia that moves with the wall (rigid_wall_contact_force.h):
 //   lever arm b = c - x, c the contact point (the middle of the overlap), x the centre of mass;
 //   relative velocity v_c = v + w x b - v_wall(c), relative spin w - w_wall;
 //   1/m* = 1/m + (b x n) . I^-1 (b x n),   R* = min(R*_contact, r)  (r the cross-section radius,
@@ -29,13 +29,13 @@
 #include "bagnold/dem/contact/geometry.h"
 #include "bagnold/dem/rigid/rigid_bodies.h"
 #include "bagnold/dem/walls/rigid_cone_touches.h"
+#include "bagnold/dem/walls/rigid_wall_contact_force.h"
 #include "bagnold/dem/walls/rigid_wall_touches.h"
 #include "bagnold/dem/walls/wall.h"
 #include "bagnold/dem/walls/wall_contact_history.h"
-#include "bagnold/dem/walls/wall_contact_law.h"
-#include "bagnold/dem/walls/wall_contact_phases.h"
+#include "bagnold/dem/walls/wall_contact_evaluation.h"
 #include "bagnold/dem/walls/wall_history_attachment.h"
-#include "bagnold/dem/walls/wall_contacts.h"
+#include "bagnold/dem/walls/wall_loads.h"
 
 namespace bagnold::dem {
 
@@ -67,30 +67,14 @@ class RigidWallContacts {
   // Adds the wall forces and torques on the bodies at time t (the walls placed by their motion);
   // dt is the time step the springs are incremented by.
   void apply(RigidBodyStore& s, double dt, double t) {
-    placed_.clear();
-    for (const Wall& w : walls_)
-      std::visit([&](const auto& shape) { placed_.emplace_back(placed(shape, w.motion, t)); }, w.shape);
-    const ThreadBlocks blocks = equal_blocks(s.size(), threads_);
-    found_.resize(std::size_t(blocks.count()));
-    history_.begin();
-    run_wall_contact_phases(
-        blocks, errors_, [&](int b) { find_touches(s, blocks.first(b), blocks.last(b), found_[std::size_t(b)]); },
-        [&] {
-          for (auto& block : found_) attach_history(s.bodies, block);
-        },
-        [&](int b) {
-          for (Pending& c : found_[std::size_t(b)]) c.load = add_contact(s, c, dt, t);
-        });
-    history_.end();
-    loads_.clear(walls_.size());
+    place_walls(walls_, t, placed_);
     const double smallest = shape_.smallest_dimension();
-    for (const auto& block : found_)
-      for (const Pending& c : block) {
-        loads_.force[c.wall] += c.load.force;
-        loads_.torque[c.wall] += c.load.torque;
-        ++loads_.contacts;
-        loads_.max_overlap_ratio = std::max(loads_.max_overlap_ratio, c.contact.overlap / smallest);
-      }
+    evaluate_wall_contacts(
+        s.size(), threads_, walls_.size(), history_, scratch_,
+        [&](std::size_t first, std::size_t last, std::vector<Pending>& out) { find_touches(s, first, last, out); },
+        [&](std::vector<Pending>& block) { attach_history(s.bodies, block); },
+        [&](const Pending& c) { return add_contact(s, c, dt, t); },
+        [&](const Pending& c) { return c.contact.overlap / smallest; }, loads_);
   }
 
   const std::vector<Wall>& walls() const { return walls_; }
@@ -174,20 +158,10 @@ class RigidWallContacts {
   // Adds the contact's force and torque to its body; returns its load on the wall.
   WallContactLoad add_contact(RigidBodyStore& s, const Pending& c, double dt, double t) const {
     const WallMotion& motion = walls_[c.wall].motion;
-    ParticleStore& p = s.bodies;
-    const std::size_t i = c.particle;
     const shapes::ShapeContact& sc = c.contact;
-    const Vec3 b = sc.point - p.position[i];
-    contact::ContactGeometry g;
-    g.normal = sc.normal;
-    g.overlap = sc.overlap;
-    g.r_eff = std::min(sc.r_eff, shape_.radius);
-    g.m_eff = 1.0 / (1.0 / p.mass[i] + inverse_inertia_quadratic_form(s.orientation[i], s.inertia, cross(b, sc.normal)));
-    const Vec3 vc = p.velocity[i] + cross(p.angular_velocity[i], b) - motion.surface_velocity(sc.point, t);
-    const contact::ContactForce f =
-        evaluate_wall_contact(law_, g, vc, p.angular_velocity[i] - motion.angular_velocity, dt, c.history);
-    p.force[i] += f.force;
-    p.torque[i] += cross(b, f.force) + f.rolling_torque;
+    const contact::ContactForce f = add_rigid_wall_contact(s, c.particle, sc, shape_.radius, law_,
+                                                           motion.surface_velocity(sc.point, t),
+                                                           motion.angular_velocity, dt, c.history);
     return wall_contact_load(f.force, f.rolling_torque, sc.point, motion.pivot_at(t));
   }
 
@@ -197,9 +171,8 @@ class RigidWallContacts {
   int threads_;
   WallContactHistory<(Law::history_size > 0 ? Law::history_size : 1)> history_;
   WallLoads loads_;
-  std::vector<PlacedShape> placed_;          // the walls at the time of the evaluation
-  std::vector<std::vector<Pending>> found_;  // per block, kept between evaluations
-  std::vector<std::exception_ptr> errors_;   // per block, and one for the serial phase
+  std::vector<PlacedShape> placed_;  // the walls at the time of the evaluation
+  WallContactScratch<Pending> scratch_;
   std::vector<std::uint32_t> related_;       // a new mesh contact's neighbouring features
 };
 

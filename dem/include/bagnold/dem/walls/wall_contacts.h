@@ -25,38 +25,11 @@
 #include "bagnold/dem/walls/wall.h"
 #include "bagnold/dem/walls/wall_contact_history.h"
 #include "bagnold/dem/walls/wall_contact_law.h"
-#include "bagnold/dem/walls/wall_contact_phases.h"
+#include "bagnold/dem/walls/wall_contact_evaluation.h"
 #include "bagnold/dem/walls/wall_history_attachment.h"
+#include "bagnold/dem/walls/wall_loads.h"
 
 namespace bagnold::dem {
-
-// What the last force evaluation measured on the walls. The torque on a wall is taken about its
-// reference point, the pivot of its motion where it is at that time, p(t) = p0 + v t
-// (WallMotion; the origin for a wall given no motion): each contact at point c with force F on
-// the particle and rolling torque T_r on it loads the wall with -F and (c - p) x (-F) - T_r, so
-// that wall and particles together keep their angular momentum.
-struct WallLoads {
-  std::vector<Vec3> force;       // total force the particles exert on each wall, N
-  std::vector<Vec3> torque;      // total torque they exert on it about its reference point, N m
-  std::size_t contacts = 0;      // sphere-wall pairs in contact
-  double max_overlap_ratio = 0;  // largest delta / diameter
-
-  void clear(std::size_t walls) {
-    force.assign(walls, Vec3{});
-    torque.assign(walls, Vec3{});
-    contacts = 0;
-    max_overlap_ratio = 0.0;
-  }
-};
-
-// The load of one contact on its wall (WallLoads): force F and rolling torque T_r on the particle
-// at contact point c, the wall's reference point p.
-struct WallContactLoad {
-  Vec3 force, torque;
-};
-inline WallContactLoad wall_contact_load(const Vec3& force, const Vec3& rolling_torque, const Vec3& c, const Vec3& p) {
-  return {-1.0 * force, cross(c - p, -1.0 * force) - rolling_torque};
-}
 
 template <class Law>
 class WallContacts {
@@ -69,29 +42,13 @@ class WallContacts {
   // Adds the wall forces and torques on the particles at time t (the walls placed by their motion);
   // dt is the time step the springs are incremented by.
   void apply(ParticleStore& p, double dt, double t) {
-    placed_.clear();
-    for (const Wall& w : walls_)
-      std::visit([&](const auto& s) { placed_.emplace_back(placed(s, w.motion, t)); }, w.shape);
-    const ThreadBlocks blocks = equal_blocks(p.size(), threads_);
-    found_.resize(std::size_t(blocks.count()));
-    history_.begin();
-    run_wall_contact_phases(
-        blocks, errors_, [&](int b) { find_touches(p, blocks.first(b), blocks.last(b), found_[std::size_t(b)]); },
-        [&] {
-          for (auto& block : found_) attach_history(p, block);
-        },
-        [&](int b) {
-          for (Pending& c : found_[std::size_t(b)]) c.load = add_contact(p, c, dt, t);
-        });
-    history_.end();
-    loads_.clear(walls_.size());
-    for (const auto& block : found_)
-      for (const Pending& c : block) {
-        loads_.force[c.wall] += c.load.force;
-        loads_.torque[c.wall] += c.load.torque;
-        ++loads_.contacts;
-        loads_.max_overlap_ratio = std::max(loads_.max_overlap_ratio, c.touch.overlap / (2.0 * p.radius[c.particle]));
-      }
+    place_walls(walls_, t, placed_);
+    evaluate_wall_contacts(
+        p.size(), threads_, walls_.size(), history_, scratch_,
+        [&](std::size_t first, std::size_t last, std::vector<Pending>& out) { find_touches(p, first, last, out); },
+        [&](std::vector<Pending>& block) { attach_history(p, block); },
+        [&](Pending& c) { return add_contact(p, c, dt, t); },
+        [&](const Pending& c) { return c.touch.overlap / (2.0 * p.radius[c.particle]); }, loads_);
   }
 
   const std::vector<Wall>& walls() const { return walls_; }
@@ -171,8 +128,7 @@ class WallContacts {
   WallContactHistory<(Law::history_size > 0 ? Law::history_size : 1)> history_;
   WallLoads loads_;
   std::vector<PlacedShape> placed_;              // the walls at the time of the evaluation
-  std::vector<std::vector<Pending>> found_;      // per block, kept between evaluations
-  std::vector<std::exception_ptr> errors_;       // per block, and one for the serial phase
+  WallContactScratch<Pending> scratch_;
   std::vector<std::uint32_t> related_;           // a new mesh contact's neighbouring triangles
 };
 
