@@ -136,6 +136,11 @@ set_tests_properties(cli.dem_hopper PROPERTIES LABELS invariants)
 add_test(NAME cli.dem_rigid_hopper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_rigid_hopper.sh
          $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)
 set_tests_properties(cli.dem_rigid_hopper PROPERTIES LABELS invariants)
+# A thin chute of rods flowing on the rough base: profiles written, mass kept; short periods
+# refused (seconds).
+add_test(NAME cli.dem_rigid_chute COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_rigid_chute.sh
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/studies/chute_dem/base.prm)
+set_tests_properties(cli.dem_rigid_chute PROPERTIES LABELS invariants)
 # The flat-bottomed and conical cylindrical silos discharge with overlaps under 3% of d (seconds).
 add_test(NAME cli.dem_cylinder_silo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_cylinder_silo.sh
          $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)

@@ -7,17 +7,16 @@
 #include <numbers>
 #include <sstream>
 
-#include "bagnold/dem/gravity.h"
 #include "bagnold/dem/packing.h"
 #include "bagnold/dem/rough_base.h"
-#include "bagnold/dem/sphere_simulation.h"
-#include "bagnold/dem/time_step.h"
-#include "bagnold/dem/walls/wall_contacts.h"
 #include "bagnold/homogenization/coarse_graining.h"
+#include "bagnold/homogenization/orientation_order.h"
 #include "bagnold/homogenization/velocity_profile.h"
+#include "dem_chute_engines.h"
+#include "particle_shape.h"
+#include "scene_time_step.h"
 #include "shear_cell.h"
 #include "sample_chunks.h"
-#include "sphere_contact_samples.h"
 
 namespace bagnold::app {
 
@@ -30,81 +29,67 @@ using dem::Vec3;
 constexpr double nominal_solid_fraction = 0.6;  // defines the particle number from Chute/Depth
 constexpr double fill_solid_fraction = 0.3;     // of the random initial placement
 
-// The geometry of the scene: base, fill and the walls that bound it in y.
-struct ChuteLayout {
-  dem::ParticleStore particles;
-  Vec3 box;
-  double base_surface = 0.0, lid = 0.0;
-  std::size_t base = 0, flowing = 0;
-};
-
-ChuteLayout lay_out(const DemChuteSettings& s) {
-  const double d = s.diameter, r = 0.5 * d;
+// The base of spheres of diameter `base_diameter`, and the fill of particles of volume `volume`
+// placed as spheres of the diameter `bounding` (a rigid body's bounding sphere; d for spheres).
+ChuteLayout lay_out(const DemChuteSettings& s, double volume, double bounding, double base_diameter) {
+  const double d = s.diameter, r = 0.5 * base_diameter, b = 0.5 * bounding;
   ChuteLayout c;
   const double lx = s.length * d, lz = s.width * d;
   dem::RoughBaseRequest base;
   base.length_x = lx;
   base.length_z = lz;
-  base.diameter = d;
+  base.diameter = base_diameter;
   base.density = s.material.density;
   base.height = r;
-  base.thickness = s.base_thickness * d;
+  base.thickness = s.base_thickness * base_diameter;
   base.seed = s.seed;
-  c.base = dem::add_rough_base(c.particles, base);
+  const std::size_t n_base = dem::add_rough_base(c.base, base);
   double top = 0.0, mean = 0.0;
-  for (const Vec3& x : c.particles.position) top = std::max(top, x.y), mean += x.y / double(c.base);
+  for (const Vec3& x : c.base.position) top = std::max(top, x.y), mean += x.y / double(n_base);
   c.base_surface = mean + r;
 
-  // Flowing spheres: random sequential addition in a periodic box with the chute's periods, lifted
-  // above the base. Its box is (lx, fill height, lz) exactly, by the packing's scaling rule.
-  const double volume = std::numbers::pi / 6.0 * d * d * d;
-  c.flowing = std::size_t(std::llround(nominal_solid_fraction * lx * lz * s.depth * d / volume));
-  const double fill = double(c.flowing) * volume / (fill_solid_fraction * lx * lz);
+  // Flowing particles: random sequential addition of their bounding spheres in a periodic box
+  // with the chute's periods, lifted above the base. Its box is (lx, fill height, lz) exactly, by
+  // the packing's scaling rule.
+  const std::size_t flowing = std::size_t(std::llround(nominal_solid_fraction * lx * lz * s.depth * d / volume));
+  const double fill = double(flowing) * (std::numbers::pi / 6.0 * bounding * bounding * bounding) /
+                      (fill_solid_fraction * lx * lz);
   dem::PackingRequest fill_request;
-  fill_request.number = c.flowing;
-  fill_request.diameter = d;
+  fill_request.number = flowing;
+  fill_request.diameter = bounding;
   fill_request.density = s.material.density;
   fill_request.solid_fraction = fill_solid_fraction;
-  fill_request.box_aspect = {lx / d, fill / d, lz / d};
+  fill_request.box_aspect = {lx / bounding, fill / bounding, lz / bounding};
   fill_request.seed = s.seed + 1;
   fill_request.threads = s.threads;
   dem::Packing packing = dem::generate_packing(fill_request);
-  const double lift = top + d * 1.01;
+  const double lift = top + (r + b) * 1.01;
   for (std::size_t k = 0; k < packing.particles.size(); ++k) {
     Vec3 x = packing.particles.position[k];
     x.y += lift;
-    c.particles.add_sphere(x, r, s.material.density, 0);
+    c.fill.push_back(x);
   }
-  c.lid = lift + fill + r;
-  c.box = {lx, c.lid + 2.0 * d, lz};
+  c.lid = lift + fill + b;
+  c.box = {lx, c.lid + 2.0 * std::max(d, bounding), lz};
   return c;
 }
 
-// The velocity profile's sums over the averaging window.
+// The binned profiles' sums over the averaging window: the velocity's and, for rigid bodies, the
+// order tensor's (the count-weighted sum of each bin's Q, homogenization/orientation_order.h).
 struct BinSums {
   std::vector<double> momentum, mass, height;
+  std::vector<Eigen::Matrix3d> order;
 };
 
-template <class Law>
-DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayout layout, DemChuteResult result,
+// Settle, flow and average (dem_chute.h) with either engine (dem_chute_engines.h).
+template <class Engine>
+DemChuteResult run_protocol(const DemChuteSettings& s, Engine& sim, const ChuteLayout& layout, DemChuteResult result,
                             const std::function<void(const DemChuteProgress&)>& progress) {
   const Clock::time_point start = Clock::now();
   const double d = s.diameter, dt = result.time_step;
   const double tau = std::sqrt(d / s.gravity);
-  dem::SphereSimulation<Law> sim(std::move(layout.particles), dem::LeesEdwardsBox(layout.box, 0.0), law, dt,
-                                 s.neighbor_skin * d, s.threads);
-
-  // The guard plane under the base and the lid, with the wall friction.
-  Law wall_law = law;
-  if constexpr (requires { wall_law.tangential.friction; }) wall_law.tangential.friction = s.wall_friction;
-  std::vector<dem::Wall> walls{dem::Wall{dem::PlaneWall{{0, 0, 0}, {0, 1, 0}}},
-                               dem::Wall{dem::PlaneWall{{0, layout.lid, 0}, {0, -1, 0}}}};
-  auto wall_contacts = std::make_shared<dem::WallContacts<Law>>(std::move(walls), wall_law, s.threads);
-  auto gravity = std::make_shared<dem::Gravity>(dem::Gravity{{0, -s.gravity, 0}});
-  sim.add_external_force([wall_contacts, gravity, dt](dem::ParticleStore& p, double t) {
-    wall_contacts->apply(p, dt, t);
-    gravity->apply(p);
-  });
+  const std::size_t flowing_count = layout.fill.size();
+  const bool rigid = !result.shape.empty();
 
   const std::uint64_t settle_steps = std::llround(s.settle_time * tau / dt);
   const std::uint64_t flow_steps = std::llround(s.flow_time * tau / dt);
@@ -124,18 +109,21 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
   SampleChunks<hom::CoarseGrainedSample> samples;  // bounded memory however long the run
   const double profile_top = layout.lid;
   const std::size_t bins = std::max<std::size_t>(2, std::size_t((profile_top - layout.base_surface) / (s.bin_width * d)));
-  BinSums sums{std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0)};
+  BinSums sums{std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0),
+               std::vector<Eigen::Matrix3d>(bins, Eigen::Matrix3d::Zero())};
+  std::vector<std::vector<hom::ParticleSample>> in_bin(bins);
 
   Clock::time_point last_report = start;
   const auto check = [&](const dem::ParticleStore& p) {
-    double max_overlap = std::max(sim.contact_sums().max_overlap_ratio, wall_contacts->loads().max_overlap_ratio);
+    const double max_overlap = sim.max_overlap_ratio();
     result.max_overlap = std::max(result.max_overlap, max_overlap);
     bool finite = true;
     for (const Vec3& v : p.velocity) finite = finite && std::isfinite(v.x + v.y + v.z);
     if (!finite || max_overlap > 0.05) {
       std::ostringstream m;
       m << "the chute became unstable at step " << sim.steps() << ": "
-        << (finite ? "an overlap reached " + std::to_string(100.0 * max_overlap) + "% of a diameter (limit 5%)"
+        << (finite ? "an overlap reached " + std::to_string(100.0 * max_overlap) + "% of a diameter (limit 5%" +
+                         (rigid ? "; of the bodies' smallest dimension)" : ")")
                    : std::string("a velocity is not finite"))
         << ". The time step " << dt << " s resolves the contact time " << result.contact_time << " s in "
         << result.contact_time / dt << " steps; lower Run/Time step factor or Run/Time step.";
@@ -144,7 +132,7 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
   };
 
   for (std::uint64_t step = 1; step <= total; ++step) {
-    if (step == settle_steps + 1) *gravity = dem::inclined_gravity(s.gravity, s.inclination);
+    if (step == settle_steps + 1) sim.set_gravity(dem::inclined_gravity(s.gravity, s.inclination));
     const bool sample = step % sample_steps == 0;
     sim.step(sample);
     if (!sample) continue;
@@ -155,21 +143,26 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
       for (std::size_t i = 0; i < p.size(); ++i)
         if (!dem::is_fixed(p, i)) ke += 0.5 * p.mass[i] * norm2(p.velocity[i]), vx += p.velocity[i].x;
       result.time.push_back(double(step - settle_steps) * dt);
-      result.kinetic_energy.push_back(ke / double(layout.flowing));
-      result.mean_velocity_x.push_back(vx / double(layout.flowing));
+      result.kinetic_energy.push_back(ke / double(flowing_count));
+      result.mean_velocity_x.push_back(vx / double(flowing_count));
     }
     if (step > average_from) {
-      const std::vector<hom::ParticleSample> particles = sphere_samples(p, s.material.density);
-      const std::vector<hom::ContactSample> contacts = sphere_contact_samples(sim);
-      samples.add(hom::coarse_grain_sample(particles, contacts, cg));
-      std::vector<hom::ParticleSample> flowing;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (!dem::is_fixed(p, i)) flowing.push_back(particles[i]);
-      const hom::VelocityProfile vp = hom::velocity_profile(flowing, layout.base_surface, profile_top, bins, 1.0);
+      const ChuteSample now = sim.sample();
+      samples.add(hom::coarse_grain_sample(now.particles, now.contacts, cg));
+      const hom::VelocityProfile vp = hom::velocity_profile(now.flowing, layout.base_surface, profile_top, bins, 1.0);
       for (std::size_t b = 0; b < bins; ++b) {
         sums.momentum[b] += vp.mean_velocity_x[b] * vp.particle_count[b];
         sums.mass[b] += vp.particle_count[b];
         sums.height[b] += vp.y[b] * vp.particle_count[b];
+      }
+      if (rigid) {
+        for (auto& list : in_bin) list.clear();
+        for (const hom::ParticleSample& q : now.flowing) {
+          const double at = (q.position.y - layout.base_surface) / (profile_top - layout.base_surface) * double(bins);
+          if (at >= 0.0 && at < double(bins)) in_bin[std::size_t(at)].push_back(q);
+        }
+        for (std::size_t b = 0; b < bins; ++b)
+          if (!in_bin[b].empty()) sums.order[b] += double(in_bin[b].size()) * hom::orientation_order(in_bin[b]).order_tensor;
       }
     }
     if (progress && (Clock::now() - last_report > std::chrono::seconds(2) || step == total)) {
@@ -202,6 +195,10 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
         layout.base_surface);
     result.bin_velocity_x.push_back(count > 0 ? sums.momentum[b] / count : 0.0);
     result.bin_particles.push_back(count / n);
+    if (rigid)
+      result.bin_order_parameter.push_back(
+          count > 0 ? Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sums.order[b] / count).eigenvalues().maxCoeff()
+                    : 0.0);
   }
   // Steadiness: change of the mean kinetic energy between the halves of the averaging window.
   const std::size_t window = std::min(result.kinetic_energy.size(), samples.samples());
@@ -217,13 +214,13 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
     result.mean_velocity = v;
   }
   result.samples = samples.samples();
-  result.flowing = layout.flowing;
-  result.base = layout.base;
+  result.flowing = flowing_count;
+  result.base = layout.base.size();
   result.base_surface = layout.base_surface;
   result.box_height = layout.box.y;
   result.lid_height = layout.lid - layout.base_surface;
   result.steps = sim.steps();
-  result.neighbor_builds = sim.neighbors().builds();
+  result.neighbor_builds = sim.neighbor_builds();
   result.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
   result.particle_steps_per_second = double(result.steps) * double(sim.particles().size()) / result.wall_time;
   return result;
@@ -232,26 +229,45 @@ DemChuteResult run_with_law(const DemChuteSettings& s, const Law& law, ChuteLayo
 }  // namespace
 
 DemChuteResult run_dem_chute(const DemChuteSettings& s, const std::function<void(const DemChuteProgress&)>& progress) {
-  ChuteLayout layout = lay_out(s);
+  // Time step from the fastest impacts, free fall from the top of the loose fill onto the base, of
+  // the shortest contact (m*, R*): for spheres a pair's (shorter than a sphere's on a wall or a
+  // fixed sphere), for rigid bodies that of the shear cell and the scenes, two bodies meeting at
+  // their tips, 1/m* = 2/m + 2 b^2 / I_1 (b the bounding radius), R* the cross-section radius.
+  const double d = s.diameter;
+  const auto impact_speed = [&](const ChuteLayout& layout) {
+    return std::sqrt(2.0 * s.gravity * (layout.lid - layout.base_surface));
+  };
   DemChuteResult result;
-  // Time step from the fastest impacts: free fall from the top of the loose fill onto the base,
-  // for a pair of spheres (whose contact is shorter than a sphere's on a wall or a fixed sphere).
-  const double d = s.diameter, m = s.material.density * std::numbers::pi / 6.0 * d * d * d;
-  const double e_star = dem::contact::effective_modulus(s.material);
-  result.impact_speed_scale = std::sqrt(2.0 * s.gravity * (layout.lid - layout.base_surface));
-  double k_n = 0.0;
-  if (s.normal_model == dem::contact::NormalModel::hertz) {
-    result.contact_time = dem::hertz_contact_time(0.5 * m, 0.25 * d, e_star, result.impact_speed_scale);
-  } else {
-    k_n = s.normal_stiffness > 0.0 ? s.normal_stiffness
-                                   : dem::hertz_equivalent_stiffness(0.5 * m, 0.25 * d, e_star, result.impact_speed_scale);
-    result.contact_time = dem::linear_contact_time(0.5 * m, k_n);
+  if (s.shape.shape == ParticleShape::sphere) {
+    const double volume = std::numbers::pi / 6.0 * d * d * d, m = s.material.density * std::numbers::pi / 6.0 * d * d * d;
+    const ChuteLayout layout = lay_out(s, volume, d, d);
+    result.impact_speed_scale = impact_speed(layout);
+    const dem::contact::PresetLaw law = choose_time_step_and_law(s, 0.5 * m, 0.25 * d, result);
+    return std::visit(
+        [&](const auto& l) {
+          SphereChuteEngine engine(layout, s, l, result.time_step);
+          return run_protocol(s, engine, layout, std::move(result), progress);
+        },
+        law);
   }
-  result.time_step = s.time_step > 0.0 ? s.time_step : s.time_step_factor * result.contact_time;
-  const dem::contact::PresetLaw law = dem::contact::make_contact_law(s.normal_model, s.material, k_n);
-  result.contact_law = dem::contact::describe(law);
-  return std::visit([&](const auto& l) { return run_with_law(s, l, std::move(layout), std::move(result), progress); },
-                    law);
+  return with_body_shape(s.shape, d, [&](const auto& shape) {
+    const double m = s.material.density * shape.volume(), b = shape.bounding_radius();
+    // The base's spheres have the bodies' smallest dimension as their diameter: no body passes
+    // through their saturated layer (rough_base.h), not even a rod end on.
+    const ChuteLayout layout = lay_out(s, shape.volume(), 2.0 * b, shape.smallest_dimension());
+    const dem::PrincipalInertia inertia = shape.principal_inertia(s.material.density);
+    const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / inertia.moments.x);
+    result.impact_speed_scale = impact_speed(layout);
+    const dem::contact::PresetLaw law = choose_time_step_and_law(s, m_eff, shape.radius, result);
+    result.shape = std::decay_t<decltype(shape)>::name;
+    result.contact_law += " on " + result.shape + "s";
+    return std::visit(
+        [&](const auto& l) {
+          RigidChuteEngine engine(layout, s, shape, l, result.time_step);
+          return run_protocol(s, engine, layout, std::move(result), progress);
+        },
+        law);
+  });
 }
 
 }  // namespace bagnold::app

@@ -52,6 +52,12 @@ void write_dem_chute_results(const std::string& path, const DemChuteSettings& s,
     f.write("/profile/binned/height", r.bin_height, "m");
     f.write("/profile/binned/velocity_x", r.bin_velocity_x, "m/s");
     f.write("/profile/binned/particles", r.bin_particles, "1");
+    if (!r.bin_order_parameter.empty()) {
+      f.write("/profile/binned/order_parameter", r.bin_order_parameter, "1");
+      f.attribute("/profile/binned/order_parameter", "definition",
+                  "largest eigenvalue S of the bin's order tensor Q = <3/2 u u - 1/2 I> of the body axes u, averaged "
+                  "over the window: 0 isotropic, 1 aligned (a few bodies per bin give S ~ N^-1/2)");
+    }
     f.write("/timeseries/time", r.time, "s");
     f.write("/timeseries/kinetic_energy", r.kinetic_energy, "J");
     f.attribute("/timeseries/kinetic_energy", "definition", "translational kinetic energy per flowing sphere");
@@ -81,6 +87,7 @@ void write_dem_chute_results(const std::string& path, const DemChuteSettings& s,
 
     write_provenance(f, "bagnold dem", prov);
     f.attribute("/", "scene", "chute");
+    f.attribute("/", "shape", r.shape.empty() ? std::string("sphere") : r.shape);
   });
   const std::filesystem::path results(path);
   write_coarse_grained_xdmf((results.parent_path() / "fields.xmf").string(), results.filename().string(),

@@ -16,7 +16,7 @@ void declare_dem_parameters(cli::ParameterHandler& prm) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   prm.enter_subsection("Scene");
   prm.declare_entry("Preset", "chute", Pattern::selection({"chute", "hopper", "none"}),
-                    "The scene: chute, spheres flowing down a rough inclined base, periodic along and across the "
+                    "The scene: chute, particles flowing down a rough inclined base, periodic along and across the "
                     "flow (Silbert et al. 2001); hopper, a silo filled by pouring and discharged through an orifice "
                     "(Hopper/...); none, a scene assembled from walls, insertion and outflow regions (Parts/...).");
   prm.leave_subsection();
@@ -41,8 +41,9 @@ void declare_dem_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Length", "10", Pattern::real(0, inf, true), "Period along the flow (x), in diameters.");
   prm.declare_entry("Width", "10", Pattern::real(0, inf, true), "Period across the flow (z), in diameters.");
   prm.declare_entry("Base thickness", "0.5", Pattern::real(0, 2),
-                    "Spread of the heights of the fixed base spheres' centres, in diameters (0: a flat layer, less "
-                    "rough).");
+                    "Spread of the heights of the fixed base spheres' centres, in base sphere diameters (0: a flat "
+                    "layer, less rough). The base spheres have the diameter d, for rigid bodies their smallest "
+                    "dimension (so that none falls through the base).");
   prm.declare_entry("Gravity", "9.81", Pattern::real(0, inf, true), "Magnitude g of gravity.", "m/s^2");
   prm.declare_entry("Wall friction", "0.5", Pattern::real(0, inf),
                     "Coulomb friction of the two planes that bound the box in y (under the base, and the lid).");
@@ -84,9 +85,7 @@ DemChuteSettings parse_dem_chute_parameters(const cli::ParameterHandler& prm) {
   };
   DemChuteSettings s;
   s.diameter = prm.get_double("Particles/Equivalent diameter");
-  if (parse_particle_shape_parameters(prm, s.diameter).shape != ParticleShape::sphere)
-    fail("Particles/Shape", "is not allowed for Scene/Preset = chute (allowed: sphere; the chute's rough base of "
-                            "fixed spheres does not touch rigid bodies); hopper and none take every shape");
+  s.shape = parse_particle_shape_parameters(prm, s.diameter);
   const MaterialSettings material = parse_material_parameters(prm);
   s.material = material.material;
   s.material.density = prm.get_double("Particles/Density");
@@ -112,10 +111,16 @@ DemChuteSettings parse_dem_chute_parameters(const cli::ParameterHandler& prm) {
                                                  : homogenization::KernelShape::gaussian;
   s.kernel_width = prm.get_double("Profile/Kernel width");
   s.bin_width = prm.get_double("Profile/Bin width");
-  // Each pair needs one nearest image: the periods must exceed twice the pair range d + skin.
-  const double needed = 2.0 * (1.0 + s.neighbor_skin);
+  // Each pair needs one nearest image: the periods must exceed twice the pair range, d + skin for
+  // spheres, the bounding diameter 2b + skin for rigid bodies.
+  const double reach = s.shape.shape == ParticleShape::sphere
+                           ? 1.0
+                           : with_body_shape(s.shape, s.diameter, [&](const auto& b) { return b.bounding_radius(); }) *
+                                 2.0 / s.diameter;
+  const double needed = 2.0 * (reach + s.neighbor_skin);
   std::ostringstream why;
-  why << "must exceed " << needed << " diameters (twice the pair range d + skin)";
+  why << "must exceed " << needed << " diameters (twice the pair range "
+      << (s.shape.shape == ParticleShape::sphere ? "d" : "2b, the bodies' bounding diameter,") << " + skin)";
   if (s.length <= needed) fail("Chute/Length", why.str());
   if (s.width <= needed) fail("Chute/Width", why.str());
   if (s.average_time > s.flow_time) fail("Run/Average time", "must not exceed Run/Flow time");

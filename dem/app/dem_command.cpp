@@ -113,8 +113,8 @@ int run_dem_command(const std::vector<std::string>& args, const std::string& com
 
   const double u_scale = std::sqrt(settings.gravity * settings.diameter);
   std::printf("contact law      %s\n", r.contact_law.c_str());
-  std::printf("particles        %zu flowing on %zu fixed base spheres; lid %.1f d above the base\n", r.flowing, r.base,
-              r.lid_height / settings.diameter);
+  std::printf("particles        %zu flowing %ss on %zu fixed base spheres; lid %.1f d above the base\n", r.flowing,
+              r.shape.empty() ? "sphere" : r.shape.c_str(), r.base, r.lid_height / settings.diameter);
   std::printf("time step        %.4g s  (contact time %.4g s at %.3g m/s: %.1f steps)\n", r.time_step, r.contact_time,
               r.impact_speed_scale, r.contact_time / r.time_step);
   std::printf("mean velocity    %.4g m/s = %.4g sqrt(g d)   kinetic energy change over the window %.3g\n",
