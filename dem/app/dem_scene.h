@@ -96,8 +96,7 @@ struct DemSceneProgress {
 
 // Throws NumericalInstability (shear_cell.h) when an overlap exceeds 5% of a diameter (of the
 // smallest dimension for rigid bodies) or a velocity is not finite, std::invalid_argument for a
-// scene the engine cannot hold (rigid bodies: several sizes or densities; cylinders and
-// spherocylinders: a curved cone wall declared outside).
+// scene the engine cannot hold (rigid bodies: several sizes or densities).
 DemSceneResult run_dem_scene(const DemScene& scene, const DemSceneRun& run,
                              const std::function<void(const DemSceneProgress&)>& progress = {});
 

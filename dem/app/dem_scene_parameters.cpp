@@ -31,7 +31,7 @@ dem::Vec3 vec(const std::vector<double>& v, std::size_t k) { return {v[k], v[k +
 // One wall of Parts/Walls: "plane px py pz nx ny nz", "rectangle c a b", "cylinder base axis radius
 // length [inside|outside]", "cone base axis a0 r0 a1 r1 [inside|outside]", "stl FILE [scale]".
 dem::Wall parse_wall(const cli::ParameterHandler& prm, const std::string& key, const std::string& text,
-                     const std::filesystem::path& folder, double reach, bool convex_side_allowed) {
+                     const std::filesystem::path& folder, double reach) {
   std::istringstream in(text);
   std::string kind;
   in >> kind;
@@ -41,13 +41,9 @@ dem::Wall parse_wall(const cli::ParameterHandler& prm, const std::string& key, c
       if (!(in >> x)) fail(prm, key, "has a '" + kind + "' wall that needs " + std::to_string(n) + " numbers: " + text);
     return v;
   };
-  // `curved`: not a flat ring, whose outside is the convex side.
-  const auto side = [&](bool curved) {
+  const auto side = [&] {
     std::string s;
     if (!(in >> s) || s == "inside") return dem::ConeWall::Side::inside;
-    if (s == "outside" && curved && !convex_side_allowed)
-      fail(prm, key, "has a curved wall touched from outside, its convex side, which cylinders and spherocylinders "
-                     "do not touch (allowed with Particles/Shape = cylinder or spherocylinder: inside): " + text);
     if (s == "outside") return dem::ConeWall::Side::outside;
     fail(prm, key, "has a wall side '" + s + "' (inside or outside): " + text);
   };
@@ -67,13 +63,13 @@ dem::Wall parse_wall(const cli::ParameterHandler& prm, const std::string& key, c
   }
   if (kind == "cylinder") {
     const auto v = numbers(8);
-    return {dem::cylinder_wall(vec(v, 0), unit(vec(v, 3)), v[6], v[7], side(true))};
+    return {dem::cylinder_wall(vec(v, 0), unit(vec(v, 3)), v[6], v[7], side())};
   }
   if (kind == "cone") {
     const auto v = numbers(10);
     if (v[6] < 0 || v[8] < 0 || (v[5] == v[7] && v[6] == v[8]))
       fail(prm, key, "has a cone with a negative radius or an empty meridian: " + text);
-    return {dem::ConeWall{vec(v, 0), unit(vec(v, 3)), v[5], v[6], v[7], v[8], side(v[5] != v[7])}};
+    return {dem::ConeWall{vec(v, 0), unit(vec(v, 3)), v[5], v[6], v[7], v[8], side()}};
   }
   if (kind == "stl") {
     std::string file;
@@ -94,15 +90,14 @@ dem::Wall parse_wall(const cli::ParameterHandler& prm, const std::string& key, c
   fail(prm, key, "has a wall '" + kind + "' (plane, rectangle, cylinder, cone or stl)");
 }
 
-// `reach`: the largest particle radius (the bounding radius of rigid bodies); `convex_side_allowed`:
-// whether the particles touch a curved cone wall from outside (walls/rigid_cone_touches.h).
+// `reach`: the largest particle radius (the bounding radius of rigid bodies).
 std::vector<dem::Wall> parse_walls(const cli::ParameterHandler& prm, const std::string& key,
-                                   const std::filesystem::path& folder, double reach, bool convex_side_allowed) {
+                                   const std::filesystem::path& folder, double reach) {
   std::vector<dem::Wall> walls;
   std::istringstream in(prm.get(key));
   std::string item;
   while (std::getline(in, item, ';'))
-    if (item.find_first_not_of(" \t") != std::string::npos) walls.push_back(parse_wall(prm, key, item, folder, reach, convex_side_allowed));
+    if (item.find_first_not_of(" \t") != std::string::npos) walls.push_back(parse_wall(prm, key, item, folder, reach));
   return walls;
 }
 
@@ -285,11 +280,9 @@ DemScene parse_scene_parts(const cli::ParameterHandler& prm, const std::filesyst
     fail(prm, "Parts/Insertion region", "must be wider than the largest diameter (of the bounding sphere for "
                                         "non-spherical shapes) in every direction");
   sc.insertions.push_back(pour);
-  const ParticleShapeSettings shape = particle_shape(prm);
-  const bool convex_side_allowed = shape.shape != ParticleShape::cylinder && shape.shape != ParticleShape::spherocylinder;
   const double reach = 0.5 * d_max;
-  sc.walls = parse_walls(prm, "Parts/Walls", folder, reach, convex_side_allowed);
-  sc.gate = parse_walls(prm, "Parts/Gate walls", folder, reach, convex_side_allowed);
+  sc.walls = parse_walls(prm, "Parts/Walls", folder, reach);
+  sc.gate = parse_walls(prm, "Parts/Gate walls", folder, reach);
   sc.wall_friction = prm.get_double("Parts/Wall friction");
   sc.refill = prm.get_bool("Parts/Refill");
   std::istringstream in(prm.get("Parts/Outflow regions"));

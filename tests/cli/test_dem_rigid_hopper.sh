@@ -11,10 +11,7 @@ prm=$2
 rods=(--set "Material/Young modulus=3e7" --set "Particles/Shape=cylinder" --set "Particles/Aspect ratio=3"
       --set "Insertion/Diameter spread=0" --set "Hopper/Width=12" --set "Hopper/Depth=5" --set "Hopper/Height=9"
       --set "Hopper/Orifice width=7" --set "Hopper/Fill height=3" --set "Discharge/Discharge time=6")
-expect chute 2 "Particles/Shape" "allowed: sphere" -- dem "$prm" "${rods[@]}" --set "Scene/Preset=chute" --output bad
 expect spread 2 "Insertion/Diameter spread" "must be 0" -- dem "$prm" "${rods[@]}" --set "Insertion/Diameter spread=0.1" --output bad
-expect cone 2 "Parts/Walls" "convex side" -- dem "$prm" "${rods[@]}" --set "Scene/Preset=none" \
-  --set "Parts/Walls=cone 0 0 0 0 1 0 0 1 1 2 outside" --output bad
 expect thin_slot 2 "Hopper/Depth" "pair range" -- dem "$prm" "${rods[@]}" --set "Hopper/Depth=4" --output bad
 [ ! -e bad ] || { echo "FAIL: bad input wrote output"; fails=$((fails+1)); }
 expect rods 0 "on cylinders" "discharge rate" "mass balance" -- dem "$prm" "${rods[@]}" --output rods

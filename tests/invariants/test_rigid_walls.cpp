@@ -6,6 +6,8 @@
 //    its reference point is r x N (also with that point off to the side);
 //    The same inside a horizontal cylinder wall (the rod along its axis on the bottom line, a true
 //    cylinder and a rod of glued spheres): the curved wall carries N = m g, no drift, no rocking;
+//    and balanced across a horizontal pillar, the outside of a cylinder wall (a cylinder and a
+//    spherocylinder touching it mid-length, level), N = m g, no drift;
 //  * sliding: a multi-contact body (a rod on its side, two rim contacts; a rod of three glued
 //    spheres, three) on a slope tilted slowly to theta stays, creeping only by its springs, below
 //    tan(theta) = mu, and above it accelerates at g (sin(theta) - mu cos(theta)) without turning;
@@ -15,6 +17,7 @@
 //    through the centre of mass) leave it at e times their impact speed, with no spin.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -57,6 +60,13 @@ std::vector<Wall> floor_cylinder() {
   return {Wall{cylinder_wall(floor_point + Vec3{-10 * d_eq, radius, 0}, ex, radius, 20 * d_eq)}};
 }
 
+// A horizontal pillar: the outside of a cylinder wall of radius 4 d along z whose top line runs
+// through the floor point (a rod along x lies across it, touching it mid-length).
+std::vector<Wall> floor_pillar() {
+  const double radius = 4 * d_eq;
+  return {Wall{cylinder_wall(floor_point + Vec3{0, -radius, -10 * d_eq}, ez, radius, 20 * d_eq, ConeWall::Side::outside)}};
+}
+
 // A cone wall of half-angle 30 degrees whose axis, tilted up from x by that angle, puts its bottom
 // meridian on the floor's line along x (the inner normal there +y), 6 d from the axis under the
 // floor point: base + a axis + a tan(alpha) e_down = base + (a / cos(alpha)) ex.
@@ -85,12 +95,11 @@ struct Rest {
 // The body just above the floor, tilted by 1e-3 rad about z, left to settle for 150 periods and
 // watched for 150 more (the drift is over those).
 template <class Shape>
-Rest settle(const Shape& shape, const Vec3& axis, double lowest, std::vector<Wall> walls) {
+Rest settle(const Shape& shape, const Vec3& axis, double lowest, std::vector<Wall> walls, double tilt = 1e-3) {
   Material mat = bagnold::test::glass(0.3, 0.5, rho);
   const auto law = std::get<Frictional<HertzNormal>>(make_contact_law(NormalModel::hertz, mat, 0));
   const double m = rho * shape.volume();
   const double period = oscillation_period(m, shape.radius, effective_modulus(mat), 2);
-  const double tilt = 1e-3;
   const Quaternion q = quaternion_from_axis_angle(ez, tilt) * axis_along(axis);
   // `lowest`: the depth of the flat body's lowest point under its centre; tilted, a rim dips by
   // about tilt times the body's half-extent, which the start clears.
@@ -115,7 +124,8 @@ Rest settle(const Shape& shape, const Vec3& axis, double lowest, std::vector<Wal
           tilt_end, norm(rig.walls->loads().torque[0] - r_cross_n) / (m * g * norm(lever))};
 }
 
-void expect_at_rest(const Rest& r) {
+// `tilt_left`: the largest tilt left, of tilt_start (of a level start: round-off, 1e-12).
+void expect_at_rest(const Rest& r, double tilt_left = 1e-3) {
   ::testing::Test::RecordProperty("tilt_end", std::to_string(r.tilt_end));
   ::testing::Test::RecordProperty("drift_over_d", std::to_string(r.drift));
   EXPECT_NEAR(r.normal_load_over_weight, 1.0, 1e-9);
@@ -124,7 +134,7 @@ void expect_at_rest(const Rest& r) {
   EXPECT_LT(r.drift, 1e-9);
   EXPECT_LT(r.speed, 1e-9);
   EXPECT_LT(r.spin * d_eq, 1e-9);
-  EXPECT_LT(r.tilt_end, 1e-3 * r.tilt_start);  // no rocking: the tilt died away
+  EXPECT_LE(r.tilt_end, std::max(tilt_left * r.tilt_start, 1e-12));  // no rocking: the tilt died away
 }
 
 TEST(RigidBodyAtRest, RodLyingOnAPlane) {
@@ -162,6 +172,19 @@ TEST(RigidBodyAtRest, GluedSphereRodLyingInAHorizontalCylinderWall) {
 TEST(RigidBodyAtRest, DiskLyingOnAMeshFacetAcrossItsDiagonal) {
   const auto disk = CylinderBody::from_equivalent_diameter(d_eq, 0.4);
   expect_at_rest(settle(disk, ey, disk.half_length, floor_facet(disk.bounding_radius())));
+}
+
+// Balanced across the pillar (walls/rigid_convex_side_touches.h), level: one contact mid-length
+// carries the weight. (Tilted, it would rock as a see-saw rolling on the pillar, with nothing but
+// the normal dashpot to damp it.)
+TEST(RigidBodyAtRest, RodBalancedAcrossAHorizontalPillar) {
+  const auto rod = CylinderBody::from_equivalent_diameter(d_eq, 3.0);
+  expect_at_rest(settle(rod, ex, rod.radius, floor_pillar(), 0.0), 0.0);
+}
+
+TEST(RigidBodyAtRest, SpherocylinderBalancedAcrossAHorizontalPillar) {
+  const auto rod = SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0);
+  expect_at_rest(settle(rod, ex, rod.radius, floor_pillar(), 0.0), 0.0);
 }
 
 struct Slide {

@@ -91,7 +91,14 @@ std::vector<Vec3> samples(const SpherocylinderBody& s) {
   std::vector<Vec3> x;
   add_sphere(x, {0, 0, s.half_length}, s.radius, 400);
   add_sphere(x, {0, 0, -s.half_length}, s.radius, 400);
-  return x;  // (the side lies between the caps' samples: no point of it is deeper than both ends)
+  // The side, deepest mid-length on a convex wall.
+  const int na = 2048, nz = 64;
+  for (int a = 0; a < na; ++a)
+    for (int k = 0; k <= nz; ++k) {
+      const double phi = 2 * pi * a / na;
+      x.push_back({s.radius * std::cos(phi), s.radius * std::sin(phi), s.half_length * (2.0 * k / nz - 1.0)});
+    }
+  return x;
 }
 
 std::vector<Vec3> samples(const GluedSphereRodBody& s) {
@@ -449,25 +456,21 @@ TEST(RigidEdgeContacts, EdgeContactIsTheConesMinimumAndTakesOverFromTheFace) {
 // The reference: the depth of each sampled body point behind the wall's surface, -g(x) with g the
 // signed distance from the meridian line on the centre's side (where its foot lies on the
 // meridian segment), and the surface normal under the deepest sample. Asserted on random poses
-// of the body over the face, on both sides of cylinders, cones and a flat ring:
+// of the body over the face, on both sides of cylinders, cones and a flat ring (the convex side,
+// walls/rigid_convex_side_touches.h, for cylinders and spherocylinders too):
 //  * the deepest contact's overlap is the sampled depth: never below it (by more than 1e-9 of the
 //    bounding radius: where the body's surface matches the wall's curvature the depth is flat to
 //    1e-11 R over a tenth of R, and the iteration stops somewhere on that plateau) and above it by
 //    at most the sampling's error, 1e-3 R; no contact when the sampled body is clear;
 //  * every contact's normal is the surface normal under its point (within 1e-9: the iteration's
-//    fixed point), its point minus half the overlap lies on the body's surface, and where one
+//    fixed point), its point minus half the overlap lies on the body's surface (on the concave
+//    side and a ring: at a cylinder's rim, on a spherocylinder's end sphere), and where one
 //    contact is clearly the deepest and the deepest sample unique (no sample half a bounding radius
 //    away within 1e-2 R of its depth) its normal is the one under the deepest sample within 2e-2
 //    rad (the samples' spacing over the wall's radius of curvature).
-struct ConeCase {
-  ConeWall wall;
-  bool concave_only;  // the body on the concave side only (cone_cases)
-};
-
 template <class Shape>
-void check_cone_against_samples(const Shape& shape, const ConeCase& cc, int poses, std::uint64_t seed) {
+void check_cone_against_samples(const Shape& shape, const ConeWall& w, int poses, std::uint64_t seed) {
   const std::vector<Vec3> body = samples(shape);
-  const ConeWall& w = cc.wall;
   const double R = shape.bounding_radius();
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
@@ -480,12 +483,20 @@ void check_cone_against_samples(const Shape& shape, const ConeCase& cc, int pose
     const Vec3 e = std::cos(phi) * w.any_perpendicular() + std::sin(phi) * cross(w.axis, w.any_perpendicular());
     const Vec3 q = w.base + (w.a0 + t * sa) * w.axis + (w.r0 + t * sr) * e;
     const Vec3 n_in = (sr / len) * w.axis + (-sa / len) * e;  // towards the axis side for a rising meridian
-    double side = u(rng) < 0.5 ? 1.0 : -1.0;
-    if (cc.concave_only) side = 1.0;
+    const double side = u(rng) < 0.5 ? 1.0 : -1.0;
     Quaternion qb = random_orientation(rng);
     if (pose % 4 == 1) qb = turning_axis_onto(w.axis);  // lying along a cylinder's axis
     if (pose % 4 == 2) qb = turning_axis_onto(e);       // standing across it
-    const Vec3 centre = q + (side * R * (0.3 + 0.8 * u(rng))) * n_in;
+    Vec3 centre = q + (side * R * (0.3 + 0.8 * u(rng))) * n_in;
+    if (side < 0.0 && pose % 4 == 3) {
+      // Lying across the convex side, its axis in the tangent plane, close enough for its middle to
+      // touch (a rod across a pillar), the case the rims and ends miss.
+      const Vec3 t1 = unit(cross(n_in, w.axis)), t2 = cross(n_in, t1);
+      const double psi = 2 * pi * u(rng);
+      qb = turning_axis_onto(std::cos(psi) * t1 + std::sin(psi) * t2);
+      centre = q - (shape.radius * (0.3 + 0.65 * u(rng))) * n_in;
+    }
+    const bool convex = ConeSide(w, side).nr > 0.0;
     const shapes::ShapeContact* deepest_contact = nullptr;
     std::vector<Contact> cs;
     const auto t0 = std::chrono::steady_clock::now();
@@ -532,7 +543,10 @@ void check_cone_against_samples(const Shape& shape, const ConeCase& cc, int pose
       double gap, tf;
       EXPECT_LT(norm(foot(on_surface, gap, tf) - c.c.normal), 1e-9) << "pose " << pose;
       EXPECT_NEAR(-gap, c.c.overlap, 1e-9 * R) << "pose " << pose;
-      EXPECT_LT(contact_point_distance(shape, rotate_inverse(qb, on_surface - centre)), 1e-9 * R) << "pose " << pose;
+      // On the convex side a cylinder's or a spherocylinder's contact may lie on its side.
+      const Vec3 local = rotate_inverse(qb, on_surface - centre);
+      EXPECT_LT(convex ? surface_distance(shape, local) : contact_point_distance(shape, local), 1e-9 * R)
+          << "pose " << pose;
       if (c.c.overlap > deepest) second = std::max(second, deepest), deepest = c.c.overlap, deepest_contact = &c.c;
       else second = std::max(second, c.c.overlap);
     }
@@ -557,33 +571,33 @@ void check_cone_against_samples(const Shape& shape, const ConeCase& cc, int pose
 }
 
 // Walls of radius 3 to 5 bounding radii: a horizontal cylinder, a cone of half-angle 30 degrees
-// (a hopper's), and a flat ring; `concave_only` for the shapes whose side would touch a wall
-// curved towards it mid-length (rigid_cone_touches.h).
-std::vector<ConeCase> cone_cases(double R, bool concave_only) {
+// (a hopper's), and a flat ring, each touched from both sides (the convex one: the outside of the
+// cylinder and the cone, rigid_convex_side_touches.h for cylinders and spherocylinders).
+std::vector<ConeWall> cone_cases(double R) {
   const Vec3 axis = unit(Vec3{0.3, 1.0, -0.2});
-  return {{cylinder_wall({1e-4, 0, 0}, axis, 4 * R, 10 * R), concave_only},
-          {ConeWall{{0, 2e-4, 0}, axis, 0.0, 3 * R, 8 * R, 3 * R + 8 * R * std::tan(pi / 6)}, concave_only},
-          {ConeWall{{0, 0, 1e-4}, axis, 0.0, 2 * R, 0.0, 8 * R}, false}};
+  return {cylinder_wall({1e-4, 0, 0}, axis, 4 * R, 10 * R),
+          ConeWall{{0, 2e-4, 0}, axis, 0.0, 3 * R, 8 * R, 3 * R + 8 * R * std::tan(pi / 6)},
+          ConeWall{{0, 0, 1e-4}, axis, 0.0, 2 * R, 0.0, 8 * R}};
 }
 
 template <class Shape>
-void check_cone_walls(const Shape& shape, bool concave_only, std::uint64_t seed) {
-  for (const ConeCase& c : cone_cases(shape.bounding_radius(), concave_only)) check_cone_against_samples(shape, c, 24, seed++);
+void check_cone_walls(const Shape& shape, std::uint64_t seed) {
+  for (const ConeWall& w : cone_cases(shape.bounding_radius())) check_cone_against_samples(shape, w, 24, seed++);
 }
 
 TEST(RigidConeContacts, CylindersAgreeWithSampledSurfaces) {
-  check_cone_walls(CylinderBody::from_equivalent_diameter(d_eq, 3.0), true, 51);
-  check_cone_walls(CylinderBody::from_equivalent_diameter(d_eq, 0.4), true, 54);
+  check_cone_walls(CylinderBody::from_equivalent_diameter(d_eq, 3.0), 51);
+  check_cone_walls(CylinderBody::from_equivalent_diameter(d_eq, 0.4), 54);
 }
 TEST(RigidConeContacts, SpherocylinderAgreesWithSampledSurfaces) {
-  check_cone_walls(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), true, 57);
+  check_cone_walls(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), 57);
 }
 TEST(RigidConeContacts, GluedSphereRodAgreesWithSampledSurfaces) {
-  check_cone_walls(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), false, 60);
+  check_cone_walls(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), 60);
 }
 TEST(RigidConeContacts, SuperquadricsAgreeWithSampledSurfaces) {
-  check_cone_walls(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 2.0), false, 63);
-  check_cone_walls(SuperquadricBody::from_equivalent_diameter(d_eq, 0.6, 4.0), false, 66);
+  check_cone_walls(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 2.0), 63);
+  check_cone_walls(SuperquadricBody::from_equivalent_diameter(d_eq, 0.6, 4.0), 66);
 }
 
 // ---- mesh corners (shapes/vertex_contact.h) ---------------------------------------------------

@@ -27,10 +27,11 @@
 // rods and superquadrics everywhere, for cylinders and spherocylinders on the concave side of the
 // wall (inside a cylinder or a cone) and on flat rings, where the depth, a convex function there,
 // is greatest at a rim or an end. On the convex side (a rod lying across the outside of a
-// cylinder) their sides would touch mid-length, which the rims and ends do not: the caller refuses
-// a cone wall declared `outside` for them (rigid_wall_contacts.h), and a body that gets behind an
-// inside wall is held there by its rims and ends only. A disk's face pressed against a concave
-// wall is held by its deepest rim point and the two at +-120 degrees, as on a plane.
+// cylinder) their sides touch mid-length, which the rims and ends do not: there their contact is
+// rigid_convex_side_touches.h's, exact too (features slots * starts + 2 for the side's, + 3 and
+// + 4 for a face rim's). A disk's
+// face pressed against a concave wall is held by its deepest rim point and the two at +-120
+// degrees, as on a plane.
 //
 // The rims. Past a rim the edge pokes into a body hanging over it: the contact of shapes/
 // edge_contact.h with the rim's tangent line at the rim point v nearest to the body's support
@@ -45,6 +46,7 @@
 #include "bagnold/dem/shapes/edge_contact.h"
 #include "bagnold/dem/shapes/half_space_contacts.h"
 #include "bagnold/dem/walls/cone_wall.h"
+#include "bagnold/dem/walls/rigid_convex_side_touches.h"
 
 namespace bagnold::dem {
 
@@ -229,9 +231,16 @@ void rigid_touches(const ConeWall& w, const Posed& body, double reach, F&& touch
     if (deepest(-side) < deepest(side)) side = -side;
   }
   const ConeSide s(w, side);
-  for_each_cone_face_contact(body, s, reach, [&](int feature, const shapes::ShapeContact& c, double t) {
+  const auto over_face_only = [&](int feature, const shapes::ShapeContact& c, double t) {
     if (over_face(t)) touching(feature, c);
-  });
+  };
+  bool kernel_exact = true;
+  if constexpr (has_convex_side_contacts<Posed>)
+    if (s.nr > 0.0) {  // the convex side: rigid_convex_side_touches.h
+      for_each_convex_side_contact(body, s, rim_feature + 2, over_face_only);
+      kernel_exact = false;
+    }
+  if (kernel_exact) for_each_cone_face_contact(body, s, reach, over_face_only);
   for (int rim = 0; rim < 2; ++rim) {
     const double ra = rim == 0 ? w.a0 : w.a1, rr = rim == 0 ? w.r0 : w.r1;
     if (rr <= 0.0) continue;

@@ -42,9 +42,7 @@ namespace bagnold::dem {
 template <class Shape, class Law>
 class RigidWallContacts {
  public:
-  // Throws std::invalid_argument for a mesh whose reach is below the shape's bounding radius, and,
-  // for cylinders and spherocylinders, for a curved cone wall declared `outside` (its convex side,
-  // which their sides would touch mid-length: rigid_cone_touches.h).
+  // Throws std::invalid_argument for a mesh whose reach is below the shape's bounding radius.
   RigidWallContacts(std::vector<Wall> walls, const Shape& shape, Law law, int threads = 1)
       : walls_(std::move(walls)), shape_(shape), law_(law), threads_(std::max(1, threads)) {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -52,14 +50,6 @@ class RigidWallContacts {
         throw std::invalid_argument("mesh wall " + std::to_string(w + 1) + " has a reach of " +
                                     std::to_string(m->reach()) + " m, below the bodies' bounding radius " +
                                     std::to_string(shape_.bounding_radius()) + " m");
-      using Posed = typename Shape::Posed;
-      if constexpr (std::is_same_v<Posed, shapes::Cylinder> || std::is_same_v<Posed, shapes::Spherocylinder>)
-        if (const auto* c = std::get_if<ConeWall>(&walls_[w].shape);
-            c && c->side == ConeWall::Side::outside && c->a0 != c->a1)
-          throw std::invalid_argument("wall " + std::to_string(w + 1) + " is a cylinder or cone wall touched from "
-                                      "outside, its convex side, which " + std::string(Shape::name) +
-                                      "s do not touch (allowed: inside; glued-sphere rods and superquadrics "
-                                      "touch either side)");
     }
     loads_.clear(walls_.size());
   }
