@@ -7,7 +7,7 @@
 //    The same inside a horizontal cylinder wall (the rod along its axis on the bottom line, a true
 //    cylinder and a rod of glued spheres): the curved wall carries N = m g, no drift, no rocking;
 //    and balanced across a horizontal pillar, the outside of a cylinder wall (a cylinder and a
-//    spherocylinder touching it mid-length, level), N = m g, no drift;
+//    spherocylinder touching it mid-length, level), N = m g, no drift, on top of the pillar;
 //  * sliding: a multi-contact body (a rod on its side, two rim contacts; a rod of three glued
 //    spheres, three) on a slope tilted slowly to theta stays, creeping only by its springs, below
 //    tan(theta) = mu, and above it accelerates at g (sin(theta) - mu cos(theta)) without turning;
@@ -90,6 +90,7 @@ std::vector<Wall> floor_facet(double reach) {
 struct Rest {
   double normal_load_over_weight, torque, drift, speed, spin, tilt_start, tilt_end;
   double wall_torque_error;  // |T_wall - r x N| / (m g |r|), r from the wall's reference point
+  double height;             // of the centre over the floor point, over `lowest` (1 less the overlap)
 };
 
 // The body just above the floor, tilted by 1e-3 rad about z, left to settle for 150 periods and
@@ -121,7 +122,8 @@ Rest settle(const Shape& shape, const Vec3& axis, double lowest, std::vector<Wal
   const Vec3 r_cross_n = cross(lever, Vec3{0, -m * g, 0});
   return {rig.walls->loads().force[0].y / (-m * g), norm(s.bodies.torque[0]) / (m * g * shape.radius),
           std::hypot(drift.x, drift.z) / d_eq, norm(s.bodies.velocity[0]), norm(s.bodies.angular_velocity[0]), tilt,
-          tilt_end, norm(rig.walls->loads().torque[0] - r_cross_n) / (m * g * norm(lever))};
+          tilt_end, norm(rig.walls->loads().torque[0] - r_cross_n) / (m * g * norm(lever)),
+          (s.bodies.position[0].y - floor_point.y) / lowest};
 }
 
 // `tilt_left`: the largest tilt left, of tilt_start (of a level start: round-off, 1e-12).
@@ -177,14 +179,21 @@ TEST(RigidBodyAtRest, DiskLyingOnAMeshFacetAcrossItsDiagonal) {
 // Balanced across the pillar (walls/rigid_convex_side_touches.h), level: one contact mid-length
 // carries the weight. (Tilted, it would rock as a see-saw rolling on the pillar, with nothing but
 // the normal dashpot to damp it.)
+// On top of the pillar, not fallen through its sheet onto the inside's bottom line (where the
+// rims and ends alone would let it go).
+void expect_on_top(const Rest& r) {
+  expect_at_rest(r, 0.0);
+  EXPECT_NEAR(r.height, 1.0, 1e-2);
+}
+
 TEST(RigidBodyAtRest, RodBalancedAcrossAHorizontalPillar) {
   const auto rod = CylinderBody::from_equivalent_diameter(d_eq, 3.0);
-  expect_at_rest(settle(rod, ex, rod.radius, floor_pillar(), 0.0), 0.0);
+  expect_on_top(settle(rod, ex, rod.radius, floor_pillar(), 0.0));
 }
 
 TEST(RigidBodyAtRest, SpherocylinderBalancedAcrossAHorizontalPillar) {
   const auto rod = SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0);
-  expect_at_rest(settle(rod, ex, rod.radius, floor_pillar(), 0.0), 0.0);
+  expect_on_top(settle(rod, ex, rod.radius, floor_pillar(), 0.0));
 }
 
 struct Slide {
