@@ -16,42 +16,19 @@
 #include <random>
 #include <vector>
 
+#include "../support/body_surface_samples.h"
 #include "bagnold/dem/rigid/body_shape.h"
 #include "bagnold/dem/walls/rigid_fixed_sphere_touches.h"
 
 namespace bagnold::dem {
 namespace {
 
-constexpr double pi = std::numbers::pi;
-
-std::vector<Vec3> samples(const SuperquadricBody& s) {
-  const Vec3 a = s.half_axes();
-  const double n = s.blockiness;
-  std::vector<Vec3> x;
-  const int m = 600;
-  for (int i = 0; i <= m; ++i)
-    for (int j = 0; j < 2 * m; ++j) {
-      const double theta = pi * i / m, phi = pi * j / m;
-      const Vec3 d{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
-      const double g = std::pow(std::pow(std::abs(d.x / a.x), n) + std::pow(std::abs(d.y / a.y), n) +
-                                    std::pow(std::abs(d.z / a.z), n),
-                                1.0 / n);
-      x.push_back((1.0 / g) * d);
-    }
-  return x;
-}
+std::vector<Vec3> samples(const SuperquadricBody& s) { return test::superquadric_samples(s, 600); }
 
 std::vector<Vec3> samples(const GluedSphereRodBody& s) {
   const shapes::SphereChain chain = s.posed({}, {});
   std::vector<Vec3> x;
-  const int m = 300;
-  for (int k = 0; k < s.count; ++k)
-    for (int i = 0; i <= m; ++i)
-      for (int j = 0; j < 2 * m; ++j) {
-        const double theta = pi * i / m, phi = pi * j / m;
-        x.push_back(chain.sphere_centre(k) +
-                    s.radius * Vec3{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
-      }
+  for (int k = 0; k < s.count; ++k) test::add_sphere_samples(x, chain.sphere_centre(k), s.radius, 300);
   return x;
 }
 

@@ -31,6 +31,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "../support/body_surface_samples.h"
 #include "bagnold/dem/rigid/body_shape.h"
 #include "bagnold/dem/shapes/edge_contact.h"
 #include "bagnold/dem/walls/rigid_cone_touches.h"
@@ -108,24 +109,7 @@ std::vector<Vec3> samples(const GluedSphereRodBody& s) {
   return x;
 }
 
-std::vector<Vec3> samples(const SuperquadricBody& s) {
-  std::vector<Vec3> x;
-  const Vec3 a = s.half_axes();
-  const double n = s.blockiness;
-  const int m = 500;
-  for (int i = 0; i <= m; ++i) {
-    const double theta = pi * i / m;
-    for (int j = 0; j < 2 * m; ++j) {
-      const double phi = pi * j / m;
-      const Vec3 d{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
-      const double g = std::pow(std::pow(std::abs(d.x / a.x), n) + std::pow(std::abs(d.y / a.y), n) +
-                                    std::pow(std::abs(d.z / a.z), n),
-                                1.0 / n);
-      x.push_back((1.0 / g) * d);
-    }
-  }
-  return x;
-}
+std::vector<Vec3> samples(const SuperquadricBody& s) { return test::superquadric_samples(s, 500); }
 
 // ---- distance of a body-frame point from the surface (zero on it) -----------------------------
 
