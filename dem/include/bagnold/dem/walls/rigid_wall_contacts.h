@@ -115,9 +115,7 @@ class RigidWallContacts {
                 const auto touched = [&](int k, const shapes::ShapeContact& c) { push(std::uint32_t(k), c); };
                 if constexpr (std::is_same_v<W, PlaneWall>)
                   rigid_touches(wall, shape_.posed(x, s.orientation[i]), touched);
-                else if constexpr (std::is_same_v<W, ConeWall>)
-                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, touched);
-                else
+                else  // rectangles and cone walls: edges and rims within the bounding radius
                   rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, touched);
               }
             }
