@@ -345,7 +345,8 @@ TEST(RigidRectangleContacts, KeepsThePlanesContactsOverTheFaceOnly) {
   EXPECT_EQ(touches(RectangleWall{{0, 0, 3 * R}, {2 * R, 0, 0}, {0, 0, 0.5 * R}}), 0);  // beside it
 }
 
-// A rod leaning over the free edge x = 0 of a sheet (x < 0, at y = 0) into the opening beside it,
+// A rod leaning over the free edge x = 0 of a sheet (x < 0, at y = 0; a rectangle, a mesh, a flat
+// ring's rim) into the opening beside it,
 // tilted 30 degrees with its upper end over the face, its lower side resting on the edge with an
 // overlap of 1% of its radius and its centre already below the sheet's level (the pose at which a
 // rod slides into a hopper's orifice). It is held by the edge and touches the face, if at all, from
@@ -378,6 +379,10 @@ TEST(RigidSheetContacts, RodLeaningIntoAnOpeningIsHeldByTheEdge) {
                                                  {Vec3{-8 * R, 0, -4 * R}, Vec3{-8 * R, 0, 4 * R}, Vec3{0, 0, 4 * R}}};
   const MeshWall mesh(weld(soup), R);
   check("mesh", [&](auto&& f) { rigid_touches(mesh, rod.posed(centre, q), R, f); });
+  // A flat ring around a wide orifice, its rim through the origin tangent to the edge there.
+  const double r_orifice = 40 * R;
+  const ConeWall ring{{r_orifice, 0, 0}, {0, 1, 0}, 0.0, r_orifice, 0.0, r_orifice + 8 * R};
+  check("ring", [&](auto&& f) { rigid_touches(ring, rod.posed(centre, q), R, f); });
 }
 
 // The support functions of the edge contacts against the sampled surfaces: h(u) never below the

@@ -128,4 +128,23 @@ std::optional<ShapeContact> edge_contact(const Posed& body, const Vec3& v0, cons
   return sharp_feature_contact(s, u, depth);
 }
 
+// The side of a two-sided sheet's free edge through v0 on which a body lies, for a face of unit
+// normal n with the unit in-plane normal m pointing out of the face across the edge: the sign of
+// n . u at the direction u of least separation delta(u) = h_B(-u) + v0 . u (edge_contact's) over
+// the edge's normals u(theta) = cos(theta) n + sin(theta) m, theta in [0, pi], from a scan pi / 64
+// apart. That direction points from the edge to the body's nearest part whether the body touches
+// the edge or not; 0 where it lies in the plane (a tie).
+template <class Posed>
+double side_across_edge(const Posed& body, const Vec3& v0, const Vec3& n, const Vec3& m) {
+  constexpr int scan = 64;
+  double best = std::numeric_limits<double>::infinity(), side = 0.0;
+  for (int k = 0; k <= scan; ++k) {
+    const double theta = std::numbers::pi * k / scan;
+    const Vec3 u = std::cos(theta) * n + std::sin(theta) * m;
+    const double delta = support(body, -1.0 * u).value + dot(v0, u);
+    if (delta < best) best = delta, side = 2 * k < scan ? 1.0 : (2 * k > scan ? -1.0 : 0.0);
+  }
+  return side;
+}
+
 }  // namespace bagnold::dem::shapes

@@ -215,20 +215,28 @@ void rigid_touches(const ConeWall& w, const Posed& body, double reach, F&& touch
   if (!w.touch(body.centre, reach).touching) return;  // out of reach: the common case
   const int rim_feature = shapes::half_space_contact_slots(body) * cone_face_starts(body);
   const auto over_face = [](double t) { return t >= 0.0 && t <= 1.0; };
-  // The centre's side; for a centre beyond a rim (a rod leaning over an orifice's rim, its centre
-  // already below the face's level), the side whose contacts over the face are the shallower: the
-  // body reaches over the face from there.
-  const ConeSide::Foot centre = ConeSide(w, 1.0).foot(body.centre);
+  // The centre's side; for a centre beyond a rim that touches over the face from there, the side
+  // of the body at that rim (the rim's tangent line there, shapes::side_across_edge; see
+  // touching_side in rigid_wall_touches.h: a rod leaning over an orifice's rim, its centre already
+  // below the face's level, reaches over the face from above and is held by the rim).
+  const ConeSide up(w, 1.0);
+  const ConeSide::Foot centre = up.foot(body.centre);
   double side = centre.gap >= 0.0 ? 1.0 : -1.0;
-  if (!over_face(centre.t)) {
-    const auto deepest = [&](double from) {
-      double d = 0.0;
-      for_each_cone_face_contact(body, ConeSide(w, from), reach, [&](int, const shapes::ShapeContact& c, double t) {
-        if (over_face(t)) d = std::max(d, c.overlap);
-      });
-      return d;
-    };
-    if (deepest(-side) < deepest(side)) side = -side;
+  const int beyond_rim = centre.t < 0.0 ? 0 : (centre.t > 1.0 ? 1 : -1);
+  if (beyond_rim >= 0 && (beyond_rim == 0 ? w.r0 : w.r1) > 0.0) {
+    bool touches_over_face = false;
+    for_each_cone_face_contact(body, ConeSide(w, side), reach, [&](int, const shapes::ShapeContact&, double t) {
+      touches_over_face = touches_over_face || over_face(t);
+    });
+    if (touches_over_face) {
+      double a, rho;
+      const Vec3 e = up.radial(body.centre, a, rho);
+      const Vec3 rim = w.base + (beyond_rim == 0 ? w.a0 : w.a1) * w.axis + (beyond_rim == 0 ? w.r0 : w.r1) * e;
+      const double out = beyond_rim == 0 ? -1.0 : 1.0;
+      const double at_rim = shapes::side_across_edge(body, rim, up.na * w.axis + up.nr * e,
+                                                     out * (up.ta * w.axis + up.tr * e));
+      if (at_rim != 0.0) side = at_rim;
+    }
   }
   const ConeSide s(w, side);
   const auto over_face_only = [&](int feature, const shapes::ShapeContact& c, double t) {

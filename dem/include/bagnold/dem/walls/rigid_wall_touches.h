@@ -59,30 +59,11 @@ inline shapes::HalfSpace sheet_half_space(const Vec3& point, const Vec3& n, cons
   return {point, dot(c - point, n) >= 0.0 ? n : -n};
 }
 
-// The side of a sheet's edge from v0 to v1 on which a body lies, for a face of unit normal n with
-// the unit in-plane normal m pointing out of the face across the edge: the sign of n . u at the
-// direction u of least separation delta(u) = h_B(-u) + v0 . u (the edge's contact function,
-// shapes/edge_contact.h) over the edge's normals u(theta) = cos(theta) n + sin(theta) m, theta in
-// [0, pi], taken from a scan pi / 64 apart. That direction points from the edge to the body's
-// nearest part whether the body touches the edge or not; 0 where it lies in the plane (a tie).
-template <class Posed>
-double side_across_edge(const Posed& body, const Vec3& v0, const Vec3& n, const Vec3& m) {
-  constexpr int scan = 64;
-  double best = std::numeric_limits<double>::infinity(), side = 0.0;
-  for (int k = 0; k <= scan; ++k) {
-    const double theta = std::numbers::pi * k / scan;
-    const Vec3 u = std::cos(theta) * n + std::sin(theta) * m;
-    const double delta = shapes::support(body, -1.0 * u).value + dot(v0, u);
-    if (delta < best) best = delta, side = 2 * k < scan ? 1.0 : (2 * k > scan ? -1.0 : 0.0);
-  }
-  return side;
-}
-
 // The side of a sheet (a face through `point` with unit normal n; over(x): x projects onto the
 // face) that touches the body: the side of its centre where the centre is over the face or where
 // nothing touches over the face from there; elsewhere the side of the body at the face's edge
-// nearest to its centre (edge_side(), side_across_edge). A body whose centre is beyond a free edge
-// may reach over the face from either side: a rod leaning over the edge of an opening, its centre
+// nearest to its centre (edge_side(): shapes::side_across_edge). A body whose centre is beyond a
+// free edge may reach over the face from either side: a rod leaning over the edge of an opening, its centre
 // already below the face's level, reaches over the face from above and is held by the edge; seen
 // from its centre's side it would touch as deep as the part of it above the face, and be pushed
 // through the sheet.
@@ -126,7 +107,7 @@ void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& 
     double beyond = -std::numeric_limits<double>::infinity();
     for (int e = 0; e < 4; ++e)
       if (const double o = dot(body.centre - corner[e], out[e]); o > beyond) beyond = o, nearest = e;
-    return side_across_edge(body, corner[nearest], n, out[nearest]);
+    return shapes::side_across_edge(body, corner[nearest], n, out[nearest]);
   };
   const shapes::HalfSpace h = touching_side(body, w.centre, n, over_face, nearest_edge_side);
   shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& c) {
@@ -207,7 +188,7 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
     };
     const auto nearest_edge_side = [&] {  // the edge of the point nearest to the centre (of a corner: the next)
       const TriangleFeature f = closest_point_on_triangle(body.centre, a, b, c).feature;
-      return side_across_edge(body, corner[f.index], planes[plane].normal, out_of_face(f.index, planes[plane].normal));
+      return shapes::side_across_edge(body, corner[f.index], planes[plane].normal, out_of_face(f.index, planes[plane].normal));
     };
     const shapes::HalfSpace h =
         touching_side(body, planes[plane].point, planes[plane].normal, over_triangle, nearest_edge_side);
