@@ -7,6 +7,7 @@ bagnold_add_test(invariants_rigid_body_rotation LABEL invariants SOURCES test_ri
 bagnold_add_test(invariants_fit_coverage LABEL invariants SOURCES test_fit_coverage.cpp LIBS bagnold_fitting)
 bagnold_add_test(invariants_rigid_impacts LABEL invariants SOURCES test_rigid_impacts.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_rigid_gas LABEL invariants SOURCES test_rigid_gas.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_capsule_candidates LABEL invariants SOURCES test_capsule_candidates.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_pair_reversal LABEL invariants SOURCES test_pair_reversal.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_rigid_shear_cell LABEL invariants SOURCES test_rigid_shear_cell.cpp LIBS bagnold_shear_cell)
 bagnold_add_test(invariants_shear_cell_microstructure LABEL invariants SOURCES test_shear_cell_microstructure.cpp LIBS bagnold_app_io)

@@ -89,6 +89,17 @@ void clear_pair_history(const Shape& shape, double* pair_history) {
   }
 }
 
+// Ends every contact of a pair that is apart without visiting it (capsule_candidates.h), as
+// for_each_pair_contact does for a pair its narrow phase finds apart: the law's history ends, a
+// glued pair's slots are freed, a convex shape's narrow-phase state (its warm start) is kept.
+template <class Law, class Shape>
+void end_pair_contacts(const Shape& shape, double* pair_history) {
+  if constexpr (HasSubContacts<Shape>)
+    clear_pair_history<Law>(shape, pair_history);
+  else
+    std::fill_n(pair_history, Law::history_size, 0.0);
+}
+
 // What went wrong in one pair's contacts (both counts are normally 0).
 struct PairContactIssues {
   int without_history = 0;  // glued-sphere sub-contacts applied without a slot

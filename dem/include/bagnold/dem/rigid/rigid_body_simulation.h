@@ -5,7 +5,9 @@
 //   -> contact forces and torques -> second half-kick.
 // The neighbour list is built on bounding spheres and carries, per pair, the law's history followed
 // by the shape's narrow-phase state (the cylinder's tracked direction), or the sub-contact slots of
-// glued spheres (pair_contacts.h).
+// glued spheres (pair_contacts.h). The pair loop visits the pairs of it whose bounding capsules can
+// touch (capsule_candidates.h), rebuilt before the forces when the bodies have moved or turned too
+// far, with the list's skin.
 //
 // Order::spatial puts the bodies in spatial order at every rebuild, as the spheres are
 // (sphere_simulation.h), so that the pair loop's reads of each neighbour hit the cache; body indices
@@ -30,7 +32,8 @@ class RigidBodySimulation {
   RigidBodySimulation(RigidBodyStore bodies, const Shape& shape, LeesEdwardsBox box, Law law, double dt, double skin,
                       int threads, Order order = Order::spatial)
       : state_(std::move(bodies)), shape_(shape), box_(box), law_(law),
-        list_(pair_history_size<Law>(shape), skin, threads, pair_history_reversal<Law>(shape)), dt_(dt),
+        list_(pair_history_size<Law>(shape), skin, threads, pair_history_reversal<Law>(shape)),
+        candidates_(bounding_capsule(shape), skin, 2.0 * shape.bounding_radius() + skin), dt_(dt),
         threads_(threads), order_(order) {
     rebuild();
     compute_forces(false, 0.0);
@@ -57,6 +60,7 @@ class RigidBodySimulation {
   void restore(const LeesEdwardsBox& box, NeighborList::State list, std::uint64_t steps) {
     box_ = box;
     list_.restore(std::move(list));
+    candidates_.invalidate();
     scratch_ = ForceScratch{};  // its row blocks belong to the list it saw last
     steps_ = steps;
   }
@@ -75,7 +79,13 @@ class RigidBodySimulation {
   const Shape& shape() const { return shape_; }
   const LeesEdwardsBox& box() const { return box_; }
   const NeighborList& neighbors() const { return list_; }
-  NeighborList& neighbors() { return list_; }  // insertions and removals tell it
+  // Insertions and removals tell the list; a renumbering moves its pairs, so the candidates, which
+  // index them, are rebuilt before the next forces.
+  NeighborList& neighbors() {
+    candidates_.invalidate();
+    return list_;
+  }
+  const CapsuleCandidates& capsule_candidates() const { return candidates_; }
   const ContactSums& contact_sums() const { return sums_; }
   const Law& law() const { return law_; }
   double time_step() const { return dt_; }
@@ -88,12 +98,27 @@ class RigidBodySimulation {
                              [this](const std::vector<std::uint32_t>& order) { state_.reorder(order); });
   }
 
+  // Each body's axis, once per step, for the candidates and the pair loop.
+  void find_axes() {
+    const std::size_t n = state_.size();
+    axis_.resize(n);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::size_t k = 0; k < n; ++k) axis_[k] = body_axis(state_.orientation[k]);
+  }
+
   void compute_forces(bool gather, double time) {
+    find_axes();
+    const std::vector<Vec3>& u = list_.nonaffine_displacement();
+    if (candidates_.needs_rebuild(list_, box_, axis_, u))
+      candidates_.build(list_, state_.bodies.position, axis_, box_, u, threads_, [this](std::uint32_t k) {
+        end_pair_contacts<Law>(shape_, list_.history_data() + std::size_t(k) * std::size_t(list_.history_size()));
+      });
     if (gather)
-      compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
+      compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, axis_.data(), box_, list_, candidates_, law_, dt_,
+                                                     threads_, scratch_, &sums_);
     else
-      compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, box_, list_, law_, dt_, threads_, scratch_,
-                                                      nullptr);
+      compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, axis_.data(), box_, list_, candidates_, law_,
+                                                      dt_, threads_, scratch_, nullptr);
     for (auto& f : external_forces_) f(state_, time);
   }
 
@@ -102,6 +127,8 @@ class RigidBodySimulation {
   LeesEdwardsBox box_;
   Law law_;
   NeighborList list_;
+  CapsuleCandidates candidates_;
+  std::vector<Vec3> axis_;  // each body's world-frame axis
   ForceScratch scratch_;
   ContactSums sums_;
   std::vector<std::function<void(RigidBodyStore&, double)>> external_forces_;

@@ -1,8 +1,12 @@
 #pragma once
 // The pair loop of rigid non-spherical bodies: broad phase on bounding spheres (the neighbour list
-// is built on them), the shape's narrow phase, the shape-independent contact law, and the scatter of
-// forces and torques, with the same deterministic threading as the sphere loop
-// (for_each_row_in_parallel in contact_force_loop.h).
+// is built on them) narrowed to the pairs whose bounding capsules can touch (capsule_candidates.h),
+// the shape's narrow phase, the shape-independent contact law, and the scatter of forces and
+// torques, with the same deterministic threading as the sphere loop (for_each_row_in_parallel in
+// contact_force_loop.h).
+//
+// Each body's world-frame axis is computed once per step (`axis`), not from the quaternion again for
+// every pair the body takes part in (posed_along.h).
 //
 // The contacts of each pair (one for convex shapes, sphere-pair sub-contacts for glued spheres, each
 // with its lever arms, effective mass and capped effective radius) are pair_contacts.h, shared with
@@ -12,17 +16,20 @@
 #include "bagnold/dem/contact/law.h"
 #include "bagnold/dem/lees_edwards_box.h"
 #include "bagnold/dem/pair_loop_threads.h"
+#include "bagnold/dem/rigid/capsule_candidates.h"
+#include "bagnold/dem/rigid/posed_along.h"
 #include "bagnold/dem/rigid/pair_contacts.h"
 
 namespace bagnold::dem {
 
 template <class Shape, class Law, bool gather>
-void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const LeesEdwardsBox& box,
-                                  NeighborList& list, const Law& law, double dt, int threads, ForceScratch& scratch,
-                                  ContactSums* sums) {
+void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const Vec3* axis,
+                                  const LeesEdwardsBox& box, NeighborList& list, const CapsuleCandidates& candidates,
+                                  const Law& law, double dt, int threads, ForceScratch& scratch, ContactSums* sums) {
   const std::size_t h = std::size_t(list.history_size());
   ParticleStore& p = s.bodies;
-  const std::uint32_t* row_begin = list.row_begin_data();
+  const std::uint32_t* row_begin = candidates.row_begin_data();
+  const std::uint32_t* pair = candidates.pair_data();
   const std::uint32_t* neighbor = list.neighbor_data();
   double* history = list.history_data();
   const double r_eff_cap = shape.radius;
@@ -32,19 +39,21 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const L
   for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, [&](std::uint32_t i, const BlockAccumulator& F,
                                                                           const BlockAccumulator& T,
                                                                           ContactSums& local) {
-    const PosedBody<Shape> body_i = posed_body(s, shape, i, p.position[i]);
+    const Quaternion* q = s.orientation.data();
+    const PosedBody<Shape> body_i{p.position[i], posed_along(shape, p.position[i], axis[i], q[i]), i};
     Vec3 fi{}, ti{};
-    for (std::uint32_t k = row_begin[i]; k < row_begin[i + 1]; ++k) {
-      const std::uint32_t j = neighbor[k];
+    for (std::uint32_t c = row_begin[i]; c < row_begin[i + 1]; ++c) {
+      const std::uint32_t k = pair[c], j = neighbor[k];
       const MinimumImage mim = box.minimum_image(body_i.centre, p.position[j]);
       double* hk = history + std::size_t(k) * h;
       if (norm2(mim.dx) >= reach * reach) {  // bounding spheres apart: no contact, no tracking
         clear_pair_history<Law>(shape, hk);
         continue;
       }
-      // j posed at the nearest image of its centre
+      const Vec3 centre_j = body_i.centre - mim.dx;  // j at the nearest image of its centre
+      const PosedBody<Shape> body_j{centre_j, posed_along(shape, centre_j, axis[j], q[j]), j};
       const PairContactIssues issues = for_each_pair_contact<Law>(
-          shape, body_i, posed_body(s, shape, j, body_i.centre - mim.dx), mim, s, r_eff_cap, dt, hk,
+          shape, body_i, body_j, mim, s, r_eff_cap, dt, hk,
           [&](const RigidPairContact& pc, double* law_history) {
             const Vec3 bi = pc.lever_i, bj = pc.lever_j;
             const contact::ContactForce c = law.evaluate(pc.geometry, law_history);

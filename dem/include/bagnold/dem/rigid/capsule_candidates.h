@@ -1,0 +1,125 @@
+#pragma once
+// The pairs of the neighbour list that the rigid pair loop visits: those whose bounding capsules
+// (bounding_capsule.h) come within the skin of each other. The neighbour list is built on bounding
+// spheres, and for elongated bodies most of its pairs can never touch before the next rebuild (two
+// rods side by side, or end to end, or crossed at a distance): the pair loop posed each of them and
+// computed its closest axis points every step to find that out. The candidates are a sub-list of
+// the neighbour list, indices of its pairs, so the list keeps carrying every pair's history and
+// hands it over at its rebuilds as before.
+//
+// A pair left out is one whose axis segments were at distance D_0 >= r_i + r_j + skin at the build
+// (r the capsule radius, nearest image). It is not visited, so it must stay apart until the next
+// build of the candidates, which is made when that could fail:
+//
+// Bound. Let p_i(s) = x_i + s a_i, |s| <= h, be the axis segment of body i, and let primes denote
+// the present pose. For the parameters (s, t) of the present closest points,
+//   D = |p_i'(s) - p_j'(t)| >= |p_i(s) - p_j(t)| - |(p_i'(s) - p_i(s)) - (p_j'(t) - p_j(t))|
+//     >= D_0 - |(x_i' - x_i) - (x_j' - x_j)| - h |a_i' - a_i| - h |a_j' - a_j|,
+// since D_0 is the least distance of any two points of the segments at the build and |s|, |t| <= h.
+// The centres move with the mean flow and by their non-affine displacements u (the integrator's
+// NeighborList::nonaffine_displacement), so, as in the neighbour list's own criterion
+// (neighbor_list.h), the relative displacement of the centres is at most
+//   |u_i - u_i^0| + |u_j - u_j^0| + (|strain change| + |relative height change|) * pair range,
+// u^0 the displacements at the build and the pair range the largest centre distance of a listed
+// pair. With M = max over bodies of |u - u^0| + h |a - a^0|,
+//   D >= D_0 - 2 M - (|strain change| + |relative height change|) * pair range,
+// and a pair left out stays at D >= r_i + r_j, apart for every shape inside its capsule, while
+// 2 M + (|strain change| + |relative height change|) * pair range <= skin. The bound holds for any
+// rotation, however fast: |a - a^0| is the chord of the axis' actual motion, not an estimate of it.
+//
+// The candidates are rebuilt when that sum exceeds the skin, when the neighbour list was rebuilt
+// (its pairs are new), and after invalidate() (the list was renumbered or restored). A pair is left
+// out only while it is apart, so its history is what the pair loop would have left: the law's part
+// ended (ended_contact, called once per pair left out), the narrow phase's warm start kept.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "bagnold/dem/lees_edwards_box.h"
+#include "bagnold/dem/neighbor_list.h"
+#include "bagnold/dem/rigid/bounding_capsule.h"
+#include "bagnold/dem/shapes/segment_closest_points.h"
+
+namespace bagnold::dem {
+
+class CapsuleCandidates {
+ public:
+  // pair_range: the largest centre distance of a pair of the neighbour list (twice the bounding
+  // radius plus the list's skin).
+  CapsuleCandidates(BoundingCapsule capsule, double skin, double pair_range)
+      : capsule_(capsule), skin_(skin), pair_range_(pair_range) {}
+
+  // `axis` and `displacement`: each body's world-frame axis and non-affine displacement now.
+  bool needs_rebuild(const NeighborList& list, const LeesEdwardsBox& box, const std::vector<Vec3>& axis,
+                     const std::vector<Vec3>& displacement) const {
+    if (stale_ || list.builds() != list_builds_ || axis.size() != axis_at_build_.size()) return true;
+    // M <= max |u - u^0| + h max |a - a^0|: two maxima of squares, no root per body.
+    double moved2 = 0.0, turned2 = 0.0;
+    for (std::size_t k = 0; k < axis.size(); ++k) {
+      moved2 = std::max(moved2, norm2(displacement[k] - displacement_at_build_[k]));
+      turned2 = std::max(turned2, norm2(axis[k] - axis_at_build_[k]));
+    }
+    const double moved = std::sqrt(moved2) + capsule_.half_length * std::sqrt(turned2);
+    const double affine = std::abs(box.strain() - strain_at_build_) * pair_range_;
+    const double dilation = std::abs(box.lengths().y / height_at_build_ - 1.0) * pair_range_;
+    return 2.0 * moved + affine + dilation > skin_;
+  }
+
+  // Keeps the pairs of `list` whose capsules are closer than 2 r + skin; ended_contact(k) for each
+  // pair k left out.
+  template <class EndedContact>
+  void build(const NeighborList& list, const std::vector<Vec3>& position, const std::vector<Vec3>& axis,
+             const LeesEdwardsBox& box, const std::vector<Vec3>& displacement, int threads,
+             EndedContact&& ended_contact) {
+    const std::size_t n = list.rows();
+    const std::uint32_t* row_begin = list.row_begin_data();
+    const std::uint32_t* neighbor = list.neighbor_data();
+    const double h = capsule_.half_length, reach = 2.0 * capsule_.radius + skin_;
+    std::vector<std::uint8_t> kept(list.pairs());
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = row_begin[i]; k < row_begin[i + 1]; ++k) {
+        const std::uint32_t j = neighbor[k];
+        const Vec3 x_j = position[i] - box.minimum_image(position[i], position[j]).dx;
+        const shapes::SegmentParameters st = shapes::segment_closest_points(position[i], axis[i], h, x_j, axis[j], h);
+        kept[k] = norm2((position[i] + st.s * axis[i]) - (x_j + st.t * axis[j])) < reach * reach;
+      }
+    row_begin_.assign(n + 1, 0);
+    pair_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = row_begin[i]; k < row_begin[i + 1]; ++k)
+        if (kept[k])
+          pair_.push_back(k);
+        else
+          ended_contact(k);
+      row_begin_[i + 1] = std::uint32_t(pair_.size());
+    }
+    axis_at_build_ = axis;
+    displacement_at_build_ = displacement;
+    strain_at_build_ = box.strain();
+    height_at_build_ = box.lengths().y;
+    list_builds_ = list.builds();
+    stale_ = false;
+    ++builds_;
+  }
+
+  void invalidate() { stale_ = true; }
+
+  // Row i holds the list's pairs pair_data()[c], c in [row_begin(i), row_begin(i+1)).
+  const std::uint32_t* row_begin_data() const { return row_begin_.data(); }
+  const std::uint32_t* pair_data() const { return pair_.data(); }
+  std::size_t pairs() const { return pair_.size(); }
+  std::size_t builds() const { return builds_; }
+
+ private:
+  BoundingCapsule capsule_;
+  double skin_, pair_range_;
+  std::vector<std::uint32_t> row_begin_, pair_;
+  std::vector<Vec3> axis_at_build_, displacement_at_build_;
+  double strain_at_build_ = 0.0, height_at_build_ = 0.0;
+  std::size_t list_builds_ = ~std::size_t(0);
+  std::size_t builds_ = 0;
+  bool stale_ = true;
+};
+
+}  // namespace bagnold::dem

@@ -1,0 +1,122 @@
+// The pair loop's candidates (capsule_candidates.h) hold every touching pair, for rotation as well as
+// translation: a rod spun about its centre, with the neighbour list never rebuilt, reaches its
+// neighbour through candidates rebuilt on the turn of its axis alone; and in a sheared gas of rods
+// with random spins every pair of the neighbour list that touches is a candidate at every step.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bagnold/dem/contact/presets.h"
+#include "bagnold/dem/random.h"
+#include "bagnold/dem/rigid/rigid_body_simulation.h"
+#include "bagnold/dem/rigid/rigid_packing.h"
+
+namespace {
+
+using namespace bagnold::dem;
+using Law = contact::Frictional<contact::HertzNormal>;
+
+constexpr double d_eq = 1e-3, rho = 2500.0;
+
+Law glass_law() {
+  contact::Material glass;
+  glass.density = rho;
+  return std::get<Law>(contact::make_contact_law(contact::NormalModel::hertz, glass, 0.0));
+}
+
+// Whether the list's pair k of row i is a candidate of `sim`.
+template <class Simulation>
+bool is_candidate(const Simulation& sim, std::uint32_t i, std::uint32_t k) {
+  const CapsuleCandidates& c = sim.capsule_candidates();
+  return std::find(c.pair_data() + c.row_begin_data()[i], c.pair_data() + c.row_begin_data()[i + 1], k) !=
+         c.pair_data() + c.row_begin_data()[i + 1];
+}
+
+// Rods of AR 6 (h = 5 r) side by side along x, axes 4 r apart in y: a gap of 2 r, beyond the skin
+// of r/2, but the bounding spheres (R = 6 r) overlap, so the pair is in the neighbour list and not
+// a candidate. Rod 0 spins about z and its tip reaches rod 1 when 5 r sin(theta) = 2 r, theta = 0.41,
+// after about 400 steps; nothing translates before, so the neighbour list is not rebuilt and only
+// the axis term of the bound, h |a - a^0|, can bring the pair in.
+TEST(CapsuleCandidates, SpinningRodReachesItsNeighbour) {
+  const auto shape = SpherocylinderBody::from_equivalent_diameter(d_eq, 6.0);
+  const double r = shape.radius, h = shape.half_length;
+  ASSERT_NEAR(h, 5.0 * r, 1e-12 * r);
+  const Quaternion along_x = quaternion_from_axis_angle({0, 1, 0}, 0.5 * std::numbers::pi);
+  RigidBodyStore s;
+  s.inertia = shape.principal_inertia(rho);
+  s.add_body({0, 0, 0}, along_x, rho * shape.volume(), shape.bounding_radius());
+  s.add_body({0, 4.0 * r, 0}, along_x, rho * shape.volume(), shape.bounding_radius());
+  const double dt = 1e-7, omega = 0.41 / (400.0 * dt);
+  s.set_angular_velocity(0, {0, 0, omega});
+  using Simulation = RigidBodySimulation<SpherocylinderBody, Law>;
+  Simulation sim(std::move(s), shape, LeesEdwardsBox({40 * r, 40 * r, 40 * r}, 0.0), glass_law(), dt, 0.5 * r, 1,
+                 Simulation::Order::keep);
+  ASSERT_EQ(std::as_const(sim).neighbors().pairs(), 1u);
+  EXPECT_EQ(sim.capsule_candidates().pairs(), 0u);
+  int touching_steps = 0;
+  std::size_t list_builds_at_contact = 0;
+  for (int step = 0; step < 600; ++step) {
+    sim.step(true);
+    const auto& b = sim.state();
+    const bool touching = SpherocylinderBody::intersect(shape.posed(b.bodies.position[0], b.orientation[0]),
+                                                        shape.posed(b.bodies.position[1], b.orientation[1]));
+    if (touching) {
+      if (touching_steps++ == 0) list_builds_at_contact = std::as_const(sim).neighbors().builds();
+      ASSERT_TRUE(is_candidate(sim, 0, 0)) << "step " << step << ": a touching pair is not visited";
+      EXPECT_EQ(sim.contact_sums().contacts, 1u) << "step " << step;
+    }
+  }
+  EXPECT_GT(touching_steps, 0) << "the rods never touched: nothing tested";
+  EXPECT_EQ(list_builds_at_contact, 1u) << "the list was rebuilt: the axis term was not tested";
+}
+
+// A sheared gas of rods (AR 3, nu 0.3) with spins of order v / d: every pair of the list whose rods
+// overlap is a candidate after every step, and the candidates are fewer than the list's pairs.
+TEST(CapsuleCandidates, EveryTouchingPairOfAShearedGasIsACandidate) {
+  const auto shape = SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0);
+  RigidPackingRequest q;
+  q.number = 200;
+  q.density = rho;
+  q.solid_fraction = 0.3;
+  q.seed = 3;
+  RigidPacking p = generate_rigid_packing(shape, q);
+  Random rng(11);
+  const double speed = 1.0;
+  for (std::size_t k = 0; k < p.bodies.size(); ++k) {
+    p.bodies.bodies.velocity[k] = speed * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    p.bodies.set_angular_velocity(k, (speed / d_eq) * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
+  }
+  const double dt = 2e-7;
+  using Simulation = RigidBodySimulation<SpherocylinderBody, Law>;
+  Simulation sim(std::move(p.bodies), shape, LeesEdwardsBox(p.box_lengths, 1000.0), glass_law(), dt,
+                 0.2 * d_eq, 1);
+  std::size_t touching = 0, candidates = 0, listed = 0;
+  for (int step = 0; step < 500; ++step) {
+    sim.step();
+    const auto& b = sim.state();
+    const NeighborList& list = std::as_const(sim).neighbors();
+    for (std::uint32_t i = 0; i < list.rows(); ++i)
+      for (std::uint32_t k = list.row_begin()[i]; k < list.row_begin()[i + 1]; ++k) {
+        const std::uint32_t j = list.neighbor()[k];
+        const Vec3 x_j = b.bodies.position[i] - sim.box().minimum_image(b.bodies.position[i], b.bodies.position[j]).dx;
+        if (!SpherocylinderBody::intersect(shape.posed(b.bodies.position[i], b.orientation[i]),
+                                           shape.posed(x_j, b.orientation[j])))
+          continue;
+        ++touching;
+        ASSERT_TRUE(is_candidate(sim, i, k)) << "step " << step << ": touching pair (" << i << ", " << j
+                                             << ") is not visited";
+      }
+    candidates += sim.capsule_candidates().pairs();
+    listed += list.pairs();
+  }
+  RecordProperty("candidates_per_listed_pair", std::to_string(double(candidates) / double(listed)));
+  EXPECT_GT(touching, 100u) << "too few contacts: nothing tested";
+  EXPECT_GT(sim.capsule_candidates().builds(), std::as_const(sim).neighbors().builds()) << "no rebuild on the bound alone";
+  EXPECT_LT(double(candidates), 0.7 * double(listed));
+}
+
+}  // namespace
