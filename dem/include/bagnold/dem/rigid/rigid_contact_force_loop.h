@@ -30,6 +30,8 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const V
   ParticleStore& p = s.bodies;
   const std::uint32_t* row_begin = candidates.row_begin_data();
   const std::uint32_t* pair = candidates.pair_data();
+  const std::size_t candidate_count = candidates.pairs();
+  constexpr std::size_t ahead = 4;
   const std::uint32_t* neighbor = list.neighbor_data();
   double* history = list.history_data();
   const double r_eff_cap = shape.radius;
@@ -43,6 +45,15 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const V
     const PosedBody<Shape> body_i{p.position[i], posed_along(shape, p.position[i], axis[i], q[i]), i};
     Vec3 fi{}, ti{};
     for (std::uint32_t c = row_begin[i]; c < row_begin[i + 1]; ++c) {
+      // The history of the candidate `ahead` places on is requested now. The candidates are a
+      // sparse subset of the list's pairs, so their histories (a glued pair's count of taken slots,
+      // a convex pair's warm start) are read in strides the hardware prefetcher does not follow:
+      // that load was four fifths of a glued pair's own time in the loop (N = 10k).
+      if (h > 0 && c + ahead < candidate_count) {
+        const double* next = history + std::size_t(pair[c + ahead]) * h;
+        __builtin_prefetch(next);
+        __builtin_prefetch(next + h - 1);
+      }
       const std::uint32_t k = pair[c], j = neighbor[k];
       const MinimumImage mim = box.minimum_image(body_i.centre, p.position[j]);
       double* hk = history + std::size_t(k) * h;
