@@ -30,7 +30,10 @@
 // The candidates are rebuilt when that sum exceeds the skin, when the neighbour list was rebuilt
 // (its pairs are new), and after invalidate() (the list was renumbered or restored). A pair is left
 // out only while it is apart, so its history is what the pair loop would have left: the law's part
-// ended (ended_contact, called once per pair left out), the narrow phase's warm start kept.
+// ended (ended_contact, called once per pair left out), the narrow phase's warm start kept. (The
+// loop would have refreshed a cylinder's separating witness, or dropped the warm start of a pair
+// whose bounding spheres part; a warm start only seeds the search, so cylinders and superquadrics
+// can differ from a loop over all pairs by round-off, spherocylinders and glued rods cannot.)
 #include <cmath>
 #include <cstdint>
 #include <vector>
