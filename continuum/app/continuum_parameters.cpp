@@ -19,7 +19,7 @@ void fail_parameter(const cli::ParameterHandler& prm, const std::string& key, co
 }
 
 void declare_material_parameters(cli::ParameterHandler& prm, const std::string& pressure_scale,
-                                 const std::string& partial_regularization) {
+                                 const std::string& partial_regularization, const std::string& pressure_floor) {
   prm.enter_subsection("Rheology");
   prm.declare_entry("Law", "jop2006", Pattern::selection({"jop2006", "closure"}),
                     "jop2006: mu(I) = mu_s + (mu_2 - mu_s) / (1 + I_0 / I) (Jop, Forterre & Pouliquen 2006) with "
@@ -39,7 +39,7 @@ void declare_material_parameters(cli::ParameterHandler& prm, const std::string& 
   prm.declare_entry("Regularization strain rate", "1e-3", Pattern::real(0, inf, true),
                     "gamma_r of eta = mu p / sqrt(gamma_dot^2 + gamma_r^2) (Bercovier-Engelman), in units of "
                     "sqrt(g/d). Material at rest creeps at about this rate.");
-  prm.declare_entry("Pressure floor", "1e-4", Pattern::real(0, inf, true),
+  prm.declare_entry("Pressure floor", pressure_floor, Pattern::real(0, inf, true),
                     "p_min of the smooth floor p_+ = (p + sqrt(p^2 + p_min^2))/2 that keeps I finite at the free "
                     "surface, in units of " + pressure_scale + ".");
   prm.leave_subsection();

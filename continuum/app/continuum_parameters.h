@@ -14,10 +14,11 @@ namespace bagnold::app {
 [[noreturn]] void fail_parameter(const cli::ParameterHandler& prm, const std::string& key, const std::string& why);
 
 /// Sections Rheology and Granular material. `pressure_scale` names the scene's pressure unit of
-/// Rheology/Pressure floor (e.g. "the basal lithostatic scale phi rho_s g h"); `partial_regularization` is the
-/// default of Rheology/Partial regularization.
+/// Rheology/Pressure floor (e.g. "the basal lithostatic scale phi rho_s g h"); `partial_regularization` and
+/// `pressure_floor` are the defaults of Rheology/Partial regularization and Rheology/Pressure floor.
 void declare_material_parameters(cli::ParameterHandler& prm, const std::string& pressure_scale,
-                                 const std::string& partial_regularization = "none");
+                                 const std::string& partial_regularization = "none",
+                                 const std::string& pressure_floor = "1e-4");
 /// Sections Nonlinear solver and Linear solver, with these defaults of Nonlinear solver/Newton switch tolerance,
 /// Nonlinear solver/Regularization continuation and Linear solver/Schur complement.
 void declare_solver_parameters(cli::ParameterHandler& prm, const std::string& newton_switch_tolerance = "1e-2",
