@@ -23,11 +23,11 @@ void declare_hopper_parameters(cli::ParameterHandler& prm) {
   // meshes; the Barker-Gray curve is well-posed there and Newton converges (studies/continuum_hopper).
   // Pressure floor 1e-3: at the top corners, where the level top at zero pressure meets a wall, the flow
   // tears and the pressure at a few quadrature points falls below zero. The floor p_+ turns from 0 to p over
-  // a width p_min there (curvature 1/(2 p_min)), while Newton's pressure steps are of the hydrostatic scale of
-  // a top cell (10-1000 Pa), so the residual is linear along a step only up to lengths ~ p_min / |dp|: with
-  // 1e-4 (0.03 Pa) the line search cuts the steps to 2^-10 and Newton stalls at Refinement 2 (relative
-  // residual 4.6e-3). 1e-3 converges there and changes W by 2.5e-6 against 1e-4 solved by continuation
-  // (studies/continuum_hopper/README.md, "Pressure floor").
+  // a width p_min there (curvature 1/(2 p_min)), while Newton's pressure steps there are 10-1500 Pa, so the
+  // residual is linear along a step only up to lengths ~ p_min / |dp|: with 1e-4 (0.03 Pa) the line search
+  // cuts the steps below 2^-10 and Newton stalls at Refinement 2 (relative residual 4.6e-3). 1e-3 converges
+  // there and changes W by 2.5e-6 against 1e-4 solved by continuation (studies/continuum_hopper/README.md,
+  // "Pressure floor").
   declare_material_parameters(prm, "the pressure phi rho_s g D of a column one orifice width high",
                               "barker-gray-2017", "1e-3");
 
