@@ -1,10 +1,12 @@
 // The pair loop's candidates (capsule_candidates.h) hold every touching pair, for rotation as well as
 // translation: a rod spun about its centre, with the neighbour list never rebuilt, reaches its
 // neighbour through candidates rebuilt on the turn of its axis alone; and in a sheared gas of rods
-// with random spins every pair of the neighbour list that touches is a candidate at every step.
+// with random spins every pair of the neighbour list that touches is a candidate at every step; and
+// each shape's capsule contains it (its support points in 20,000 directions).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -14,6 +16,7 @@
 #include "bagnold/dem/random.h"
 #include "bagnold/dem/rigid/rigid_body_simulation.h"
 #include "bagnold/dem/rigid/rigid_packing.h"
+#include "bagnold/dem/shapes/edge_contact.h"
 
 namespace {
 
@@ -34,6 +37,38 @@ bool is_candidate(const Simulation& sim, std::uint32_t i, std::uint32_t k) {
   const CapsuleCandidates& c = sim.capsule_candidates();
   return std::find(c.pair_data() + c.row_begin_data()[i], c.pair_data() + c.row_begin_data()[i + 1], k) !=
          c.pair_data() + c.row_begin_data()[i + 1];
+}
+
+// Every support point of the body, in 20,000 random directions, lies within the capsule's radius of
+// its segment (to 1e-12 of it): rods, disks, glued rods, superquadrics from round to blocky (whose
+// cross-section reaches r 2^(1/2 - 1/n) from the axis on its diagonal, beyond r for n > 2).
+template <class Shape>
+void expect_capsule_contains(const Shape& shape, const std::string& what) {
+  const BoundingCapsule cap = bounding_capsule(shape);
+  Random random(7);
+  const Quaternion q = normalized(Quaternion{0.3, -0.5, 0.7, 0.2});
+  const Vec3 centre{1e-3, -2e-3, 5e-4}, axis = rotate(q, Vec3{0, 0, 1});
+  double worst = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const double z = random.uniform(-1.0, 1.0), phi = random.uniform(0.0, 2.0 * std::numbers::pi);
+    const Vec3 u{std::sqrt(1.0 - z * z) * std::cos(phi), std::sqrt(1.0 - z * z) * std::sin(phi), z};
+    const Vec3 x = shapes::support(shape.posed(centre, q), u).point - centre;
+    const double s = std::clamp(dot(x, axis), -cap.half_length, cap.half_length);
+    worst = std::max(worst, norm(x - s * axis) / cap.radius);
+  }
+  EXPECT_LE(worst, 1.0 + 1e-12) << what;
+  EXPECT_GT(worst, 0.99) << what << ": the capsule is tight";
+}
+
+TEST(CapsuleCandidates, EachShapesCapsuleContainsIt) {
+  expect_capsule_contains(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), "spherocylinder AR 3");
+  expect_capsule_contains(CylinderBody::from_equivalent_diameter(d_eq, 2.0), "cylinder AR 2");
+  expect_capsule_contains(CylinderBody::from_equivalent_diameter(d_eq, 0.5), "disk AR 0.5");
+  expect_capsule_contains(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), "glued rod of 4");
+  for (double n : {2.0, 4.0, 10.0}) {
+    expect_capsule_contains(SuperquadricBody::from_equivalent_diameter(d_eq, 3.0, n), "superquadric AR 3 n " + std::to_string(n));
+    expect_capsule_contains(SuperquadricBody::from_equivalent_diameter(d_eq, 0.5, n), "superquadric AR 0.5 n " + std::to_string(n));
+  }
 }
 
 // Rods of AR 6 (h = 5 r) side by side along x, axes 4 r apart in y: a gap of 2 r, beyond the skin

@@ -5,6 +5,9 @@
 // up to a centre distance of 4.5 r, but overlapping capsules only up to 2 r. The pair loop's
 // candidate list is built on it (capsule_candidates.h): two bodies whose capsules are apart are
 // apart.
+#include <algorithm>
+#include <cmath>
+
 #include "bagnold/dem/rigid/body_shape.h"
 
 namespace bagnold::dem {
@@ -25,11 +28,14 @@ inline BoundingCapsule bounding_capsule(const CylinderBody& b) {
   return b.half_length >= b.radius ? BoundingCapsule{b.half_length, b.radius} : BoundingCapsule{0.0, b.bounding_radius()};
 }
 
-// (|x|^n + |y|^n) / r^n + |z / h|^n <= 1 implies |z| <= h and x^2 + y^2 <= r^2: the superquadric lies
-// inside its circumscribed cylinder, hence inside that cylinder's capsule; disk-like ones keep the
+// (|x|^n + |y|^n) / r^n + |z / h|^n <= 1 implies |z| <= h and |x|^n + |y|^n <= r^n, whose farthest
+// point from the axis lies on the diagonal |x| = |y| = r 2^(-1/n) for n > 2, at r 2^(1/2 - 1/n)
+// (1.19 r at n = 4, 1.32 r at n = 10), and on an axis (r) for n <= 2: the superquadric lies inside
+// the cylinder of that radius and half-length h, hence inside its capsule; disk-like ones keep the
 // bounding sphere, as disks do.
 inline BoundingCapsule bounding_capsule(const SuperquadricBody& b) {
-  return b.half_length >= b.radius ? BoundingCapsule{b.half_length, b.radius} : BoundingCapsule{0.0, b.bounding_radius()};
+  const double across = b.radius * std::max(1.0, std::pow(2.0, 0.5 - 1.0 / b.blockiness));
+  return b.half_length >= across ? BoundingCapsule{b.half_length, across} : BoundingCapsule{0.0, b.bounding_radius()};
 }
 
 }  // namespace bagnold::dem

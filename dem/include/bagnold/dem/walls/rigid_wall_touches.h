@@ -186,9 +186,13 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
       const Vec3 out = cross(along, n);
       return (dot(out, corner[(e + 2) % 3] - v0) > 0.0 ? -1.0 : 1.0) / norm(out) * out;
     };
-    const auto nearest_edge_side = [&] {  // the edge of the point nearest to the centre (of a corner: the next)
-      const TriangleFeature f = closest_point_on_triangle(body.centre, a, b, c).feature;
-      return shapes::side_across_edge(body, corner[f.index], planes[plane].normal, out_of_face(f.index, planes[plane].normal));
+    const auto nearest_edge_side = [&] {  // the edge the centre lies farthest beyond, as for rectangles
+      const Vec3& n = planes[plane].normal;
+      int nearest = 0;
+      double beyond = -std::numeric_limits<double>::infinity();
+      for (int e = 0; e < 3; ++e)
+        if (const double o = dot(body.centre - corner[e], out_of_face(e, n)); o > beyond) beyond = o, nearest = e;
+      return shapes::side_across_edge(body, corner[nearest], n, out_of_face(nearest, n));
     };
     const shapes::HalfSpace h =
         touching_side(body, planes[plane].point, planes[plane].normal, over_triangle, nearest_edge_side);
