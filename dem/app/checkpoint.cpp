@@ -400,6 +400,16 @@ void write_checkpoint(const std::filesystem::path& path, const ShearCellState& s
     f.write("/neighbors/height_at_build", n.height_at_build, "m");
     f.write("/neighbors/pair_range", n.pair_range, "m");
     f.write("/neighbors/builds", std::vector<std::uint64_t>{n.builds});
+    if (st.candidates) {
+      const dem::CapsuleCandidates::State& c = *st.candidates;
+      f.write("/candidates/row_begin", c.row_begin);
+      f.write("/candidates/pair", c.pair);
+      write_vectors(f, "/candidates/axis_at_build", c.axis_at_build);
+      write_vectors(f, "/candidates/displacement_at_build", c.displacement_at_build);
+      f.write("/candidates/strain_at_build", c.strain_at_build, "1");
+      f.write("/candidates/height_at_build", c.height_at_build, "m");
+      f.write("/candidates/builds", std::vector<std::uint64_t>{c.list_builds, c.builds, c.stale ? 1u : 0u});
+    }
 
     f.write("/run/steps", std::vector<std::uint64_t>{st.steps});
     f.write("/run/initial_box_height", st.initial_box_height, "m");
@@ -483,6 +493,22 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
       nl.row_begin.back() != nl.neighbor.size() ||
       std::any_of(nl.neighbor.begin(), nl.neighbor.end(), [&](std::uint32_t j) { return j >= n; }))
     throw std::runtime_error(where + "the neighbour list holds indices outside the particles");
+
+  // The rigid pair loop's candidates (capsule_candidates.h); a checkpoint without them (spheres, or
+  // written before they existed) resumes with candidates rebuilt at once.
+  if (f.exists("/candidates/pair")) {
+    dem::CapsuleCandidates::State c;
+    c.row_begin = f.uint32s("/candidates/row_begin");
+    c.pair = f.uint32s("/candidates/pair");
+    c.axis_at_build = vectors_of(f.doubles("/candidates/axis_at_build"), "candidate axes");
+    c.displacement_at_build = vectors_of(f.doubles("/candidates/displacement_at_build"), "candidate displacements");
+    c.strain_at_build = f.scalar("/candidates/strain_at_build");
+    c.height_at_build = f.scalar("/candidates/height_at_build");
+    const std::vector<std::uint64_t> counts = f.uint64s("/candidates/builds");
+    if (counts.size() != 3) throw std::runtime_error(where + "bad candidate counters");
+    c.list_builds = counts[0], c.builds = counts[1], c.stale = counts[2] != 0;
+    st.candidates = std::move(c);
+  }
 
   st.steps = steps[0];
   st.initial_box_height = f.scalar("/run/initial_box_height");

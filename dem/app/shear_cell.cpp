@@ -98,6 +98,8 @@ void capture_simulation(const Simulation& sim, bool with_neighbors, ShearCellSta
   st.box_offset = sim.box().offset();
   st.box_strain = sim.box().strain();
   if (with_neighbors) st.neighbors = sim.neighbors().state();
+  if constexpr (requires { sim.capsule_candidates(); })
+    if (with_neighbors) st.candidates = sim.capsule_candidates().state();
   st.steps = sim.steps();
 }
 
@@ -107,6 +109,7 @@ void release_simulation(ShearCellState& st) {
   st.orientation = {};
   st.angular_momentum = {};
   st.neighbors = {};
+  st.candidates.reset();
 }
 
 template <class Simulation>
@@ -117,10 +120,11 @@ void restore_simulation(const ShearCellState& st, Simulation& sim) {
     sim.state().bodies = st.particles;
     sim.state().orientation = st.orientation;
     sim.state().angular_momentum = st.angular_momentum;
+    sim.restore(box, st.neighbors, st.steps, st.candidates);
   } else {
     sim.particles() = st.particles;
+    sim.restore(box, st.neighbors, st.steps);
   }
-  sim.restore(box, st.neighbors, st.steps);
 }
 
 // Shears `sim` (a SphereSimulation or a RigidBodySimulation) to a steady state and averages. `run`

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bagnold/dem/neighbor_list.h"
+#include "bagnold/dem/rigid/capsule_candidates.h"
 #include "bagnold/dem/particles.h"
 #include "bagnold/dem/quaternion.h"
 #include "shear_cell.h"
@@ -28,6 +29,7 @@ struct ShearCellState {
   Vec3 box_lengths;                            // m
   double box_offset = 0, box_strain = 0;       // Lees-Edwards image offset (m) and accumulated strain
   dem::NeighborList::State neighbors;          // pairs, contact history and rebuild bookkeeping
+  std::optional<dem::CapsuleCandidates::State> candidates;  // rigid bodies only: the pairs the loop visits
   std::uint64_t steps = 0;
 
   // ---- the runner ----

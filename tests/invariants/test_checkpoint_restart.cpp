@@ -164,6 +164,10 @@ TEST(CheckpointRestart, FrictionalSpheresUnderThePressureServoResumeBitwise) {
 
 TEST(CheckpointRestart, CylindersResumeBitwise) { expect_resume_is_bitwise(ParticleShape::cylinder); }
 
+// Superquadrics warm-start their midway point, and the capsule candidates decide which pairs refresh
+// it: the checkpoint keeps the candidates, so the resumed run refreshes the same ones.
+TEST(CheckpointRestart, SuperquadricsResumeBitwise) { expect_resume_is_bitwise(ParticleShape::superquadric); }
+
 TEST(CheckpointRestart, ResumingSpheresAsRodsIsRefused) {
   Recorded straight;
   ShearCellSettings s = small_cell(ParticleShape::sphere);

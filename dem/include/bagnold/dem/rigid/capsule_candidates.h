@@ -28,14 +28,18 @@
 // rotation, however fast: |a - a^0| is the chord of the axis' actual motion, not an estimate of it.
 //
 // The candidates are rebuilt when that sum exceeds the skin, when the neighbour list was rebuilt
-// (its pairs are new), and after invalidate() (the list was renumbered or restored). A pair is left
+// (its pairs are new), and after invalidate() (the list was renumbered); a checkpoint keeps them
+// (State). A pair is left
 // out only while it is apart, so its history is what the pair loop would have left: the law's part
 // ended (ended_contact, called once per pair left out), the narrow phase's warm start kept. (The
 // loop would have refreshed a cylinder's separating witness, or dropped the warm start of a pair
 // whose bounding spheres part; a warm start only seeds the search, so cylinders and superquadrics
 // can differ from a loop over all pairs by round-off, spherocylinders and glued rods cannot.)
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "bagnold/dem/lees_edwards_box.h"
@@ -107,6 +111,41 @@ class CapsuleCandidates {
   }
 
   void invalidate() { stale_ = true; }
+
+  // What a checkpoint keeps, so that a resumed run rebuilds its candidates at the steps the
+  // uninterrupted one does: which pairs are left out decides which pairs' narrow-phase state the
+  // loop refreshes (a cylinder's witness direction, a superquadric's midway point), and so the
+  // bits that follow.
+  struct State {
+    std::vector<std::uint32_t> row_begin, pair;
+    std::vector<Vec3> axis_at_build, displacement_at_build;
+    double strain_at_build = 0, height_at_build = 0;
+    std::uint64_t list_builds = 0, builds = 0;
+    bool stale = true;
+  };
+  State state() const {
+    return {row_begin_, pair_, axis_at_build_, displacement_at_build_, strain_at_build_, height_at_build_,
+            std::uint64_t(list_builds_), std::uint64_t(builds_), stale_};
+  }
+  // Throws std::invalid_argument where the state does not fit `list` (its rows and pairs).
+  void restore(State st, const NeighborList& list) {
+    const std::size_t n = list.rows();
+    if (!st.stale && (st.row_begin.size() != n + 1 || st.axis_at_build.size() != n ||
+                      st.displacement_at_build.size() != n || st.row_begin.front() != 0 ||
+                      !std::is_sorted(st.row_begin.begin(), st.row_begin.end()) ||
+                      st.row_begin.back() != st.pair.size() ||
+                      std::any_of(st.pair.begin(), st.pair.end(), [&](std::uint32_t k) { return k >= list.pairs(); })))
+      throw std::invalid_argument("the capsule candidates do not fit the neighbour list");
+    row_begin_ = std::move(st.row_begin);
+    pair_ = std::move(st.pair);
+    axis_at_build_ = std::move(st.axis_at_build);
+    displacement_at_build_ = std::move(st.displacement_at_build);
+    strain_at_build_ = st.strain_at_build;
+    height_at_build_ = st.height_at_build;
+    list_builds_ = std::size_t(st.list_builds);
+    builds_ = std::size_t(st.builds);
+    stale_ = st.stale;
+  }
 
   // Row i holds the list's pairs pair_data()[c], c in [row_begin(i), row_begin(i+1)).
   const std::uint32_t* row_begin_data() const { return row_begin_.data(); }

@@ -16,6 +16,7 @@
 // for one order of the two bodies. Order::keep keeps the caller's order.
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "bagnold/dem/rigid/rigid_body_verlet.h"
@@ -57,10 +58,15 @@ class RigidBodySimulation {
   }
 
   // Resumes from a checkpoint (the bodies, forces included, are restored through state()).
-  void restore(const LeesEdwardsBox& box, NeighborList::State list, std::uint64_t steps) {
+  // The candidates are those of the checkpoint, or rebuilt at the next step where it has none.
+  void restore(const LeesEdwardsBox& box, NeighborList::State list, std::uint64_t steps,
+               std::optional<CapsuleCandidates::State> candidates = {}) {
     box_ = box;
     list_.restore(std::move(list));
-    candidates_.invalidate();
+    if (candidates)
+      candidates_.restore(std::move(*candidates), list_);
+    else
+      candidates_.invalidate();
     scratch_ = ForceScratch{};  // its row blocks belong to the list it saw last
     steps_ = steps;
   }
