@@ -16,6 +16,7 @@
 #include "bagnold/dem/walls/rigid_wall_contacts.h"
 #include "bagnold/dem/walls/wall_contacts.h"
 #include "bagnold/homogenization/time_series_statistics.h"
+#include "scene_time_step.h"
 #include "shear_cell.h"
 
 namespace bagnold::app {
@@ -60,23 +61,11 @@ Law wall_law(const DemScene& sc, Law law) {
 }
 
 // The time step from the shortest contact (effective mass m*, radius R*) at the free-fall speed
-// across the box height, and the law.
+// across the box height, and the law (scene_time_step.h).
 dem::contact::PresetLaw choose_time_step_and_law(const DemScene& sc, const DemSceneRun& run, double m_eff,
                                                  double r_eff, DemSceneResult& res) {
-  const double e_star = dem::contact::effective_modulus(run.material);
   res.impact_speed_scale = std::sqrt(2.0 * norm(sc.gravity) * sc.box.y);
-  double k_n = 0.0;
-  if (run.normal_model == dem::contact::NormalModel::hertz) {
-    res.contact_time = dem::hertz_contact_time(m_eff, r_eff, e_star, res.impact_speed_scale);
-  } else {
-    k_n = run.normal_stiffness > 0.0 ? run.normal_stiffness
-                                     : dem::hertz_equivalent_stiffness(m_eff, r_eff, e_star, res.impact_speed_scale);
-    res.contact_time = dem::linear_contact_time(m_eff, k_n);
-  }
-  res.time_step = run.time_step > 0.0 ? run.time_step : run.time_step_factor * res.contact_time;
-  const dem::contact::PresetLaw law = dem::contact::make_contact_law(run.normal_model, run.material, k_n);
-  res.contact_law = dem::contact::describe(law);
-  return law;
+  return app::choose_time_step_and_law(run, m_eff, r_eff, res);
 }
 
 // The spheres' engine of a scene: the sphere simulation with its wall loops (the walls and the
