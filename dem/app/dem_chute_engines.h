@@ -39,12 +39,6 @@ inline std::vector<dem::Wall> chute_walls(const ChuteLayout& c) {
   return {dem::Wall{dem::PlaneWall{{0, 0, 0}, {0, 1, 0}}}, dem::Wall{dem::PlaneWall{{0, c.lid, 0}, {0, -1, 0}}}};
 }
 
-template <class Law>
-Law with_wall_friction(Law law, double friction) {
-  if constexpr (requires { law.tangential.friction; }) law.tangential.friction = friction;
-  return law;
-}
-
 // What a sampling step hands to the coarse graining and the velocity profile.
 struct ChuteSample {
   std::vector<homogenization::ParticleSample> particles;  // the base's included
@@ -57,7 +51,7 @@ class SphereChuteEngine {
  public:
   SphereChuteEngine(const ChuteLayout& c, const DemChuteSettings& s, const Law& law, double dt)
       : sim_(spheres(c, s), dem::LeesEdwardsBox(c.box, 0.0), law, dt, s.neighbor_skin * s.diameter, s.threads),
-        walls_(std::make_shared<dem::WallContacts<Law>>(chute_walls(c), with_wall_friction(law, s.wall_friction),
+        walls_(std::make_shared<dem::WallContacts<Law>>(chute_walls(c), dem::with_wall_friction(law, s.wall_friction),
                                                          s.threads)),
         gravity_(std::make_shared<dem::Gravity>(dem::Gravity{{0, -s.gravity, 0}})), density_(s.material.density) {
     sim_.add_external_force([walls = walls_, gravity = gravity_, dt](dem::ParticleStore& p, double t) {
@@ -104,7 +98,7 @@ class RigidChuteEngine {
       : sim_(bodies(c, s, shape), shape, dem::LeesEdwardsBox(c.box, 0.0), law, dt, s.neighbor_skin * s.diameter,
              s.threads),
         walls_(std::make_shared<dem::RigidWallContacts<Shape, Law>>(
-            chute_walls(c), shape, with_wall_friction(law, s.wall_friction), s.threads)),
+            chute_walls(c), shape, dem::with_wall_friction(law, s.wall_friction), s.threads)),
         base_(std::make_shared<dem::RigidFixedSphereContacts<Shape, Law>>(c.base.position, c.base.radius, c.box, shape,
                                                                           law, s.threads)),
         gravity_(std::make_shared<dem::Gravity>(dem::Gravity{{0, -s.gravity, 0}})),

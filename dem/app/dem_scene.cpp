@@ -53,13 +53,6 @@ void discharge_statistics(const DemScene& sc, double interval, DemSceneResult& r
   r.window_end = double(end) * interval;
 }
 
-// The scene's law with the wall material: the walls' friction.
-template <class Law>
-Law wall_law(const DemScene& sc, Law law) {
-  if constexpr (requires { law.tangential.friction; }) law.tangential.friction = sc.wall_friction;
-  return law;
-}
-
 // The time step from the shortest contact (effective mass m*, radius R*) at the free-fall speed
 // across the box height, and the law (scene_time_step.h).
 dem::contact::PresetLaw choose_time_step_and_law(const DemScene& sc, const DemSceneRun& run, double m_eff,
@@ -75,8 +68,10 @@ class SphereEngine {
  public:
   SphereEngine(const DemScene& sc, const DemSceneRun& run, const Law& law, double dt, double d)
       : sim_(dem::ParticleStore{}, dem::LeesEdwardsBox(sc.box, 0.0), law, dt, run.neighbor_skin * d, run.threads),
-        walls_(std::make_shared<dem::WallContacts<Law>>(sc.walls, wall_law(sc, law), run.threads)),
-        gate_(std::make_shared<dem::WallContacts<Law>>(sc.gate, wall_law(sc, law), run.threads)) {
+        walls_(std::make_shared<dem::WallContacts<Law>>(sc.walls, dem::with_wall_friction(law, sc.wall_friction),
+                                                        run.threads)),
+        gate_(std::make_shared<dem::WallContacts<Law>>(sc.gate, dem::with_wall_friction(law, sc.wall_friction),
+                                                       run.threads)) {
     sim_.add_external_force([walls = walls_, gate = gate_, open = gate_open_, gravity = dem::Gravity{sc.gravity},
                              dt](dem::ParticleStore& p, double t) {
       walls->apply(p, dt, t);
@@ -113,8 +108,10 @@ class RigidEngine {
               double d)
       : sim_(empty_store(shape, density), shape, dem::LeesEdwardsBox(sc.box, 0.0), law, dt, run.neighbor_skin * d,
              run.threads),
-        walls_(std::make_shared<dem::RigidWallContacts<Shape, Law>>(sc.walls, shape, wall_law(sc, law), run.threads)),
-        gate_(std::make_shared<dem::RigidWallContacts<Shape, Law>>(sc.gate, shape, wall_law(sc, law), run.threads)),
+        walls_(std::make_shared<dem::RigidWallContacts<Shape, Law>>(
+            sc.walls, shape, dem::with_wall_friction(law, sc.wall_friction), run.threads)),
+        gate_(std::make_shared<dem::RigidWallContacts<Shape, Law>>(
+            sc.gate, shape, dem::with_wall_friction(law, sc.wall_friction), run.threads)),
         random_(sc.insertions.front().seed + 7) {
     sim_.add_external_force([walls = walls_, gate = gate_, open = gate_open_, gravity = dem::Gravity{sc.gravity},
                              dt](dem::RigidBodyStore& s, double t) {

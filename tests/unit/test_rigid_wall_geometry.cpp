@@ -385,6 +385,17 @@ TEST(RigidSheetContacts, RodLeaningIntoAnOpeningIsHeldByTheEdge) {
   check("ring", [&](auto&& f) { rigid_touches(ring, rod.posed(centre, q), R, f); });
 }
 
+// The wall tests' five bodies, each checked with its own seed first_seed + 1, ..., + 5: a rod and a
+// disk of true cylinders, a spherocylinder, a glued rod of 4 spheres and a blocky superquadric.
+template <class Check>
+void check_each_shape(Check&& check, std::uint64_t first_seed) {
+  check(CylinderBody::from_equivalent_diameter(d_eq, 3.0), first_seed + 1);
+  check(CylinderBody::from_equivalent_diameter(d_eq, 0.4), first_seed + 2);
+  check(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), first_seed + 3);
+  check(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), first_seed + 4);
+  check(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 4.0), first_seed + 5);
+}
+
 // The support functions of the edge contacts against the sampled surfaces: h(u) never below the
 // samples' largest x . u and above it by at most the sampling's error; the point attains h(u).
 template <class Shape>
@@ -409,11 +420,7 @@ void check_support(const Shape& shape, std::uint64_t seed) {
 }
 
 TEST(RigidEdgeContacts, SupportFunctionsAgreeWithSampledSurfaces) {
-  check_support(CylinderBody::from_equivalent_diameter(d_eq, 3.0), 31);
-  check_support(CylinderBody::from_equivalent_diameter(d_eq, 0.4), 32);
-  check_support(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), 33);
-  check_support(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), 34);
-  check_support(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 4.0), 35);
+  check_each_shape([](const auto& shape, std::uint64_t seed) { check_support(shape, seed); }, 30);
 }
 
 // A body hanging over the edge x = 0 of the half-plane sheet x < 0 (the rectangle's edge, the
@@ -468,11 +475,7 @@ void check_edge(const Shape& shape, std::uint64_t seed) {
 }
 
 TEST(RigidEdgeContacts, EdgeContactIsTheConesMinimumAndTakesOverFromTheFace) {
-  check_edge(CylinderBody::from_equivalent_diameter(d_eq, 3.0), 41);
-  check_edge(CylinderBody::from_equivalent_diameter(d_eq, 0.4), 42);
-  check_edge(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), 43);
-  check_edge(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), 44);
-  check_edge(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 4.0), 45);
+  check_each_shape([](const auto& shape, std::uint64_t seed) { check_edge(shape, seed); }, 40);
 }
 
 // ---- cone walls (walls/rigid_cone_touches.h) -------------------------------------------------
@@ -718,11 +721,7 @@ void check_corner(const Shape& shape, std::uint64_t seed) {
 }
 
 TEST(RigidMeshContacts, ConvexCornerIsTheLeastSeparation) {
-  check_corner(CylinderBody::from_equivalent_diameter(d_eq, 3.0), 71);
-  check_corner(CylinderBody::from_equivalent_diameter(d_eq, 0.4), 72);
-  check_corner(SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0), 73);
-  check_corner(GluedSphereRodBody::from_equivalent_diameter(d_eq, 3.0, 4), 74);
-  check_corner(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 4.0), 75);
+  check_each_shape([](const auto& shape, std::uint64_t seed) { check_corner(shape, seed); }, 70);
 }
 
 }  // namespace

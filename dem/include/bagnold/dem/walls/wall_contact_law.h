@@ -19,4 +19,12 @@ contact::ContactForce evaluate_wall_contact(const Law& law, contact::ContactGeom
   return law.evaluate(g, history ? history : scratch);
 }
 
+// The particles' law as walls apply it: the same, with the wall friction coefficient (laws with
+// no tangential part are the same law).
+template <class Law>
+Law with_wall_friction(Law law, double friction) {
+  if constexpr (requires { law.tangential.friction; }) law.tangential.friction = friction;
+  return law;
+}
+
 }  // namespace bagnold::dem
