@@ -376,6 +376,7 @@ double midway_chord(const Superquadric& i, const Superquadric& j, const Vec3& x,
 struct MidwayTally {
   int not_finite = 0, unconverged = 0, missed = 0, checked = 0, unique = 0, coincident_resolved = 0, coincident_silent = 0;
   int gap_off = 0, chord_off = 0, overlap_off = 0, normal_off = 0;
+  int certified = 0;  // poses held to the midway point's own definition (the duality gap)
   double worst_gap = 0.0, worst_chord = 0.0;
   double worst_overlap[2] = {0.0, 0.0}, worst_angle[2] = {0.0, 0.0};  // against the shortest translation, n <= 4 and n > 4
 
@@ -393,6 +394,7 @@ struct MidwayTally {
     if (state[3] > 0.0) {  // a midway point was computed (not a pair proven apart beforehand)
       const Vec3 x = i.centre + rotate(i.orientation, {state[0], state[1], state[2]});
       const double gap = std::abs(midway_duality_gap(i, j, x, c.normal));
+      ++certified;
       worst_gap = std::max(worst_gap, gap);
       gap_off += gap > 1e-9;
       if (c.touching) {
@@ -457,6 +459,7 @@ TEST(BAGNOLD_BRUTE_FORCE_SUITE, SuperquadricSuperquadric) {
   t.expect();
   EXPECT_GT(t.checked, poses / 4);
   EXPECT_GT(t.unique, poses / 4);
+  EXPECT_GE(t.certified, t.checked);  // every touching pose compared is certified too
 }
 
 // The poses of the 1e5 (validation) where the midway point differs most from the shortest
@@ -497,6 +500,7 @@ TEST(BAGNOLD_BRUTE_FORCE_SUITE, SuperquadricSuperquadricWorstPoses) {
   t.expect();
   EXPECT_EQ(t.checked, 6);
   EXPECT_EQ(t.unique, 6);
+  EXPECT_EQ(t.certified, 6);
   EXPECT_GT(t.worst_angle[1], 0.1);  // the definitions do differ there: the reason for the split
 }
 
