@@ -38,8 +38,8 @@ class BlockAccumulator {
 // The partition and the per-block buffers, kept between steps and renewed when the list is rebuilt.
 class ForceScratch {
  public:
-  // Re-partitions (rows balanced by pair count) when the list was rebuilt or the thread count or
-  // particle count changed. Cheap when nothing changed: callers may call it before every loop.
+  // Re-partitions (rows balanced by pair count, and the particles in equal blocks for the
+  // per-particle loops) when the list was rebuilt or the thread count or particle count changed. Cheap when nothing changed: callers may call it before every loop.
   void prepare(int threads, std::size_t particles, const NeighborList& list) {
     if (builds_seen_ == list.builds() && blocks_.count() == threads && blocks_.particles() == particles) return;
     blocks_.begin.assign(std::size_t(threads) + 1, std::uint32_t(particles));
@@ -57,6 +57,7 @@ class ForceScratch {
       force_.assign(std::size_t(threads), std::vector<Vec3>(buffer));
       torque_.assign(std::size_t(threads), std::vector<Vec3>(buffer));
     }
+    particle_blocks_ = equal_blocks(particles, threads);
     outside_.resize(std::size_t(threads));
     outside_current_ = false;
     builds_seen_ = list.builds();
@@ -99,10 +100,13 @@ class ForceScratch {
     }
   }
 
+  // The pair loop's blocks (balanced by pair count).
   const ThreadBlocks& blocks() const { return blocks_; }
+  // Equal blocks of particles, for the loops whose cost is per particle (half-kicks and drift).
+  const ThreadBlocks& particle_blocks() const { return particle_blocks_; }
 
  private:
-  ThreadBlocks blocks_;
+  ThreadBlocks blocks_, particle_blocks_;
   std::vector<std::vector<Vec3>> force_, torque_;  // per block, indexed by particle, zero between steps
   std::vector<std::vector<std::uint32_t>> outside_;
   bool outside_current_ = false;

@@ -36,7 +36,7 @@ class SphereSimulation {
   void step(bool gather = false, const std::function<void(const SphereSimulation&)>& before_forces = {}) {
     box_.advance(dt_);
     scratch_.prepare(threads_, particles_.size(), list_);  // no-op unless the list or particles changed
-    velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.blocks());
+    velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.particle_blocks());
     if (list_.needs_rebuild(box_)) rebuild();
     if (before_forces) before_forces(*this);
     compute_forces_and_kick(gather, double(steps_ + 1) * dt_);
@@ -98,7 +98,7 @@ class SphereSimulation {
   void compute_forces_and_kick(bool gather, double time) {
     if (!external_forces_.empty()) {
       compute_forces(gather, time);
-      velocity_verlet_second_half(particles_, dt_, scratch_.blocks());
+      velocity_verlet_second_half(particles_, dt_, scratch_.particle_blocks());
       return;
     }
     const auto kick = [this](std::size_t first, std::size_t last) { second_half_kick(particles_, dt_, first, last); };

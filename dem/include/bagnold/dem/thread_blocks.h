@@ -1,9 +1,12 @@
 #pragma once
-// The split of the particles into contiguous blocks, one per thread, shared by every per-particle
-// loop of a step (half-kicks, drift, the rows of the pair loop). Because the particles are kept in
-// spatial order (spatial_order.h), a block is a slab of the box: a thread then reads and writes
-// mostly its own particles, and the data stay in its core's cache from one loop to the next. With
-// blocks that changed from loop to loop, every step would move most cache lines between the cores.
+// The split of the particles into contiguous blocks, one per thread, for the loops of a step
+// (half-kicks, drift, the rows of the pair loop). Because the particles are kept in spatial order
+// (spatial_order.h), a block is a slab of the box: a thread then reads and writes mostly its own
+// particles, and the data stay in its core's cache from one loop to the next. With blocks that
+// changed from loop to loop, every step would move most cache lines between the cores. The pair
+// loop balances its blocks by pair count and the per-particle loops by particle count (a half list
+// stores each pair in its lower row, so the last block of rows holds more particles: 10% at N = 10k): the two
+// partitions differ only near the slabs' boundaries.
 #include <omp.h>
 
 #include <cstdint>
