@@ -7,7 +7,9 @@
 //    The same inside a horizontal cylinder wall (the rod along its axis on the bottom line, a true
 //    cylinder and a rod of glued spheres): the curved wall carries N = m g, no drift, no rocking;
 //    and balanced across a horizontal pillar, the outside of a cylinder wall (a cylinder and a
-//    spherocylinder touching it mid-length, level), N = m g, no drift, on top of the pillar;
+//    spherocylinder touching it mid-length, level), N = m g, no drift, on top of the pillar; and
+//    lying along a generator of the convex side (along that pillar, along the top of a cone's
+//    outside), held at both ends with no rocking, the same two contacts throughout;
 //  * sliding: a multi-contact body (a rod on its side, two rim contacts; a rod of three glued
 //    spheres, three) on a slope tilted slowly to theta stays, creeping only by its springs, below
 //    tan(theta) = mu, and above it accelerates at g (sin(theta) - mu cos(theta)) without turning;
@@ -67,6 +69,25 @@ std::vector<Wall> floor_pillar() {
   return {Wall{cylinder_wall(floor_point + Vec3{0, -radius, -10 * d_eq}, ez, radius, 20 * d_eq, ConeWall::Side::outside)}};
 }
 
+// A horizontal pillar along x: the outside of a cylinder wall of radius 4 d whose top line is the
+// floor's line along x (a rod along x lies along a generator).
+std::vector<Wall> floor_pillar_along_x() {
+  const double radius = 4 * d_eq;
+  return {Wall{cylinder_wall(floor_point + Vec3{-10 * d_eq, -radius, 0}, ex, radius, 20 * d_eq, ConeWall::Side::outside)}};
+}
+
+// The outside of a cone of half-angle 30 degrees (a hopper's insert) whose axis, tilted down from x
+// by that angle, puts its top generator on the floor's line along x (the outer normal there +y),
+// the floor point 12 d from the apex along it: apex + l axis + l tan(alpha) e_up = apex + (l /
+// cos(alpha)) ex.
+std::vector<Wall> floor_cone_outside() {
+  const double alpha = pi / 6, along = 12 * d_eq;
+  const Vec3 axis{std::cos(alpha), -std::sin(alpha), 0};
+  const double a0 = (along - 8 * d_eq) * std::cos(alpha), a1 = (along + 8 * d_eq) * std::cos(alpha);
+  return {Wall{ConeWall{floor_point - along * ex, axis, a0, a0 * std::tan(alpha), a1, a1 * std::tan(alpha),
+                        ConeWall::Side::outside}}};
+}
+
 // A cone wall of half-angle 30 degrees whose axis, tilted up from x by that angle, puts its bottom
 // meridian on the floor's line along x (the inner normal there +y), 6 d from the axis under the
 // floor point: base + a axis + a tan(alpha) e_down = base + (a / cos(alpha)) ex.
@@ -91,7 +112,21 @@ struct Rest {
   double normal_load_over_weight, torque, drift, speed, spin, tilt_start, tilt_end;
   double wall_torque_error;  // |T_wall - r x N| / (m g |r|), r from the wall's reference point
   double height;             // of the centre over the floor point, over `lowest` (1 less the overlap)
+  // On a cone wall: the steps of the watch at which the features of the body's contacts changed,
+  // and how many contacts it has at the end.
+  int contact_set_changes;
+  std::size_t contacts;
 };
+
+// The features of the body's contacts with `wall` where it is a cone wall (none otherwise).
+template <class Shape>
+std::vector<int> cone_contact_features(const Shape& shape, const RigidBodyStore& s, const Wall& wall) {
+  std::vector<int> features;
+  if (const auto* cone = std::get_if<ConeWall>(&wall.shape))
+    rigid_touches(*cone, shape.posed(s.bodies.position[0], s.orientation[0]), shape.bounding_radius(),
+                  [&](int k, const shapes::ShapeContact&) { features.push_back(k); });
+  return features;
+}
 
 // The body just above the floor, tilted by 1e-3 rad about z, left to settle for 150 periods and
 // watched for 150 more (the drift is over those).
@@ -108,9 +143,15 @@ Rest settle(const Shape& shape, const Vec3& axis, double lowest, std::vector<Wal
   RigidBodyOnWalls<Shape, decltype(law)> rig(shape, law, rho, {x0, q, {}}, std::move(walls),
                                              [](double) { return Vec3{0, -g, 0}; }, L, period / 50);
   Vec3 settled;
+  std::vector<int> features;
+  int changes = 0;
   for (int k = 1; k <= 300 * 50; ++k) {
     rig.sim->step();
     if (k == 150 * 50) settled = rig.state().bodies.position[0];
+    if (k < 150 * 50) continue;
+    const std::vector<int> now = cone_contact_features(shape, rig.state(), rig.walls->walls()[0]);
+    if (k > 150 * 50 && now != features) ++changes;
+    features = now;
   }
   const RigidBodyStore& s = rig.state();
   const Vec3 a = body_axis(s.orientation[0]);
@@ -123,7 +164,7 @@ Rest settle(const Shape& shape, const Vec3& axis, double lowest, std::vector<Wal
   return {rig.walls->loads().force[0].y / (-m * g), norm(s.bodies.torque[0]) / (m * g * shape.radius),
           std::hypot(drift.x, drift.z) / d_eq, norm(s.bodies.velocity[0]), norm(s.bodies.angular_velocity[0]), tilt,
           tilt_end, norm(rig.walls->loads().torque[0] - r_cross_n) / (m * g * norm(lever)),
-          (s.bodies.position[0].y - floor_point.y) / lowest};
+          (s.bodies.position[0].y - floor_point.y) / lowest, changes, features.size()};
 }
 
 // `tilt_left`: the largest tilt left, of tilt_start (of a level start: round-off, 1e-12).
@@ -195,6 +236,28 @@ TEST(RigidBodyAtRest, SpherocylinderBalancedAcrossAHorizontalPillar) {
   const auto rod = SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0);
   expect_on_top(settle(rod, ex, rod.radius, floor_pillar(), 0.0));
 }
+
+// Lying along a generator of the convex side (walls/rigid_convex_side_touches.h: a rod down the
+// slope of a hopper's insert, along a pillar), pitched by 1e-3 rad in the generator's plane: it
+// settles level on both ends, as on a plane, and keeps the same two contacts (not one at an end
+// chosen by round-off, whose spring history restarted as it flipped, the body rocking on it).
+// A true cylinder and a spherocylinder, each.
+void expect_held_at_both_ends(const Rest& r) {
+  expect_at_rest(r);
+  EXPECT_NEAR(r.height, 1.0, 1e-2);
+  EXPECT_EQ(r.contacts, 2u);
+  EXPECT_EQ(r.contact_set_changes, 0);
+}
+void expect_rods_held_at_both_ends(const std::vector<Wall>& walls) {
+  const auto rod = CylinderBody::from_equivalent_diameter(d_eq, 3.0);
+  expect_held_at_both_ends(settle(rod, ex, rod.radius, walls));
+  const auto capsule = SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0);
+  expect_held_at_both_ends(settle(capsule, ex, capsule.radius, walls));
+}
+
+TEST(RigidBodyAtRest, RodsLyingAlongAHorizontalPillar) { expect_rods_held_at_both_ends(floor_pillar_along_x()); }
+
+TEST(RigidBodyAtRest, RodsLyingAlongAGeneratorOfAConesOutside) { expect_rods_held_at_both_ends(floor_cone_outside()); }
 
 struct Slide {
   double displacement, speed, spin, acceleration;

@@ -152,6 +152,13 @@ double contact_point_distance(const Shape& s, const Vec3& x) {
   else return surface_distance(s, x);
 }
 
+// A rod's half-length (of its axis segment); 0 for the other shapes.
+template <class Shape>
+double axis_half_length(const Shape& s) {
+  if constexpr (requires { s.half_length; }) return s.half_length;
+  else return 0.0;
+}
+
 struct Contact {
   int feature;
   shapes::ShapeContact c;
@@ -485,13 +492,15 @@ TEST(RigidEdgeContacts, EdgeContactIsTheConesMinimumAndTakesOverFromTheFace) {
 // meridian segment), and the surface normal under the deepest sample. Asserted on random poses
 // of the body over the face, on both sides of cylinders, cones and a flat ring (the convex side,
 // walls/rigid_convex_side_touches.h, for cylinders and spherocylinders too):
-//  * the deepest contact's overlap is the sampled depth: never below it (by more than 1e-9 of the
-//    bounding radius: where the body's surface matches the wall's curvature the depth is flat to
-//    1e-11 R over a tenth of R, and the iteration stops somewhere on that plateau) and above it by
-//    at most the sampling's error, 1e-3 R; no contact when the sampled body is clear;
+//  * the deepest contact point's depth is the sampled depth: never below it (by more than 1e-9 of
+//    the bounding radius: where the body's surface matches the wall's curvature the depth is flat
+//    to 1e-11 R over a tenth of R, and the iteration stops somewhere on that plateau) and above it
+//    by at most the sampling's error, 1e-3 R; no contact when the sampled body is clear;
 //  * every contact's normal is the surface normal under its point (within 1e-9: the iteration's
-//    fixed point), its point minus half the overlap lies on the body's surface (on the concave
-//    side and a ring: at a cylinder's rim, on a spherocylinder's end sphere), and where one
+//    fixed point), its point minus half the overlap lies on the body's surface (but for the convex
+//    side's deepest point of a rod, at a cylinder's rim, on a spherocylinder's end sphere), at the
+//    depth of its overlap (that deepest point: its depth less the chord of the ends' overlaps at
+//    its axial offset, the tent of rigid_convex_side_touches.h), and where one
 //    contact is clearly the deepest and the deepest sample unique (no sample half a bounding radius
 //    away within 1e-2 R of its depth) its normal is the one under the deepest sample within 2e-2
 //    rad (the samples' spacing over the wall's radius of curvature).
@@ -562,20 +571,33 @@ void check_cone_against_samples(const Shape& shape, const ConeWall& w, int poses
     each_sample([&](const Vec3& x, double depth, const Vec3&) {
       if (norm(x - sampled_at) > 0.5 * R && depth > sampled - 1e-2 * R) unique = false;
     });
-    double deepest = -std::numeric_limits<double>::infinity(), second = 0.0;
+    // On the convex side a cylinder's or a spherocylinder's deepest point x(s*) - r n may lie on its
+    // side, with the tent's overlap: its depth less the chord of the ends' (features tent + 1 at +h
+    // and tent + 2 at -h) at its axial offset s*.
+    const int tent = has_convex_side_contacts<decltype(shape.posed(centre, qb))> && convex
+                         ? shapes::half_space_contact_slots(shape.posed(centre, qb)) + 2
+                         : -1;
+    double end_overlap[2] = {0.0, 0.0};
+    for (const Contact& c : cs)
+      if (tent >= 0 && (c.feature == tent + 1 || c.feature == tent + 2)) end_overlap[c.feature - tent - 1] = c.c.overlap;
+    const auto chord = [&](double s_star) {
+      const double h = axis_half_length(shape);
+      return (end_overlap[1] * (h - s_star) + end_overlap[0] * (h + s_star)) / (2 * h);
+    };
+    double deepest = -std::numeric_limits<double>::infinity(), second = 0.0;  // of the contact points' depths
     for (const Contact& c : cs) {
       ASSERT_TRUE(std::isfinite(c.c.overlap) && std::isfinite(norm(c.c.point)) && !std::isnan(c.c.r_eff));
       ASSERT_GT(c.c.overlap, 0.0);
       const Vec3 on_surface = c.c.point - (0.5 * c.c.overlap) * c.c.normal;
       double gap, tf;
       EXPECT_LT(norm(foot(on_surface, gap, tf) - c.c.normal), 1e-9) << "pose " << pose;
-      EXPECT_NEAR(-gap, c.c.overlap, 1e-9 * R) << "pose " << pose;
-      // On the convex side a cylinder's or a spherocylinder's contact may lie on its side.
       const Vec3 local = rotate_inverse(qb, on_surface - centre);
-      EXPECT_LT(convex ? surface_distance(shape, local) : contact_point_distance(shape, local), 1e-9 * R)
+      const double depth = -gap;
+      EXPECT_NEAR(c.feature == tent ? depth - chord(local.z) : depth, c.c.overlap, 1e-9 * R) << "pose " << pose;
+      EXPECT_LT(c.feature == tent ? surface_distance(shape, local) : contact_point_distance(shape, local), 1e-9 * R)
           << "pose " << pose;
-      if (c.c.overlap > deepest) second = std::max(second, deepest), deepest = c.c.overlap, deepest_contact = &c.c;
-      else second = std::max(second, c.c.overlap);
+      if (depth > deepest) second = std::max(second, deepest), deepest = depth, deepest_contact = &c.c;
+      else second = std::max(second, depth);
     }
     if (cs.empty()) {
       EXPECT_LT(sampled, 1e-3 * R) << "pose " << pose << ": the sampled body is behind the wall";
@@ -625,6 +647,63 @@ TEST(RigidConeContacts, GluedSphereRodAgreesWithSampledSurfaces) {
 TEST(RigidConeContacts, SuperquadricsAgreeWithSampledSurfaces) {
   check_cone_walls(SuperquadricBody::from_equivalent_diameter(d_eq, 1.5, 2.0), 63);
   check_cone_walls(SuperquadricBody::from_equivalent_diameter(d_eq, 0.6, 4.0), 66);
+}
+
+// A rod lying along a generator of a convex wall, 1% of its radius deep: the top line y = 0 along x
+// of a horizontal pillar (the outside of a cylinder of radius 4 R along x) and of a cone's outside
+// (half-angle 30 degrees, its axis tilted down from x by as much, the apex 10 R back along x). Along
+// the generator the depth is flat; the rod is held, as on a plane, at both ends (two contacts, no
+// moment about its centre), not at one of them chosen by round-off; turned by 1e-9 rad about a
+// random axis (onto the pillar's slope, across it, about the normal) the Hertz load and its moment
+// change by O(1e-9), not by a jump; and turned about the normal by up to 0.6 rad in 600 steps,
+// onto a crossing where the deepest point alone touches, no step changes them by more than 2% of
+// the load (the tent grows from nothing as the ends lift).
+std::vector<ConeWall> generator_walls(double R) {
+  const double alpha = pi / 6, along = 10 * R;
+  const Vec3 axis{std::cos(alpha), -std::sin(alpha), 0};
+  return {cylinder_wall({-6 * R, -4 * R, 0}, {1, 0, 0}, 4 * R, 12 * R, ConeWall::Side::outside),
+          ConeWall{{-along, 0, 0}, axis, (along - 4 * R) * std::cos(alpha), (along - 4 * R) * std::sin(alpha),
+                   (along + 4 * R) * std::cos(alpha), (along + 4 * R) * std::sin(alpha), ConeWall::Side::outside}};
+}
+
+template <class Shape>
+void check_continuous_along_a_generator(const Shape& shape, const ConeWall& w) {
+  const double R = shape.bounding_radius();
+  const Vec3 centre{0, 0.99 * shape.radius, 0};
+  const Quaternion along = turning_axis_onto({1, 0, 0});
+  const auto contacts = [&](const Quaternion& q) {
+    std::vector<Contact> cs;
+    rigid_touches(w, shape.posed(centre, q), R, [&](int k, const shapes::ShapeContact& c) { cs.push_back({k, c}); });
+    return cs;
+  };
+  const std::vector<Contact> flat = contacts(along);
+  ASSERT_EQ(flat.size(), 2u) << Shape::name;
+  const Load reference = load(flat, centre);
+  const double scale = reference.force * R;
+  EXPECT_LT(norm(reference.moment), 1e-12 * scale) << Shape::name;
+  std::mt19937_64 rng(13);
+  for (int k = 0; k < 50; ++k) {
+    const Quaternion turned = quaternion_from_axis_angle(random_direction(rng), 1e-9) * along;
+    const Load l = load(contacts(turned), centre);
+    EXPECT_NEAR(l.force, reference.force, 1e-6 * reference.force) << Shape::name;
+    EXPECT_LT(norm(l.moment - reference.moment), 1e-6 * scale) << Shape::name;
+  }
+  Load last = reference;
+  double worst = 0.0;
+  for (int k = 1; k <= 600; ++k) {
+    const Load l = load(contacts(quaternion_from_axis_angle({0, 1, 0}, 1e-3 * k) * along), centre);
+    worst = std::max({worst, std::abs(l.force - last.force) / reference.force, norm(l.moment - last.moment) / scale});
+    last = l;
+  }
+  EXPECT_LT(worst, 2e-2) << Shape::name;
+  EXPECT_EQ(contacts(quaternion_from_axis_angle({0, 1, 0}, 0.6) * along).size(), 1u) << Shape::name << ": crossing";
+}
+
+TEST(RigidConeContacts, RodAlongAGeneratorOfTheConvexSideIsHeldAtBothEnds) {
+  const auto rod = CylinderBody::from_equivalent_diameter(d_eq, 3.0);
+  const auto capsule = SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0);
+  for (const ConeWall& w : generator_walls(rod.bounding_radius())) check_continuous_along_a_generator(rod, w);
+  for (const ConeWall& w : generator_walls(capsule.bounding_radius())) check_continuous_along_a_generator(capsule, w);
 }
 
 // ---- mesh corners (shapes/vertex_contact.h) ---------------------------------------------------

@@ -19,17 +19,18 @@
 // kernel's at the tangent plane there: overlap -g(x_k), normal n, the point half the overlap
 // above x_k, the kernel's r_eff (the wall's own curvature is left out, as for spheres: the wall is a
 // body of infinite radius). On a plane (a flat ring) this is exactly the plane's contact. Kept,
-// like a rectangle's, where the foot lies on the meridian segment (over the face), from the side of
-// the body's centre, or, for a centre beyond a rim, from the side whose contacts over the face are
-// the shallower. Feature k * starts + j for point k
-// reached from start j (cone_face_starts).
+// like a rectangle's, where the contact point's foot lies on the meridian segment (over the face),
+// from the side the sheets' rule gives (sheet_touching_side.h: the centre's, or for a centre beyond
+// a rim that touches over the face from there, the side of the body at that rim). Feature
+// k * starts + j for point k reached from start j (cone_face_starts).
 // Exact where the body's points of greatest depth are among the kernel's points: for glued-sphere
 // rods and superquadrics everywhere, for cylinders and spherocylinders on the concave side of the
 // wall (inside a cylinder or a cone) and on flat rings, where the depth, a convex function there,
 // is greatest at a rim or an end. On the convex side (a rod lying across the outside of a
 // cylinder) their sides touch mid-length, which the rims and ends do not: there their contact is
-// rigid_convex_side_touches.h's, exact too (features slots * starts + 2 for the side's, + 3 and
-// + 4 for a face rim's). A disk's
+// rigid_convex_side_touches.h's, exact too, and continuous as a rod turns onto a generator (features
+// slots * starts + 2 for the deepest point's, + 3 and + 4 for the ends'), the side rule seeing them
+// too. A disk's
 // face pressed against a concave wall is held by its deepest rim point and the two at +-120
 // degrees, as on a plane.
 //
@@ -47,6 +48,7 @@
 #include "bagnold/dem/shapes/half_space_contacts.h"
 #include "bagnold/dem/walls/cone_wall.h"
 #include "bagnold/dem/walls/rigid_convex_side_touches.h"
+#include "bagnold/dem/walls/sheet_touching_side.h"
 
 namespace bagnold::dem {
 
@@ -176,18 +178,17 @@ Vec3 cone_face_direction(const Posed& body, const ConeSide& side, int k, const V
 }
 
 // The contact of body point k for the direction n: its depth behind the surface under it, along
-// the normal there; `t` where its foot lies.
+// the normal there.
 template <class Posed>
-shapes::ShapeContact cone_face_contact(const Posed& body, const ConeSide& side, int k, const Vec3& n, double& t) {
+shapes::ShapeContact cone_face_contact(const Posed& body, const ConeSide& side, int k, const Vec3& n) {
   double r_eff = 0.0;  // set by half_space_point
   shapes::SurfaceFeature feature;
   const Vec3 x = half_space_point(body, n, k, r_eff, feature);
   const ConeSide::Foot under = side.foot(x);
-  t = under.t;
   return shapes::half_space_contact_at(x, shapes::HalfSpace{x - under.gap * under.normal, under.normal}, r_eff, feature);
 }
 
-// The face contacts from `side`: touching(feature, contact, t) for each, feature k * starts + j
+// The kernel's face contacts from `side`: touching(feature, contact) for each, feature k * starts + j
 // for body point k reached from start j. A point reached from an earlier start is kept once: within
 // a quarter of the bounding radius of it, it is the same place of contact (where the body's surface
 // matches the wall's curvature, the depth is flat there to round-off, and the starts stop at
@@ -200,13 +201,22 @@ void for_each_cone_face_contact(const Posed& body, const ConeSide& side, double 
     for (int j = 0; j < starts; ++j) {
       const int anchor = cone_face_anchor(body, k);
       if (anchor == k) anchor_direction = cone_face_direction(body, side, k, cone_face_start(body, j), reach);
-      double t;
-      const shapes::ShapeContact c = cone_face_contact(body, side, k, anchor_direction, t);
+      const shapes::ShapeContact c = cone_face_contact(body, side, k, anchor_direction);
       const Vec3 x = c.point - (0.5 * c.overlap) * c.normal;
       found[j] = x;
       if (std::any_of(found, found + j, [&](const Vec3& y) { return norm(y - x) < 0.25 * reach; })) continue;
-      if (c.touching) touching(k * starts + j, c, t);
+      if (c.touching) touching(k * starts + j, c);
     }
+}
+
+// Every face contact from `side`, over the face or not: the convex side's of a cylinder or a
+// spherocylinder (rigid_convex_side_touches.h, its features from rim_feature + 2), the kernel's
+// otherwise. `rim_feature`: the first feature past the kernel's.
+template <class Posed, class F>
+void for_each_cone_face_contact_from(const Posed& body, const ConeSide& side, double reach, int rim_feature, F&& touching) {
+  if constexpr (has_convex_side_contacts<Posed>)
+    if (side.nr > 0.0) return for_each_convex_side_contact(body, side, rim_feature + 2, touching);
+  for_each_cone_face_contact(body, side, reach, touching);
 }
 
 // `reach`: the body's bounding radius.
@@ -214,41 +224,33 @@ template <class Posed, class F>
 void rigid_touches(const ConeWall& w, const Posed& body, double reach, F&& touching) {
   if (!w.touch(body.centre, reach).touching) return;  // out of reach: the common case
   const int rim_feature = shapes::half_space_contact_slots(body) * cone_face_starts(body);
-  const auto over_face = [](double t) { return t >= 0.0 && t <= 1.0; };
-  // The centre's side; for a centre beyond a rim that touches over the face from there, the side
-  // of the body at that rim (the rim's tangent line there, shapes::side_across_edge; see
-  // touching_side in rigid_wall_touches.h: a rod leaning over an orifice's rim, its centre already
-  // below the face's level, reaches over the face from above and is held by the rim).
+  // The side (sheet_touching_side.h, the rule of the flat sheets): at a rim, the side of the body at
+  // the rim's tangent line nearest to its centre (a rod leaning over an orifice's rim, its centre
+  // already below the face's level, reaches over the face from above and is held by the rim); a
+  // cone's apex (a rim of radius 0) has none.
   const ConeSide up(w, 1.0);
-  const ConeSide::Foot centre = up.foot(body.centre);
-  double side = centre.gap >= 0.0 ? 1.0 : -1.0;
-  const int beyond_rim = centre.t < 0.0 ? 0 : (centre.t > 1.0 ? 1 : -1);
-  if (beyond_rim >= 0 && (beyond_rim == 0 ? w.r0 : w.r1) > 0.0) {
-    bool touches_over_face = false;
-    for_each_cone_face_contact(body, ConeSide(w, side), reach, [&](int, const shapes::ShapeContact&, double t) {
-      touches_over_face = touches_over_face || over_face(t);
-    });
-    if (touches_over_face) {
-      double a, rho;
-      const Vec3 e = up.radial(body.centre, a, rho);
-      const Vec3 rim = w.base + (beyond_rim == 0 ? w.a0 : w.a1) * w.axis + (beyond_rim == 0 ? w.r0 : w.r1) * e;
-      const double out = beyond_rim == 0 ? -1.0 : 1.0;
-      const double at_rim = shapes::side_across_edge(body, rim, up.na * w.axis + up.nr * e,
-                                                     out * (up.ta * w.axis + up.tr * e));
-      if (at_rim != 0.0) side = at_rim;
-    }
-  }
-  const ConeSide s(w, side);
-  const auto over_face_only = [&](int feature, const shapes::ShapeContact& c, double t) {
-    if (over_face(t)) touching(feature, c);
+  const auto over_face = [&](const Vec3& x) {
+    const double t = up.foot(x).t;
+    return t >= 0.0 && t <= 1.0;
   };
-  bool kernel_exact = true;
-  if constexpr (has_convex_side_contacts<Posed>)
-    if (s.nr > 0.0) {  // the convex side: rigid_convex_side_touches.h
-      for_each_convex_side_contact(body, s, rim_feature + 2, over_face_only);
-      kernel_exact = false;
-    }
-  if (kernel_exact) for_each_cone_face_contact(body, s, reach, over_face_only);
+  const auto contacts_from = [&](double side, auto&& f) {
+    for_each_cone_face_contact_from(body, ConeSide(w, side), reach, rim_feature, f);
+  };
+  const auto rim_side = [&] {
+    const int rim = up.foot(body.centre).t < 0.0 ? 0 : 1;
+    const double rr = rim == 0 ? w.r0 : w.r1;
+    if (!(rr > 0.0)) return 0.0;
+    double a, rho;
+    const Vec3 e = up.radial(body.centre, a, rho);
+    const Vec3 at = w.base + (rim == 0 ? w.a0 : w.a1) * w.axis + rr * e;
+    const double out = rim == 0 ? -1.0 : 1.0;
+    return shapes::side_across_edge(body, at, up.na * w.axis + up.nr * e, out * (up.ta * w.axis + up.tr * e));
+  };
+  const ConeSide s(w, sheet_touching_side(body.centre, up.foot(body.centre).gap >= 0.0 ? 1.0 : -1.0, over_face,
+                                          contacts_from, rim_side));
+  for_each_cone_face_contact_from(body, s, reach, rim_feature, [&](int feature, const shapes::ShapeContact& c) {
+    if (over_face(c.point)) touching(feature, c);
+  });
   for (int rim = 0; rim < 2; ++rim) {
     const double ra = rim == 0 ? w.a0 : w.a1, rr = rim == 0 ? w.r0 : w.r1;
     if (rr <= 0.0) continue;

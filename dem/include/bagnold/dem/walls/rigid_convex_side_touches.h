@@ -8,26 +8,35 @@
 // (the cylinder cut by its end planes). On the convex side the gap of a point above the surface
 // (measured along the meridian's normal, rigid_cone_touches.h's ConeSide),
 //   g(x) = (a - a0) n_a + (rho - r0) n_r,   n_r > 0 (the normal points away from the axis),
-// is convex (the signed distance from the convex solid of the wall) and 1-Lipschitz. Along the
-// segment its minimum s* = argmin g(x(s)) is where g'(s) = n . u changes sign, or an end. Every point of the body is within r of the segment, so its depth is
-// at most r - g(x(s*)); where s* lies inside the segment, g'(s*) = n . u = 0, the surface normal n
-// under x(s*) is perpendicular to the axis, and the body's point x(s*) - r n reaches that bound:
-// it is the deepest, exactly. This is the spherocylinder's one contact wherever s* lies (at an end,
-// the end sphere's); the cylinder's where s* lies inside (its side against the surface).
+// is convex (the signed distance from the convex solid of the wall) and 1-Lipschitz. The depth of
+// the body's slice at s (the sphere of radius r about x(s), or the cylinder's disk there),
+//   D(s) = max over the slice of -g,
+// is then concave in s (a maximum of concave functions of s). It is greatest where g'(s) = n . u
+// changes sign, s*, or at an end. Every point of the slice is within r of x(s), so D(s) <= r - g(x(s));
+// where s* lies inside the segment, n . u = 0 there, the surface normal n under x(s*) is
+// perpendicular to the axis, and the body's point x(s*) - r n reaches that bound: it is the body's
+// deepest point, exactly. At an end D is the end sphere's depth r - g(x(+-h)), or the least g over
+// the face's rim (the wall is a developable surface: g is constant along its generators' offsets,
+// so over a face's plane it is least along a line or nowhere inside, and over the face disk on
+// the rim), found by a scan and bisection on its slope along the rim (deepest_rim_point).
 //
-// Where s* is an end of the cylinder's segment no side point is deepest (its normal would be
-// perpendicular to the axis, and then g' = 0 at its axis point) but a point of a face. The wall is
-// a developable surface: g is constant along its generators' offsets, so over a face's plane it is
-// least along a line or nowhere inside, and over the face disk it is least on the rim. The rim's
-// least g is found by a scan of 64 directions and golden section about the best (to 1e-10 rad),
-// for each face, and the deeper of the two faces' points is the contact (the far face may be the
-// deeper where the rod lies nearly along a generator). As s* reaches an end, the near face's rim
-// point is the side's contact point x(s*) - r n, so the contact hands over continuously.
-//
-// One contact instead of the plane's two along a line: a rod lying along a generator (parallel to a
-// pillar's axis), or a face against it, has a flat depth along that line, and the contact point
-// lies wherever the search stops on it; these are unstable poses on a pillar (the body rolls or
-// tips off), never resting ones as on a plane.
+// The contacts. One point would not do: a rod lying along a generator (down the slope of a
+// hopper's insert, along a pillar) has a flat D, and its deepest point would lie wherever the
+// search stopped on it, at either end by round-off, the contact's spring history restarting as it
+// flipped. Instead the depth profile D+ = max(D, 0) is carried as a plane's is by a rod lying on it:
+//  * the two ends, each with its own depth D(+h), D(-h), exact (a sphere's or a rim point's
+//    contact); lying along a generator these are the plane's two end contacts, and D is linear
+//    along a generator's plane (a rod pitched in it), so they carry a rod in every pose in it;
+//  * the deepest point x(s*) - r n where s* lies inside, with the depth it adds over the ends'
+//    chord, the tent
+//      E = D(s*) - [D+(-h) (h - s*) + D+(h) (h + s*)] / (2h) >= 0   (D concave),
+//    its point half of E above the body's point. A rod crossing the pillar (ends clear) has it
+//    alone, with the exact depth; as it turns onto a generator E shrinks to nothing with the
+//    curvature of D, so the contacts change continuously from one to the two of the line (E below
+//    1e-12 r, the depths' round-off where D is flat, is no contact).
+// Features: `feature` for the tent, feature + 1 + f for end f (f = 0 at +h).
+// A disk's face against the wall (its depth flat along a chord of the face) is still touched at one
+// of the chord's ends, as the rim scan stops: an unstable pose on a convex wall (the disk tips off).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -62,71 +71,92 @@ double deepest_axis_point(const Posed& body, const Side& side) {
   return 0.5 * (lo + hi);
 }
 
-// The contact at body point y, its depth along the surface normal under it; `t` where its foot lies.
+// The contact at body point y with overlap `overlap` along the surface normal under y.
 template <class Side>
-shapes::ShapeContact convex_side_contact_at(const Vec3& y, const Side& side, double r_eff,
-                                            shapes::SurfaceFeature feature, double& t) {
-  const auto under = side.foot(y);
-  t = under.t;
-  return shapes::half_space_contact_at(y, shapes::HalfSpace{y - under.gap * under.normal, under.normal}, r_eff, feature);
+shapes::ShapeContact convex_side_contact_at(const Vec3& y, double overlap, const Side& side, double r_eff,
+                                            shapes::SurfaceFeature feature) {
+  const Vec3 n = side.foot(y).normal;
+  return shapes::half_space_contact_at(y, shapes::HalfSpace{y + overlap * n, n}, r_eff, feature);
 }
 
-// touching(feature, contact, t) for the contact from the convex `side`, its feature `feature`.
-template <class Side, class F>
-void for_each_convex_side_contact(const shapes::Spherocylinder& body, const Side& side, int feature, F&& touching) {
-  const double s = deepest_axis_point(body, side);
+// The depth -g of body point y.
+template <class Side>
+double depth_at(const Vec3& y, const Side& side) { return -side.foot(y).gap; }
+
+// End `at` (+-h): the end sphere's deepest point.
+template <class Side>
+shapes::ShapeContact convex_side_end_contact(const shapes::Spherocylinder& body, const Side& side, double at) {
+  const Vec3 x = body.centre + at * body.axis, y = x - body.radius * side.foot(x).normal;
+  return convex_side_contact_at(y, depth_at(y, side), side, body.radius, shapes::SurfaceFeature::cap);
+}
+
+// The deepest point of the slice at s* (inside the segment): x(s*) - r n.
+template <class Side>
+Vec3 convex_side_point(const shapes::Spherocylinder& body, const Side& side, double s) {
   const Vec3 x = body.centre + s * body.axis;
-  double t;
-  const shapes::ShapeContact c = convex_side_contact_at(
-      x - body.radius * side.foot(x).normal, side, body.radius,
-      std::abs(s) < body.half_length ? shapes::SurfaceFeature::side : shapes::SurfaceFeature::cap, t);
-  if (c.touching) touching(feature, c, t);
+  return x - body.radius * side.foot(x).normal;
 }
-
-// The least g over the rim of the face at axial offset `at` (its point, and g there).
 template <class Side>
-Vec3 deepest_rim_point(const shapes::Cylinder& body, const Side& side, double at, double& least) {
-  const Vec3 c = body.centre + at * body.axis, a = shapes::perpendicular_to(body.axis), b = cross(body.axis, a);
-  const auto rim = [&](double theta) { return c + body.radius * (std::cos(theta) * a + std::sin(theta) * b); };
-  const auto gap = [&](double theta) { return side.foot(rim(theta)).gap; };
-  constexpr int scan = 64;
-  constexpr double step = 2.0 * std::numbers::pi / scan, golden = 0.61803398874989485;
-  int at_best = 0;
-  double best = gap(0.0);
-  for (int k = 1; k < scan; ++k)
-    if (const double g = gap(k * step); g < best) best = g, at_best = k;
-  double lo = (at_best - 1) * step, hi = (at_best + 1) * step, x1 = hi - golden * (hi - lo),
-         x2 = lo + golden * (hi - lo), g1 = gap(x1), g2 = gap(x2);
-  while (hi - lo > 1e-10) {
-    if (g1 < g2) hi = x2, x2 = x1, g2 = g1, x1 = hi - golden * (hi - lo), g1 = gap(x1);
-    else lo = x1, x1 = x2, g1 = g2, x2 = lo + golden * (hi - lo), g2 = gap(x2);
-  }
-  const double theta = g1 < g2 ? x1 : x2;
-  least = std::min(g1, g2);
-  if (best < least) return least = best, rim(at_best * step);
-  return rim(theta);
-}
-
-// Features: `feature` for the side's contact, feature + 1 + f for the rim of face f (0 at +h).
-template <class Side, class F>
-void for_each_convex_side_contact(const shapes::Cylinder& body, const Side& side, int feature, F&& touching) {
-  const double s = deepest_axis_point(body, side);
-  double t;
-  if (std::abs(s) == body.half_length) {
-    double g0, g1;
-    const Vec3 y0 = deepest_rim_point(body, side, body.half_length, g0);
-    const Vec3 y1 = deepest_rim_point(body, side, -body.half_length, g1);
-    const int face = g0 <= g1 ? 0 : 1;
-    const shapes::ShapeContact c =
-        convex_side_contact_at(face == 0 ? y0 : y1, side, body.radius, shapes::SurfaceFeature::edge, t);
-    if (c.touching) touching(feature + 1 + face, c, t);
-    return;
-  }
+Vec3 convex_side_point(const shapes::Cylinder& body, const Side& side, double s) {
   const Vec3 x = body.centre + s * body.axis, n = side.foot(x).normal;
   const Vec3 across = n - dot(n, body.axis) * body.axis;  // n itself but for round-off
-  const shapes::ShapeContact c = convex_side_contact_at(x - (body.radius / norm(across)) * across, side, body.radius,
-                                                        shapes::SurfaceFeature::side, t);
-  if (c.touching) touching(feature, c, t);
+  return x - (body.radius / norm(across)) * across;
+}
+
+// The point of least g on the rim of the face at axial offset `at`, rim(theta) = c + r (cos theta a
+// + sin theta b): the best of a scan of 64 directions, then bisection on the sign of the slope
+// dg/dtheta = n . rim'(theta) over the scan's bracket about it, to round-off in theta (a search on
+// the values of g would stop at the square root of their round-off, 1e-8 rad, and the point and
+// its lever arm with it: enough to roll a rod off the top of a pillar).
+template <class Side>
+Vec3 deepest_rim_point(const shapes::Cylinder& body, const Side& side, double at) {
+  const Vec3 c = body.centre + at * body.axis, a = shapes::perpendicular_to(body.axis), b = cross(body.axis, a);
+  const auto rim = [&](double theta) { return c + body.radius * (std::cos(theta) * a + std::sin(theta) * b); };
+  const auto slope = [&](double theta) {
+    return dot(side.foot(rim(theta)).normal, -std::sin(theta) * a + std::cos(theta) * b);
+  };
+  constexpr int scan = 64;
+  constexpr double step = 2.0 * std::numbers::pi / scan;
+  int at_best = 0;
+  double best = side.foot(rim(0.0)).gap;
+  for (int k = 1; k < scan; ++k)
+    if (const double g = side.foot(rim(k * step)).gap; g < best) best = g, at_best = k;
+  double lo = (at_best - 1) * step, hi = (at_best + 1) * step;
+  if (!(slope(lo) < 0.0 && slope(hi) > 0.0)) return rim(at_best * step);
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    (slope(mid) < 0.0 ? lo : hi) = mid;
+  }
+  return rim(0.5 * (lo + hi));
+}
+
+// End `at` (+-h): the face's deepest rim point, searched for only where the face may reach the
+// wall (D(at) <= r - g(x(at))).
+template <class Side>
+shapes::ShapeContact convex_side_end_contact(const shapes::Cylinder& body, const Side& side, double at) {
+  const Vec3 x = body.centre + at * body.axis;
+  if (!(body.radius - side.foot(x).gap > 0.0)) return {};  // clear of the wall: no overlap, not touching
+  const Vec3 y = deepest_rim_point(body, side, at);
+  return convex_side_contact_at(y, depth_at(y, side), side, body.radius, shapes::SurfaceFeature::edge);
+}
+
+// touching(feature, contact) for the contacts (above) from the convex `side`, the tent's feature
+// `feature`.
+template <class Posed, class Side, class F>
+void for_each_convex_side_contact(const Posed& body, const Side& side, int feature, F&& touching) {
+  const double h = body.half_length;
+  const shapes::ShapeContact end[2] = {convex_side_end_contact(body, side, h), convex_side_end_contact(body, side, -h)};
+  const double s = deepest_axis_point(body, side);
+  if (std::abs(s) < h) {
+    const Vec3 y = convex_side_point(body, side, s);
+    const double chord =
+        (std::max(end[1].overlap, 0.0) * (h - s) + std::max(end[0].overlap, 0.0) * (h + s)) / (2.0 * h);
+    if (const double tent = depth_at(y, side) - chord; tent > 1e-12 * body.radius)
+      touching(feature, convex_side_contact_at(y, tent, side, body.radius, shapes::SurfaceFeature::side));
+  }
+  for (int f = 0; f < 2; ++f)
+    if (end[f].touching) touching(feature + 1 + f, end[f]);
 }
 
 }  // namespace bagnold::dem

@@ -46,6 +46,7 @@
 #include "bagnold/dem/walls/mesh_wall.h"
 #include "bagnold/dem/walls/plane_wall.h"
 #include "bagnold/dem/walls/rectangle_wall.h"
+#include "bagnold/dem/walls/sheet_touching_side.h"
 
 namespace bagnold::dem {
 
@@ -54,31 +55,17 @@ void rigid_touches(const PlaneWall& w, const Posed& body, F&& touching) {
   shapes::for_each_half_space_contact(body, shapes::HalfSpace{w.point, w.normal}, touching);
 }
 
-// The half-space of a sheet through `point` with unit normal n seen from the body centre c.
-inline shapes::HalfSpace sheet_half_space(const Vec3& point, const Vec3& n, const Vec3& c) {
-  return {point, dot(c - point, n) >= 0.0 ? n : -n};
-}
-
-// The side of a sheet (a face through `point` with unit normal n; over(x): x projects onto the
-// face) that touches the body: the side of its centre where the centre is over the face or where
-// nothing touches over the face from there; elsewhere the side of the body at the face's edge
-// nearest to its centre (edge_side(): shapes::side_across_edge). A body whose centre is beyond a
-// free edge may reach over the face from either side: a rod leaning over the edge of an opening, its centre
-// already below the face's level, reaches over the face from above and is held by the edge; seen
-// from its centre's side it would touch as deep as the part of it above the face, and be pushed
-// through the sheet.
+// The half-space beyond a sheet's plane (through `point`, unit normal n; over(x): x projects onto
+// the face) from which the body touches it (sheet_touching_side.h; edge_side(): the side at the
+// face's edge nearest to its centre, shapes::side_across_edge).
 template <class Posed, class Over, class EdgeSide>
 shapes::HalfSpace touching_side(const Posed& body, const Vec3& point, const Vec3& n, Over&& over,
                                 EdgeSide&& edge_side) {
-  const shapes::HalfSpace centre_side = sheet_half_space(point, n, body.centre);
-  if (over(body.centre)) return centre_side;
-  bool touches_over_face = false;
-  shapes::for_each_half_space_contact(body, centre_side, [&](int, const shapes::ShapeContact& c) {
-    touches_over_face = touches_over_face || over(c.point);
-  });
-  if (!touches_over_face) return centre_side;
-  const double side = edge_side();
-  return side == 0.0 ? centre_side : shapes::HalfSpace{point, side * n};
+  const double side = sheet_touching_side(
+      body.centre, dot(body.centre - point, n) >= 0.0 ? 1.0 : -1.0, over,
+      [&](double s, auto&& f) { shapes::for_each_half_space_contact(body, shapes::HalfSpace{point, s * n}, f); },
+      edge_side);
+  return {point, side * n};
 }
 
 // Distance from x to the segment [a, b].
