@@ -141,6 +141,12 @@ set_tests_properties(cli.dem_rigid_hopper PROPERTIES LABELS invariants)
 add_test(NAME cli.dem_rigid_chute COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_rigid_chute.sh
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/studies/chute_dem/base.prm)
 set_tests_properties(cli.dem_rigid_chute PROPERTIES LABELS invariants)
+# The chute's sigma_yy(y) is the overburden away from the base and the free surface (spheres at rest
+# with two kernel widths, flowing, and rods), and the basal normal stress is the weight per area
+# (seconds).
+add_test(NAME cli.chute_overburden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_chute_overburden.sh
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/studies/chute_dem/base.prm)
+set_tests_properties(cli.chute_overburden PROPERTIES LABELS invariants)
 # The flat-bottomed and conical cylindrical silos discharge with overlaps under 3% of d (seconds).
 add_test(NAME cli.dem_cylinder_silo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_cylinder_silo.sh
          $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)

@@ -11,6 +11,7 @@
 #include "bagnold/dem/rough_base.h"
 #include "bagnold/homogenization/coarse_graining.h"
 #include "bagnold/homogenization/orientation_order.h"
+#include "bagnold/homogenization/time_series_statistics.h"
 #include "bagnold/homogenization/velocity_profile.h"
 #include "dem_chute_engines.h"
 #include "particle_shape.h"
@@ -112,6 +113,7 @@ DemChuteResult run_protocol(const DemChuteSettings& s, Engine& sim, const ChuteL
   BinSums sums{std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0),
                std::vector<Eigen::Matrix3d>(bins, Eigen::Matrix3d::Zero())};
   std::vector<std::vector<hom::ParticleSample>> in_bin(bins);
+  std::vector<double> base_load;  // of each sample of the window, N
 
   Clock::time_point last_report = start;
   const auto check = [&](const dem::ParticleStore& p) {
@@ -148,6 +150,7 @@ DemChuteResult run_protocol(const DemChuteSettings& s, Engine& sim, const ChuteL
     }
     if (step > average_from) {
       const ChuteSample now = sim.sample();
+      base_load.push_back(now.base_load);
       samples.add(hom::coarse_grain_sample(now.particles, now.contacts, cg));
       const hom::VelocityProfile vp = hom::velocity_profile(now.flowing, layout.base_surface, profile_top, bins, 1.0);
       for (std::size_t b = 0; b < bins; ++b) {
@@ -212,6 +215,14 @@ DemChuteResult run_protocol(const DemChuteSettings& s, Engine& sim, const ChuteL
       v += *it / double(window);
     result.kinetic_energy_relative_change = (b - a) / (0.5 * (a + b));
     result.mean_velocity = v;
+  }
+  // The basal normal stress from the base's contact forces themselves, free of the profile's
+  // kernel (which spreads them, and the base's mass, over its width about the base spheres).
+  if (!base_load.empty()) {
+    const hom::BlockAverage load = hom::block_average(base_load);
+    const double area = layout.box.x * layout.box.z;
+    result.basal_normal_stress = load.mean / area;
+    result.basal_normal_stress_stderr = load.standard_error / area;
   }
   result.samples = samples.samples();
   result.flowing = flowing_count;

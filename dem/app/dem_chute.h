@@ -77,6 +77,9 @@ struct DemChuteResult {
   double box_height = 0.0, lid_height = 0.0; // m
   double time_step = 0.0, contact_time = 0.0, impact_speed_scale = 0.0, max_overlap = 0.0;
   double mean_velocity = 0.0, kinetic_energy_relative_change = 0.0;  // over the averaging window
+  // The normal force of the base's contacts on the flowing particles per area of the base, Pa, mean
+  // over the averaging window's samples and its blocking standard error.
+  double basal_normal_stress = 0.0, basal_normal_stress_stderr = 0.0;
   std::uint64_t steps = 0, neighbor_builds = 0, samples = 0;
   double wall_time = 0.0, particle_steps_per_second = 0.0;
 };

@@ -44,6 +44,7 @@ struct ChuteSample {
   std::vector<homogenization::ParticleSample> particles;  // the base's included
   std::vector<homogenization::ContactSample> contacts;
   std::vector<homogenization::ParticleSample> flowing;    // the flowing particles only
+  double base_load = 0.0;  // the y force of the base's contacts on the flowing particles, N: their push on it
 };
 
 template <class Law>
@@ -73,6 +74,8 @@ class SphereChuteEngine {
     ChuteSample out{sphere_samples(p, density_), sphere_contact_samples(sim_), {}};
     for (std::size_t i = 0; i < p.size(); ++i)
       if (!dem::is_fixed(p, i)) out.flowing.push_back(out.particles[i]);
+    for (const homogenization::ContactSample& k : out.contacts)  // force: on i from j
+      if (dem::is_fixed(p, k.i) != dem::is_fixed(p, k.j)) out.base_load += dem::is_fixed(p, k.j) ? k.force.y : -k.force.y;
     return out;
   }
 
@@ -141,6 +144,7 @@ class RigidChuteEngine {
       k.branch_j = c.point - c.sphere_centre;
       k.branch = st.bodies.position[c.body] - c.sphere_centre;
       out.contacts.push_back(k);
+      out.base_load += c.force.y;
     });
     return out;
   }

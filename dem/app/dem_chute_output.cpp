@@ -82,6 +82,14 @@ void write_dem_chute_results(const std::string& path, const DemChuteSettings& s,
     f.write("/summary/kinetic_energy_relative_change", r.kinetic_energy_relative_change, "1");
     f.attribute("/summary/kinetic_energy_relative_change", "definition",
                 "(second half - first half) / mean of the kinetic energy over the averaging window; near 0 when steady");
+    f.write("/summary/basal_normal_stress", r.basal_normal_stress, "Pa");
+    f.attribute("/summary/basal_normal_stress", "definition",
+                "the y force of the base's contacts on the flowing particles over the base's area, mean over the "
+                "averaging window's samples (steady: their weight per area, m g cos(theta) / A); the profile's "
+                "sigma_yy is below it near the base, where the kernel spreads these forces about the base spheres' "
+                "centres");
+    f.write("/summary/basal_normal_stress_stderr", r.basal_normal_stress_stderr, "Pa");
+    f.attribute("/summary/basal_normal_stress_stderr", "definition", "blocking standard error of basal_normal_stress");
     f.write("/summary/samples", double(r.samples), "1");
     write_dem_run_facts(f, r);
 
