@@ -6,16 +6,19 @@
 # spheres, whose holding forces (at their centres, a quarter of a base diameter or more below the
 # base surface) the kernel spreads over 3 widths w. Asserted between h = 3 w and 3 w below the free
 # surface (where the solid fraction falls to half its peak), to a fraction of the weight per area
-# m g cos(theta) / A of the flowing particles (what each case measured, and its blocking error):
-#  * spheres at rest on the base (10 deg), w = 0.5 d and 0.25 d: 1% (0.24% and 0.28%; 0.3%);
-#  * spheres flowing (24 deg, 0.2 sqrt(g d)): 3% (1.2%; 1.0%);
+# m g cos(theta) / A of the flowing particles (what each case measured, and the largest blocking
+# error of sigma_yy there):
+#  * spheres at rest on the base (10 deg), w = 0.5 d and 0.25 d: 1% (0.04% and 0.05%; 0.07%);
+#  * spheres flowing (24 deg, 0.2 sqrt(g d)): 3% (0.6%; 1.5%);
 #  * rods (true cylinders of aspect ratio 2, on base spheres of their diameter) at rest (20 deg): 3%
 #    (1.1%; 1.8%).
+# The basal normal stress (/summary/basal_normal_stress: the base's contact forces themselves) is the
+# weight per area to the same tolerances (1.0003, 1.0003, 1.006, 1.014).
 # Near the base the profile is the kernel's average over the base's holding forces too, and falls
-# below the overburden: at the base surface to 0.73 of the weight per area for spheres with the
-# default w = 0.5 d, 0.90 with w = 0.25 d (the overburden there 0.97: the kernel also puts 3% of the
-# flowing mass below the surface); asserted: the narrower kernel's deficit there is less than half
-# the default's. A few seconds.
+# below the overburden: at the base surface to 0.77 of the weight per area for spheres at rest with
+# the default w = 0.5 d, 0.91 with w = 0.25 d (the overburden there 0.97: the kernel spreads 3% of
+# the flowing mass below the surface); asserted: the narrower kernel's deficit there is less than
+# half the default's. About 8 s of CPU.
 source "$(dirname "$0")/command_test_setup.sh"
 prm=$2
 small=(--set "Chute/Length=5" --set "Chute/Width=5" --set "Run/Settle time=8" --set "Run/Average time=3"
