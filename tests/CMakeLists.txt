@@ -136,6 +136,10 @@ set_tests_properties(cli.dem_hopper PROPERTIES LABELS invariants)
 add_test(NAME cli.dem_rigid_hopper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_rigid_hopper.sh
          $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)
 set_tests_properties(cli.dem_rigid_hopper PROPERTIES LABELS invariants)
+# Rods of two sizes and of a size spread (each body the shape scaled) discharge with mass balance.
+add_test(NAME cli.dem_sized_rod_hopper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_sized_rod_hopper.sh
+         $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_hopper.prm)
+set_tests_properties(cli.dem_sized_rod_hopper PROPERTIES LABELS invariants)
 # A thin chute of rods flowing on the rough base: profiles written, mass kept; short periods
 # refused (seconds).
 add_test(NAME cli.dem_rigid_chute COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dem_rigid_chute.sh

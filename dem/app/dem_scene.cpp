@@ -100,13 +100,14 @@ class SphereEngine {
 };
 
 // The rigid bodies' engine: the same for bodies of one shape, which are poured as their bounding
-// spheres (run_dem_scene) with random orientations drawn from the insertion's seed.
+// spheres (run_dem_scene) with random orientations drawn from the insertion's seed. With `sized`,
+// each body is the shape scaled by its bounding radius over the shape's (RigidBodyStore::scale).
 template <class Shape, class Law>
 class RigidEngine {
  public:
   RigidEngine(const DemScene& sc, const DemSceneRun& run, const Shape& shape, double density, const Law& law, double dt,
-              double d)
-      : sim_(empty_store(shape, density), shape, dem::LeesEdwardsBox(sc.box, 0.0), law, dt, run.neighbor_skin * d,
+              double d, bool sized)
+      : sized_(sized), sim_(empty_store(shape, density), shape, dem::LeesEdwardsBox(sc.box, 0.0), law, dt, run.neighbor_skin * d,
              run.threads),
         walls_(std::make_shared<dem::RigidWallContacts<Shape, Law>>(
             sc.walls, shape, dem::with_wall_friction(law, sc.wall_friction), run.threads)),
@@ -135,16 +136,10 @@ class RigidEngine {
   // same bodies go with them.
   std::size_t remove(dem::Outflow& outflow, double t) {
     dem::RigidBodyStore& s = sim_.state();
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (std::none_of(outflow.regions().begin(), outflow.regions().end(),
-                       [&](const dem::Region& r) { return r.contains(s.bodies.position[i]); })) {
-        s.orientation[kept] = s.orientation[i];
-        s.angular_momentum[kept] = s.angular_momentum[i];
-        ++kept;
-      }
-    s.orientation.resize(kept);
-    s.angular_momentum.resize(kept);
+    s.keep_rigid_columns([&](std::size_t i) {
+      return std::none_of(outflow.regions().begin(), outflow.regions().end(),
+                          [&](const dem::Region& r) { return r.contains(s.bodies.position[i]); });
+    });
     return outflow.remove(s.bodies, sim_.neighbors(), t);
   }
   void insert(dem::Inserter& in, double t) {
@@ -154,6 +149,7 @@ class RigidEngine {
     for (std::size_t i = first; i < s.size(); ++i) {
       s.orientation.push_back(dem::random_orientation(random_));
       s.angular_momentum.push_back({});
+      if (sized_) s.scale.push_back(s.bodies.radius[i] / unit_radius_);
     }
   }
 
@@ -164,10 +160,12 @@ class RigidEngine {
     return s;
   }
 
+  bool sized_;
   dem::RigidBodySimulation<Shape, Law> sim_;
   std::shared_ptr<dem::RigidWallContacts<Shape, Law>> walls_, gate_;
   std::shared_ptr<bool> gate_open_ = std::make_shared<bool>(false);
   dem::Random random_;
+  double unit_radius_ = sim_.shape().bounding_radius();
 };
 
 // Fill, settle and discharge (dem_scene.h) with either engine.
@@ -290,6 +288,19 @@ DemSceneResult run_protocol(const DemScene& sc, const DemSceneRun& run, Engine& 
   return res;
 }
 
+// The sizes of the bounding spheres of bodies whose equivalent diameters are drawn from `sizes`:
+// the diameters times `ratio` (the bounding diameter over the equivalent one, the same for every
+// scale), each of the density that gives the body's mass (`density`, which the caller gives the
+// request for uniform and log-normal sizes); a mix keeps its kinds' types.
+dem::SizeDistribution bounding_sphere_sizes(const dem::SizeDistribution& sizes, double ratio, double density) {
+  if (const auto* u = std::get_if<dem::UniformDiameters>(&sizes)) return dem::UniformDiameters{ratio * u->min, ratio * u->max};
+  if (const auto* l = std::get_if<dem::LogNormalDiameters>(&sizes))
+    return dem::LogNormalDiameters{ratio * l->median, l->sigma, ratio * l->min, ratio * l->max};
+  dem::DiscreteMix mix = std::get<dem::DiscreteMix>(sizes);
+  for (dem::ParticleKind& k : mix.kinds) k.diameter *= ratio, k.density = density;
+  return mix;
+}
+
 }  // namespace
 
 DemSceneResult run_dem_scene(const DemScene& sc, const DemSceneRun& run,
@@ -319,25 +330,34 @@ DemSceneResult run_dem_scene(const DemScene& sc, const DemSceneRun& run,
         },
         law);
   }
-  if (d_min != res.max_diameter || rho_min != rho_max)
-    throw std::invalid_argument("non-spherical bodies are poured at one size and density (the insertions ask for "
-                                "diameters " + std::to_string(d_min) + " to " + std::to_string(res.max_diameter) + " m)");
-  // Rigid bodies of equivalent diameter d: the scene's lengths and times are in d, the insertions
-  // pour bounding spheres of the bodies' mass (so that the inserters' and outflows' mass balance
-  // holds), and the shortest contact is that of the shear cell: two bodies meeting at their tips,
-  // 1/m* = 2/m + 2 b^2 / I_1 (b the bounding radius), R* the cross-section radius (the cap).
+  if (rho_min != rho_max)
+    throw std::invalid_argument("non-spherical bodies are poured at one density (the insertions ask for densities " +
+                                std::to_string(rho_min) + " to " + std::to_string(rho_max) + " kg/m^3)");
+  // Rigid bodies of equivalent diameters from d_min up: the scene's lengths and times are in the
+  // largest, the insertions pour bounding spheres of the bodies' mass (so that the inserters' and
+  // outflows' mass balance holds), and the shortest contact is that of the shear cell for the
+  // smallest body (the shape at d_min, the unit of the scales): two bodies meeting at their tips,
+  // 1/m* = 2/m + 2 b^2 / I_1 (b the bounding radius), R* the cross-section radius (the cap). A body
+  // of scale s has mass s^3 m and moments s^5 I, so its contact time (~ m*^(2/5) R*^(-1/5) for
+  // Hertz) and its rotation per step (the spin a contact gives it, ~ b m* v / I_1) grow with s:
+  // the smallest pair is the shortest and the fastest to turn.
   return with_body_shape(run.shape, d_min, [&](const auto& shape) {
     const double rho = rho_min, m = rho * shape.volume(), b = shape.bounding_radius();
     const dem::PrincipalInertia inertia = shape.principal_inertia(rho);
     const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / inertia.moments.x);
     const dem::contact::PresetLaw law = choose_time_step_and_law(sc, run, m_eff, shape.radius, res);
     res.contact_law += std::string(" on ") + std::decay_t<decltype(shape)>::name + "s";
+    const bool sized = d_min != res.max_diameter;
     DemScene bodies = sc;
-    for (dem::InsertionRequest& q : bodies.insertions)
-      q.sizes = dem::DiscreteMix{{{2.0 * b, m / (4.0 / 3.0 * std::numbers::pi * b * b * b), 0}}, {1.0}};
+    const double bounding_density = m / (4.0 / 3.0 * std::numbers::pi * b * b * b);
+    for (dem::InsertionRequest& q : bodies.insertions) {
+      q.sizes = sized ? bounding_sphere_sizes(q.sizes, 2.0 * b / d_min, bounding_density)
+                      : dem::DiscreteMix{{{2.0 * b, bounding_density, 0}}, {1.0}};
+      if (sized) q.density = bounding_density;
+    }
     return std::visit(
         [&](const auto& l) {
-          RigidEngine engine(bodies, run, shape, rho, l, res.time_step, res.max_diameter);
+          RigidEngine engine(bodies, run, shape, rho, l, res.time_step, res.max_diameter, sized);
           return run_protocol(bodies, run, engine, std::move(res), progress);
         },
         law);

@@ -54,9 +54,9 @@ struct DemSceneRun {
   double settle_time = 50.0, discharge_time = 100.0, sample_interval = 1.0;  // sqrt(d/g)
   double exchange_interval = 0.05;          // between insertions and removals, sqrt(d/g)
   int threads = 1;
-  // Spheres, or rigid bodies of this shape with the insertions' (one) diameter as their equivalent
-  // diameter d, poured with random orientations; they touch every kind of wall
-  // (walls/rigid_wall_touches.h, walls/rigid_cone_touches.h).
+  // Spheres, or rigid bodies of this shape with the insertions' diameters as their equivalent
+  // diameters (each body the shape scaled, RigidBodyStore::scale), poured with random orientations;
+  // they touch every kind of wall (walls/rigid_wall_touches.h, walls/rigid_cone_touches.h).
   ParticleShapeSettings shape;
 };
 
@@ -96,7 +96,7 @@ struct DemSceneProgress {
 
 // Throws NumericalInstability (shear_cell.h) when an overlap exceeds 5% of a diameter (of the
 // smallest dimension for rigid bodies) or a velocity is not finite, std::invalid_argument for a
-// scene the engine cannot hold (rigid bodies: several sizes or densities).
+// scene the engine cannot hold (rigid bodies: several densities).
 DemSceneResult run_dem_scene(const DemScene& scene, const DemSceneRun& run,
                              const std::function<void(const DemSceneProgress&)>& progress = {});
 

@@ -1,5 +1,6 @@
 #include "dem_scene_parameters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -116,13 +117,6 @@ double largest_diameter(const cli::ParameterHandler& prm, const dem::SizeDistrib
 dem::SizeDistribution parse_sizes(const cli::ParameterHandler& prm) {
   const double d = prm.get_double("Particles/Equivalent diameter"), rho = prm.get_double("Particles/Density");
   const std::string kind = prm.get("Insertion/Size distribution");
-  if (particle_shape(prm).shape != ParticleShape::sphere) {  // one size: the bodies share one inertia tensor
-    if (kind != "uniform")
-      fail(prm, "Insertion/Size distribution", "must be uniform, with Diameter spread = 0, for non-spherical shapes");
-    if (prm.get_double("Insertion/Diameter spread") != 0.0)
-      fail(prm, "Insertion/Diameter spread", "must be 0 for non-spherical shapes (one size)");
-    return dem::UniformDiameters{d, d};
-  }
   if (kind == "uniform") {
     const double s = prm.get_double("Insertion/Diameter spread");
     return dem::UniformDiameters{d * (1 - s), d * (1 + s)};
@@ -137,6 +131,10 @@ dem::SizeDistribution parse_sizes(const cli::ParameterHandler& prm) {
   if (ds.empty()) fail(prm, "Insertion/Mix diameters", "must list the kinds' diameters (in d) for a mix");
   if (rhos.empty()) rhos.assign(ds.size(), rho);
   if (rhos.size() != ds.size()) fail(prm, "Insertion/Mix densities", "must hold one density per mix diameter");
+  // Rigid bodies of several sizes are one shape scaled (RigidBodyStore::scale), of one density.
+  if (particle_shape(prm).shape != ParticleShape::sphere &&
+      std::any_of(rhos.begin(), rhos.end(), [&](double r) { return r != rhos.front(); }))
+    fail(prm, "Insertion/Mix densities", "must be one density for non-spherical shapes (a mix of sizes only)");
   if (phi.size() != ds.size()) fail(prm, "Insertion/Mix volume fractions", "must hold one fraction per mix diameter");
   double total = 0;
   for (double f : phi) total += f;
@@ -181,7 +179,8 @@ void declare_scene_parameters(cli::ParameterHandler& prm) {
 
   prm.enter_subsection("Insertion");
   prm.declare_entry("Size distribution", "uniform", Pattern::selection({"uniform", "log-normal", "mix"}),
-                    "Diameters of the poured spheres: uniform in d (1 +- spread); log-normal of median d and "
+                    "Diameters (equivalent, for non-spherical shapes: the bodies are the shape scaled) of the poured "
+                    "particles: uniform in d (1 +- spread); log-normal of median d and "
                     "Log-normal sigma, truncated at 3 sigma; or a mix of kinds (Mix ...) given by volume fraction.");
   prm.declare_entry("Diameter spread", "0.1", Pattern::real(0, 0.5, false, true),
                     "Half-width of the uniform distribution relative to d (some spread prevents crystallisation).");

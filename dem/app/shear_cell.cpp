@@ -417,7 +417,7 @@ ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
   Vec3 box_lengths;
   if (resume) {
     run = *resume;
-    bodies = {resume->particles, resume->orientation, resume->angular_momentum, {resume->principal_moments}};
+    bodies = {resume->particles, resume->orientation, resume->angular_momentum, {resume->principal_moments}, {}};
     box_lengths = resume->box_lengths;
   } else {
     dem::RigidPackingRequest request;

@@ -15,18 +15,20 @@ ParticleSample centre_of_mass(const dem::ParticleStore& p, std::size_t k) {
   return s;
 }
 
-// `length` end to end along the axis, caps included.
+// `length` end to end along the axis, caps included, of the unit body: each body's are times its
+// scale (RigidBodyStore::scale), its moments times the scale^5.
 std::vector<ParticleSample> body_samples(const dem::RigidBodyStore& s, ShapeKind shape, double diameter, double length,
                                          int threads) {
   const auto fill = [&](std::size_t first, std::size_t last, std::vector<ParticleSample>& out) {
     for (std::size_t k = first; k < last; ++k) {
       ParticleSample b = centre_of_mass(s.bodies, k);
       b.axis = dem::body_axis(s.orientation[k]);
-      b.axial_inertia = s.inertia.moments.z;
-      b.transverse_inertia = s.inertia.moments.x;
+      const dem::PrincipalInertia inertia = s.inertia_of(k);
+      b.axial_inertia = inertia.moments.z;
+      b.transverse_inertia = inertia.moments.x;
       b.shape = shape;
-      b.diameter = diameter;
-      b.length = length;
+      b.diameter = s.scale_of(k) * diameter;
+      b.length = s.scale_of(k) * length;
       out.push_back(b);
     }
   };

@@ -4,7 +4,10 @@
 
 namespace bagnold::dem {
 
-void RigidBodyStore::add_body(const Vec3& centre, const Quaternion& q, double mass, double bounding_radius) {
+void RigidBodyStore::add_body(const Vec3& centre, const Quaternion& q, double mass, double bounding_radius,
+                              double body_scale) {
+  const bool sized_store = sized() || body_scale != 1.0;
+  if (sized_store && scale.empty()) scale.assign(size(), 1.0);  // the bodies so far, of scale 1
   ParticleStore& p = bodies;
   p.tag.push_back(p.position.size());
   p.position.push_back(centre);
@@ -17,12 +20,13 @@ void RigidBodyStore::add_body(const Vec3& centre, const Quaternion& q, double ma
   p.type.push_back(0);
   orientation.push_back(normalized(q));
   angular_momentum.push_back({});
+  if (sized_store) scale.push_back(body_scale);
 }
 
 // L = I omega = R diag(I_k) R^T omega.
 void RigidBodyStore::set_angular_velocity(std::size_t k, const Vec3& omega) {
   const Vec3 b = rotate_inverse(orientation[k], omega);
-  const Vec3& I = inertia.moments;
+  const Vec3 I = inertia_of(k).moments;
   angular_momentum[k] = rotate(orientation[k], {I.x * b.x, I.y * b.y, I.z * b.z});
   bodies.angular_velocity[k] = omega;
 }
@@ -37,13 +41,18 @@ void RigidBodyStore::reorder(const std::vector<std::uint32_t>& order) {
   }
   orientation = std::move(q);
   angular_momentum = std::move(l);
+  if (sized()) {
+    std::vector<double> sc(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sc[k] = scale[order[k]];
+    scale = std::move(sc);
+  }
 }
 
 double kinetic_energy(const RigidBodyStore& s) {
   double e = 0.0;
   for (std::size_t k = 0; k < s.size(); ++k)
     e += 0.5 * s.bodies.mass[k] * norm2(s.bodies.velocity[k]) +
-         rotational_kinetic_energy(s.orientation[k], s.angular_momentum[k], s.inertia);
+         rotational_kinetic_energy(s.orientation[k], s.angular_momentum[k], s.inertia_of(k));
   return e;
 }
 

@@ -18,8 +18,9 @@ void rigid_body_verlet_first_half(RigidBodyStore& s, const LeesEdwardsBox& box, 
     Vec3& v = p.velocity[i];
     v += (half / p.mass[i]) * p.force[i];
     s.angular_momentum[i] += half * p.torque[i];
-    rotate_freely(s.orientation[i], s.angular_momentum[i], s.inertia, dt);
-    p.angular_velocity[i] = world_angular_velocity(s.orientation[i], s.angular_momentum[i], s.inertia);
+    const PrincipalInertia inertia = s.inertia_of(i);
+    rotate_freely(s.orientation[i], s.angular_momentum[i], inertia, dt);
+    p.angular_velocity[i] = world_angular_velocity(s.orientation[i], s.angular_momentum[i], inertia);
     max_u2 = std::max(max_u2, drift_and_wrap(p.position[i], v, u[i], box, dt));
   }
   list.set_max_displacement_squared(max_u2);
@@ -33,7 +34,7 @@ void rigid_body_verlet_second_half(RigidBodyStore& s, double dt, int threads) {
   for (std::size_t i = 0; i < n; ++i) {
     p.velocity[i] += (half / p.mass[i]) * p.force[i];
     s.angular_momentum[i] += half * p.torque[i];
-    p.angular_velocity[i] = world_angular_velocity(s.orientation[i], s.angular_momentum[i], s.inertia);
+    p.angular_velocity[i] = world_angular_velocity(s.orientation[i], s.angular_momentum[i], s.inertia_of(i));
   }
 }
 

@@ -54,8 +54,8 @@ std::vector<ContactSample> sphere_contact_samples(const dem::ParticleStore& p, c
   return collect_in_index_order<ContactSample>(list.rows(), threads, rows);
 }
 
-// Rigid bodies of one shape: the narrow phase's contact point and normal (glued spheres: the pair's
-// sub-contacts merged).
+// Rigid bodies of one shape, each scaled by its factor (RigidBodyStore::scale): the narrow phase's
+// contact point and normal (glued spheres: the pair's sub-contacts merged).
 template <class Shape, class Law>
 std::vector<ContactSample> rigid_contact_samples(const dem::RigidBodyStore& s, const Shape& shape,
                                                  const dem::LeesEdwardsBox& box, const dem::NeighborList& list,
@@ -71,7 +71,8 @@ std::vector<ContactSample> rigid_contact_samples(const dem::RigidBodyStore& s, c
       for (std::uint32_t k = row_begin[i]; k < row_begin[i + 1]; ++k) {
         const std::uint32_t j = neighbor[k];
         const dem::MinimumImage mim = box.minimum_image(body_i.centre, s.bodies.position[j]);
-        if (dem::norm2(mim.dx) >= reach * reach) continue;
+        const double reach_ij = s.sized() ? s.bodies.radius[i] + s.bodies.radius[j] : reach;
+        if (dem::norm2(mim.dx) >= reach_ij * reach_ij) continue;
         std::copy_n(list.history_data() + std::size_t(k) * h, h, history.data());
         // One sample per pair: the sub-contacts of glued spheres merge into their total force at
         // the force-weighted mean point, along the force-weighted mean normal (the stress is
@@ -81,7 +82,8 @@ std::vector<ContactSample> rigid_contact_samples(const dem::RigidBodyStore& s, c
         double weight = 0.0;
         int sub_contacts = 0;
         dem::for_each_pair_contact<Law>(
-            shape, body_i, dem::posed_body(s, shape, j, body_i.centre - mim.dx), mim, s, shape.radius, dt,
+            shape, body_i, dem::posed_body(s, shape, j, body_i.centre - mim.dx), mim, s,
+            std::min(s.scale_of(i), s.scale_of(j)) * shape.radius, dt,
             history.data(), [&](const dem::RigidPairContact& pc, double* law_history) {
               const Vec3 f = law.evaluate(pc.geometry, law_history).force;
               const double w = dem::norm(f);

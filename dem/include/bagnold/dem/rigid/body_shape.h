@@ -7,6 +7,8 @@
 // the total length (for a spherocylinder including both caps, so AR >= 1 and AR = 1 is a sphere; for
 // a cylinder AR < 1 is a disk). Sizes are given as the equivalent diameter d_eq of the sphere of
 // equal volume, so that stresses normalised by rho d_eq^2 gamma^2 compare across shapes.
+// scaled(s) is the same shape with every length times s (a body of a size spread, rigid_bodies.h):
+// the same kind and aspect ratio, d_eq times s.
 #include <algorithm>
 
 #include "bagnold/dem/quaternion.h"
@@ -40,6 +42,7 @@ struct SpherocylinderBody {
   PrincipalInertia principal_inertia(double density) const;
   double bounding_radius() const { return half_length + radius; }
   double smallest_dimension() const { return 2.0 * radius; }
+  SpherocylinderBody scaled(double s) const { return {s * half_length, s * radius}; }
 
   Posed posed(const Vec3& centre, const Quaternion& q) const { return {centre, body_axis(q), half_length, radius}; }
   static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* /*state*/) {
@@ -76,6 +79,7 @@ struct CylinderBody {
   PrincipalInertia principal_inertia(double density) const;
   double bounding_radius() const;
   double smallest_dimension() const { return std::min(2.0 * radius, 2.0 * half_length); }
+  CylinderBody scaled(double s) const { return {s * half_length, s * radius}; }
 
   Posed posed(const Vec3& centre, const Quaternion& q) const { return {centre, body_axis(q), half_length, radius}; }
   static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* state) {
@@ -124,6 +128,7 @@ struct GluedSphereRodBody {
   PrincipalInertia principal_inertia(double density) const;
   double bounding_radius() const { return half_length + radius; }
   double smallest_dimension() const { return 2.0 * radius; }
+  GluedSphereRodBody scaled(double s) const { return {s * half_length, s * radius, count}; }
   // Sub-contacts of one pair that keep their history: two rods side by side touch through about one
   // sphere pair per sphere, up to two where the contact sits between two spheres.
   int sub_contact_slots() const { return 2 * count + 2; }
@@ -166,6 +171,7 @@ struct SuperquadricBody {
   PrincipalInertia principal_inertia(double density) const;
   double bounding_radius() const;
   double smallest_dimension() const { return 2.0 * std::min(radius, half_length); }
+  SuperquadricBody scaled(double s) const { return {s * half_length, s * radius, blockiness}; }
 
   Posed posed(const Vec3& centre, const Quaternion& q) const { return {centre, q, half_axes(), blockiness}; }
   static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* state) {

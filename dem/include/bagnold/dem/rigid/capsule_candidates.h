@@ -27,6 +27,11 @@
 // 2 M + (|strain change| + |relative height change|) * pair range <= skin. The bound holds for any
 // rotation, however fast: |a - a^0| is the chord of the axis' actual motion, not an estimate of it.
 //
+// Bodies of several sizes (rigid_bodies.h) have capsules scaled by their factors s: the segments
+// are |s| <= s_i h, a pair is kept while D_0 < (s_i + s_j) r + skin, and the bound holds with h and
+// the pair range of the largest body (M with s_max h, pair range 2 s_max R + skin, R the bounding
+// radius); an insertion or a removal renumbers the list and so rebuilds the candidates.
+//
 // The candidates are rebuilt when that sum exceeds the skin, when the neighbour list was rebuilt
 // (its pairs are new), and after invalidate() (the list was renumbered); a checkpoint keeps them
 // (State). A pair is left
@@ -56,39 +61,45 @@ class CapsuleCandidates {
   CapsuleCandidates(BoundingCapsule capsule, double skin, double pair_range)
       : capsule_(capsule), skin_(skin), pair_range_(pair_range) {}
 
-  // `axis` and `displacement`: each body's world-frame axis and non-affine displacement now.
+  // `axis` and `displacement`: each body's world-frame axis and non-affine displacement now;
+  // `scale`: each body's scale factor, or empty where all are 1.
   bool needs_rebuild(const NeighborList& list, const LeesEdwardsBox& box, const std::vector<Vec3>& axis,
-                     const std::vector<Vec3>& displacement) const {
+                     const std::vector<Vec3>& displacement, const std::vector<double>& scale = {}) const {
     if (stale_ || list.builds() != list_builds_ || axis.size() != axis_at_build_.size()) return true;
+    const double largest = scale.empty() ? 1.0 : *std::max_element(scale.begin(), scale.end());
     // M <= max |u - u^0| + h max |a - a^0|: two maxima of squares, no root per body.
     double moved2 = 0.0, turned2 = 0.0;
     for (std::size_t k = 0; k < axis.size(); ++k) {
       moved2 = std::max(moved2, norm2(displacement[k] - displacement_at_build_[k]));
       turned2 = std::max(turned2, norm2(axis[k] - axis_at_build_[k]));
     }
-    const double moved = std::sqrt(moved2) + capsule_.half_length * std::sqrt(turned2);
-    const double affine = std::abs(box.strain() - strain_at_build_) * pair_range_;
-    const double dilation = std::abs(box.lengths().y / height_at_build_ - 1.0) * pair_range_;
+    const double moved = std::sqrt(moved2) + largest * capsule_.half_length * std::sqrt(turned2);
+    const double range = pair_range_ + (largest - 1.0) * (pair_range_ - skin_);
+    const double affine = std::abs(box.strain() - strain_at_build_) * range;
+    const double dilation = std::abs(box.lengths().y / height_at_build_ - 1.0) * range;
     return 2.0 * moved + affine + dilation > skin_;
   }
 
-  // Keeps the pairs of `list` whose capsules are closer than 2 r + skin; ended_contact(k) for each
-  // pair k left out.
+  // Keeps the pairs of `list` whose capsules are closer than (s_i + s_j) r + skin (`scale` as for
+  // needs_rebuild); ended_contact(k) for each pair k left out.
   template <class EndedContact>
   void build(const NeighborList& list, const std::vector<Vec3>& position, const std::vector<Vec3>& axis,
              const LeesEdwardsBox& box, const std::vector<Vec3>& displacement, int threads,
-             EndedContact&& ended_contact) {
+             EndedContact&& ended_contact, const std::vector<double>& scale = {}) {
     const std::size_t n = list.rows();
     const std::uint32_t* row_begin = list.row_begin_data();
     const std::uint32_t* neighbor = list.neighbor_data();
-    const double h = capsule_.half_length, reach = 2.0 * capsule_.radius + skin_;
+    const double h = capsule_.half_length, r = capsule_.radius;
+    const auto s = [&](std::uint32_t k) { return scale.empty() ? 1.0 : scale[k]; };
     std::vector<std::uint8_t> kept(list.pairs());
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i)
       for (std::uint32_t k = row_begin[i]; k < row_begin[i + 1]; ++k) {
         const std::uint32_t j = neighbor[k];
         const Vec3 x_j = position[i] - box.minimum_image(position[i], position[j]).dx;
-        const shapes::SegmentParameters st = shapes::segment_closest_points(position[i], axis[i], h, x_j, axis[j], h);
+        const double s_i = s(std::uint32_t(i)), s_j = s(j), reach = (s_i + s_j) * r + skin_;
+        const shapes::SegmentParameters st =
+            shapes::segment_closest_points(position[i], axis[i], s_i * h, x_j, axis[j], s_j * h);
         kept[k] = norm2((position[i] + st.s * axis[i]) - (x_j + st.t * axis[j])) < reach * reach;
       }
     row_begin_.assign(n + 1, 0);

@@ -7,7 +7,8 @@
 // by the shape's narrow-phase state (the cylinder's tracked direction), or the sub-contact slots of
 // glued spheres (pair_contacts.h). The pair loop visits the pairs of it whose bounding capsules can
 // touch (capsule_candidates.h), rebuilt before the forces when the bodies have moved or turned too
-// far, with the list's skin.
+// far, with the list's skin. Bodies of several sizes (RigidBodyStore::scale) take the loop compiled
+// for them; the caller chooses the time step from the smallest body.
 //
 // Order::spatial puts the bodies in spatial order at every rebuild, as the spheres are
 // (sphere_simulation.h), so that the pair loop's reads of each neighbour hit the cache; body indices
@@ -115,17 +116,29 @@ class RigidBodySimulation {
   void compute_forces(bool gather, double time) {
     find_axes();
     const std::vector<Vec3>& u = list_.nonaffine_displacement();
-    if (candidates_.needs_rebuild(list_, box_, axis_, u))
-      candidates_.build(list_, state_.bodies.position, axis_, box_, u, threads_, [this](std::uint32_t k) {
-        end_pair_contacts<Law>(shape_, list_.history_data() + std::size_t(k) * std::size_t(list_.history_size()));
-      });
-    if (gather)
-      compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, axis_.data(), box_, list_, candidates_, law_, dt_,
-                                                     threads_, scratch_, &sums_);
+    const std::vector<double>& scale = state_.scale;
+    if (candidates_.needs_rebuild(list_, box_, axis_, u, scale))
+      candidates_.build(
+          list_, state_.bodies.position, axis_, box_, u, threads_,
+          [this](std::uint32_t k) {
+            end_pair_contacts<Law>(shape_, list_.history_data() + std::size_t(k) * std::size_t(list_.history_size()));
+          },
+          scale);
+    if (state_.sized())
+      pair_forces<true>(gather);
     else
-      compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, axis_.data(), box_, list_, candidates_, law_,
-                                                      dt_, threads_, scratch_, nullptr);
+      pair_forces<false>(gather);
     for (auto& f : external_forces_) f(state_, time);
+  }
+
+  template <bool sized>
+  void pair_forces(bool gather) {
+    if (gather)
+      compute_rigid_contact_forces<Shape, Law, true, sized>(state_, shape_, axis_.data(), box_, list_, candidates_,
+                                                            law_, dt_, threads_, scratch_, &sums_);
+    else
+      compute_rigid_contact_forces<Shape, Law, false, sized>(state_, shape_, axis_.data(), box_, list_, candidates_,
+                                                             law_, dt_, threads_, scratch_, nullptr);
   }
 
   RigidBodyStore state_;

@@ -11,6 +11,11 @@
 // The contacts of each pair (one for convex shapes, sphere-pair sub-contacts for glued spheres, each
 // with its lever arms, effective mass and capped effective radius) are pair_contacts.h, shared with
 // the samplers that re-evaluate contacts. `contacts` counts sub-contacts.
+//
+// Bodies of several sizes (`sized`, rigid_bodies.h) are posed from the shape scaled by each body's
+// factor; a pair's bounding spheres reach the sum of the bodies' bounding radii, and its effective
+// radius cap and overlap scale are those of the smaller body. One size compiles to the loop with
+// the shape's own dimensions, so that it pays nothing for the feature.
 #include <algorithm>
 
 #include "bagnold/dem/contact/law.h"
@@ -22,7 +27,7 @@
 
 namespace bagnold::dem {
 
-template <class Shape, class Law, bool gather>
+template <class Shape, class Law, bool gather, bool sized = false>
 void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const Vec3* axis,
                                   const LeesEdwardsBox& box, NeighborList& list, const CapsuleCandidates& candidates,
                                   const Law& law, double dt, int threads, ForceScratch& scratch, ContactSums* sums) {
@@ -37,12 +42,19 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const V
   const double r_eff_cap = shape.radius;
   const double smallest = shape.smallest_dimension();
   const double reach = 2.0 * shape.bounding_radius();
+  const double* scale = s.scale.data();
+  const auto shape_of = [&](std::uint32_t k) {
+    if constexpr (sized)
+      return shape.scaled(scale[k]);
+    else
+      return shape;
+  };
 
   for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, [&](std::uint32_t i, const BlockAccumulator& F,
                                                                           const BlockAccumulator& T,
                                                                           ContactSums& local) {
     const Quaternion* q = s.orientation.data();
-    const PosedBody<Shape> body_i{p.position[i], posed_along(shape, p.position[i], axis[i], q[i]), i};
+    const PosedBody<Shape> body_i{p.position[i], posed_along(shape_of(i), p.position[i], axis[i], q[i]), i};
     Vec3 fi{}, ti{};
     for (std::uint32_t c = row_begin[i]; c < row_begin[i + 1]; ++c) {
       // The history of the candidate `ahead` places on is requested now. The candidates are a
@@ -57,14 +69,16 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const V
       const std::uint32_t k = pair[c], j = neighbor[k];
       const MinimumImage mim = box.minimum_image(body_i.centre, p.position[j]);
       double* hk = history + std::size_t(k) * h;
-      if (norm2(mim.dx) >= reach * reach) {  // bounding spheres apart: no contact, no tracking
+      const double reach_ij = sized ? p.radius[i] + p.radius[j] : reach;
+      if (norm2(mim.dx) >= reach_ij * reach_ij) {  // bounding spheres apart: no contact, no tracking
         clear_pair_history<Law>(shape, hk);
         continue;
       }
       const Vec3 centre_j = body_i.centre - mim.dx;  // j at the nearest image of its centre
-      const PosedBody<Shape> body_j{centre_j, posed_along(shape, centre_j, axis[j], q[j]), j};
+      const PosedBody<Shape> body_j{centre_j, posed_along(shape_of(j), centre_j, axis[j], q[j]), j};
+      const double smaller = sized ? std::min(scale[i], scale[j]) : 1.0;
       const PairContactIssues issues = for_each_pair_contact<Law>(
-          shape, body_i, body_j, mim, s, r_eff_cap, dt, hk,
+          shape, body_i, body_j, mim, s, sized ? smaller * r_eff_cap : r_eff_cap, dt, hk,
           [&](const RigidPairContact& pc, double* law_history) {
             const Vec3 bi = pc.lever_i, bj = pc.lever_j;
             const contact::ContactForce c = law.evaluate(pc.geometry, law_history);
@@ -77,7 +91,7 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const V
               // of -F_on_body (x) (c - x_body) = F (x) (b_j - b_i), the pair form F (x) (x_i - x_j).
               local.virial.add_outer(c.force, bj - bi);
               ++local.contacts;
-              local.max_overlap_ratio = std::max(local.max_overlap_ratio, pc.geometry.overlap / smallest);
+              local.max_overlap_ratio = std::max(local.max_overlap_ratio, pc.geometry.overlap / (sized ? smaller * smallest : smallest));
               local.max_approach_speed = std::max(local.max_approach_speed, -pc.geometry.normal_velocity);
             }
           });

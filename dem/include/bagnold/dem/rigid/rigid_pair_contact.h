@@ -18,7 +18,8 @@
 // R* at the cross-section radius r of the bodies, the value of two sides crossing at right angles:
 // the stiffness is then continuous as a crossing angle closes to parallel, bounded (so the time
 // step chosen from R* = r resolves every contact) and of the right order for the width of a real
-// line contact. See RigidBodySimulation for the time step.
+// line contact. Bodies of different sizes take the cap of the smaller (the caller's r_eff_cap). See
+// RigidBodySimulation for the time step.
 #include <algorithm>
 #include <optional>
 
@@ -42,7 +43,7 @@ struct PosedBody {
 
 template <class Shape>
 PosedBody<Shape> posed_body(const RigidBodyStore& s, const Shape& shape, std::uint32_t k, const Vec3& centre) {
-  return {centre, shape.posed(centre, s.orientation[k]), k};
+  return {centre, (s.sized() ? shape.scaled(s.scale[k]) : shape).posed(centre, s.orientation[k]), k};
 }
 
 struct RigidPairContact {
@@ -68,8 +69,8 @@ RigidPairContact rigid_pair_contact(const shapes::ShapeContact& sc, const PosedB
   g.overlap = sc.overlap;
   g.r_eff = std::min(sc.r_eff, r_eff_cap);
   g.m_eff = 1.0 / (1.0 / p.mass[i.index] + 1.0 / p.mass[j.index] +
-                   inverse_inertia_quadratic_form(s.orientation[i.index], s.inertia, ni) +
-                   inverse_inertia_quadratic_form(s.orientation[j.index], s.inertia, nj));
+                   inverse_inertia_quadratic_form(s.orientation[i.index], s.inertia_of(i.index), ni) +
+                   inverse_inertia_quadratic_form(s.orientation[j.index], s.inertia_of(j.index), nj));
   const Vec3 &w_i = p.angular_velocity[i.index], &w_j = p.angular_velocity[j.index];
   Vec3 vc = (p.velocity[i.index] + cross(w_i, c.lever_i)) - (p.velocity[j.index] + cross(w_j, c.lever_j));
   vc.x += mim.velocity_shift;

@@ -27,7 +27,7 @@ contact::ContactForce add_rigid_wall_contact(RigidBodyStore& s, std::size_t i, c
   g.normal = c.normal;
   g.overlap = c.overlap;
   g.r_eff = std::min(c.r_eff, r_cap);
-  g.m_eff = 1.0 / (1.0 / p.mass[i] + inverse_inertia_quadratic_form(s.orientation[i], s.inertia, cross(b, c.normal)));
+  g.m_eff = 1.0 / (1.0 / p.mass[i] + inverse_inertia_quadratic_form(s.orientation[i], s.inertia_of(i), cross(b, c.normal)));
   const Vec3 vc = p.velocity[i] + cross(p.angular_velocity[i], b) - wall_velocity;
   const contact::ContactForce f = evaluate_wall_contact(law, g, vc, p.angular_velocity[i] - wall_spin, dt, history);
   p.force[i] += f.force;

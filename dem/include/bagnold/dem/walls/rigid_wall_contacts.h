@@ -19,6 +19,9 @@
 // torque, in the same order (wall by wall, in each wall the features in order) whatever the number
 // of threads; the history is attached serially in between; the walls' loads are summed serially in
 // body order. Trajectories and loads are bitwise the same for every thread count.
+//
+// Bodies of several sizes (RigidBodyStore::scale) touch as their scaled shapes, within their own
+// bounding radii, with the cap and the overlap scale of their own cross-section.
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -59,12 +62,14 @@ class RigidWallContacts {
   void apply(RigidBodyStore& s, double dt, double t) {
     place_walls(walls_, t, placed_);
     const double smallest = shape_.smallest_dimension();
+    const bool sized = s.sized();
     evaluate_wall_contacts(
         s.size(), threads_, walls_.size(), history_, scratch_,
         [&](std::size_t first, std::size_t last, std::vector<Pending>& out) { find_touches(s, first, last, out); },
         [&](std::vector<Pending>& block) { attach_history(s.bodies, block); },
         [&](const Pending& c) { return add_contact(s, c, dt, t); },
-        [&](const Pending& c) { return c.contact.overlap / smallest; }, loads_);
+        [&](const Pending& c) { return c.contact.overlap / (sized ? s.scale[c.particle] * smallest : smallest); },
+        loads_);
   }
 
   const std::vector<Wall>& walls() const { return walls_; }
@@ -86,12 +91,15 @@ class RigidWallContacts {
   // The touches of bodies [first, last), wall by wall.
   void find_touches(const RigidBodyStore& s, std::size_t first, std::size_t last, std::vector<Pending>& out) const {
     out.clear();
-    const double reach = shape_.bounding_radius();
+    const double unit_reach = shape_.bounding_radius();
+    const bool sized = s.sized();
     for (std::size_t w = 0; w < placed_.size(); ++w)
       std::visit(
           [&](const auto& wall) {
             for (std::size_t i = first; i < last; ++i) {
               const Vec3& x = s.bodies.position[i];
+              const Shape shape = sized ? shape_.scaled(s.scale[i]) : shape_;
+              const double reach = sized ? s.bodies.radius[i] : unit_reach;
               const auto push = [&](std::uint32_t feature, const shapes::ShapeContact& c) {
                 out.push_back({std::uint32_t(i), std::uint32_t(w), feature, c, nullptr, {}});
               };
@@ -101,7 +109,7 @@ class RigidWallContacts {
                 const WallMotion& motion = wall.motion;
                 const Vec3 x0 = motion.pivot + motion.rotate(x - motion.pivot_at(wall.t), -wall.t);
                 const Quaternion q0 = motion.rotation(-wall.t) * s.orientation[i];
-                rigid_touches(*wall.mesh, shape_.posed(x0, q0), reach, [&](std::uint32_t f, shapes::ShapeContact c) {
+                rigid_touches(*wall.mesh, shape.posed(x0, q0), reach, [&](std::uint32_t f, shapes::ShapeContact c) {
                   c.normal = motion.rotate(c.normal, wall.t);
                   c.point = motion.place(c.point, wall.t);
                   push(f, c);
@@ -114,9 +122,9 @@ class RigidWallContacts {
                 }
                 const auto touched = [&](int k, const shapes::ShapeContact& c) { push(std::uint32_t(k), c); };
                 if constexpr (std::is_same_v<W, PlaneWall>)
-                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), touched);
+                  rigid_touches(wall, shape.posed(x, s.orientation[i]), touched);
                 else  // rectangles and cone walls: edges and rims within the bounding radius
-                  rigid_touches(wall, shape_.posed(x, s.orientation[i]), reach, touched);
+                  rigid_touches(wall, shape.posed(x, s.orientation[i]), reach, touched);
               }
             }
           },
@@ -147,7 +155,7 @@ class RigidWallContacts {
   WallContactLoad add_contact(RigidBodyStore& s, const Pending& c, double dt, double t) const {
     const WallMotion& motion = walls_[c.wall].motion;
     const shapes::ShapeContact& sc = c.contact;
-    const contact::ContactForce f = add_rigid_wall_contact(s, c.particle, sc, shape_.radius, law_,
+    const contact::ContactForce f = add_rigid_wall_contact(s, c.particle, sc, s.scale_of(c.particle) * shape_.radius, law_,
                                                            motion.surface_velocity(sc.point, t),
                                                            motion.angular_velocity, dt, c.history);
     return wall_contact_load(f.force, f.rolling_torque, sc.point, motion.pivot_at(t));
