@@ -385,6 +385,7 @@ void write_checkpoint(const std::filesystem::path& path, const ShearCellState& s
       f.write_matrix("/rigid/orientation", q.data(), st.orientation.size(), 4);
       write_vectors(f, "/rigid/angular_momentum", st.angular_momentum);
       write_vectors(f, "/rigid/principal_moments", {st.principal_moments});
+      if (!st.scale.empty()) f.write("/rigid/scale", st.scale, "1");
     }
     write_vectors(f, "/box/lengths", {st.box_lengths});
     f.write("/box/offset", st.box_offset, "m");
@@ -467,6 +468,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     if (st.angular_momentum.size() != n || moments.size() != 1)
       throw std::runtime_error(where + "the rigid-body columns do not fit the particles");
     st.principal_moments = moments[0];
+    if (f.exists("/rigid/scale")) {  // bodies of several sizes; older checkpoints hold one size
+      st.scale = f.doubles("/rigid/scale");
+      if (st.scale.size() != n) throw std::runtime_error(where + "/rigid/scale does not hold one scale per body");
+    }
   }
   const std::vector<Vec3> lengths = vectors_of(f.doubles("/box/lengths"), "box lengths");
   if (lengths.size() != 1) throw std::runtime_error(where + "/box/lengths is not one 3-vector");

@@ -7,6 +7,7 @@
 //   /particles/{position, velocity, angular_velocity, force, torque (N x 3), radius, mass, inertia,
 //               type, tag (N)}
 //   /rigid/{orientation (N x 4, w x y z), angular_momentum (N x 3), principal_moments (3)}   rigid bodies
+//   /rigid/scale (N)   rigid bodies of several sizes (RigidBodyStore::scale); absent: one size
 //   /box/{lengths (3), offset, strain}
 //   /neighbors/{row_begin, neighbor, history, displacement (N x 3), max_displacement2,
 //               strain_at_build, height_at_build, pair_range, builds}

@@ -39,24 +39,33 @@ void declare_homogenize_parameters(cli::ParameterHandler& prm) {
 namespace {
 
 // The particles' volume as the run sums it (shear_cell.cpp): spheres from their radii, bodies of
-// one shape as many times its volume.
+// one shape as many times its volume, or, of several sizes, its volume times each scale cubed.
 double solid_volume(const ShearCellSettings& s, const SavedSnapshot& snapshot) {
   const double n = double(snapshot.particles.size());
+  double unit = 0.0;
   switch (s.shape) {
     case ParticleShape::spherocylinder:
-      return n * dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio).volume();
+      unit = dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio).volume();
+      break;
     case ParticleShape::cylinder:
-      return n * dem::CylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio).volume();
+      unit = dem::CylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio).volume();
+      break;
     case ParticleShape::glued_spheres:
-      return n * glued_sphere_rod(s).volume();
+      unit = glued_sphere_rod(s).volume();
+      break;
     case ParticleShape::superquadric:
-      return n * superquadric_body(s).volume();
+      unit = superquadric_body(s).volume();
+      break;
     default: {
       double v = 0.0;
       for (double r : snapshot.radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
       return v;
     }
   }
+  if (snapshot.scale.empty()) return n * unit;
+  double v = 0.0;
+  for (double k : snapshot.scale) v += k * k * k * unit;
+  return v;
 }
 
 }  // namespace

@@ -70,9 +70,11 @@ void ParticleSnapshotWriter::write_snapshot_file(const ShearCellState& st, std::
     f.write_matrix("/torque", flatten(p.torque).data(), n, 3, "N m");
     f.write("/radius", p.radius, "m");
     f.attribute("/radius", "definition", st.rigid() ? "bounding-sphere radius" : "sphere radius");
-    std::vector<double> diameter(n, shape_.diameter);
+    // Rigid bodies of several sizes: each the shape scaled by its factor (RigidBodyStore::scale).
+    std::vector<double> diameter(n, shape_.diameter), length(n, shape_.length);
     if (!st.rigid())
       for (std::size_t i = 0; i < n; ++i) diameter[i] = 2.0 * p.radius[i];
+    for (std::size_t i = 0; i < st.scale.size(); ++i) diameter[i] *= st.scale[i], length[i] *= st.scale[i];
     f.write("/diameter", diameter, "m");
     f.write("/tag", p.tag);
     f.write("/type", p.type);
@@ -88,7 +90,8 @@ void ParticleSnapshotWriter::write_snapshot_file(const ShearCellState& st, std::
       f.attribute("/orientation", "definition", "unit quaternion w, x, y, z rotating the body frame to the world");
       f.write_matrix("/axis", flatten(axis).data(), n, 3, "1");
       f.attribute("/axis", "definition", "symmetry axis (body e_z) in the world frame: rod axis or disk normal");
-      f.write("/length", std::vector<double>(n, shape_.length), "m");
+      f.write("/length", length, "m");
+      if (!st.scale.empty()) f.write("/scale", st.scale, "1");
       f.write_matrix("/principal_moments", &st.principal_moments.x, 3, 1, "kg m^2");
       f.attribute("/principal_moments", "definition", "moments of inertia about the body axes x, y, z (z the symmetry axis)");
     } else {

@@ -4,7 +4,8 @@
 //                            radius, diameter, tag, type, mass (N); for spheres moment_of_inertia (N),
 //                            for rigid bodies orientation (N x 4, the quaternion w x y z, body -> world),
 //                            axis (N x 3, the symmetry axis: the rod axis or the disk normal), length (N)
-//                            and principal_moments (3); box_lengths, box_offset; attributes step, strain,
+//                            and principal_moments (3, of scale 1), of several sizes scale (N: diameter
+//                            and length are each body's); box_lengths, box_offset; attributes step, strain,
 //                            time, shape and provenance; with contacts (Output/Snapshot contacts)
 //                            /contacts/{count, tags (N_c x 2), point, normal, force, branch_i, branch_j,
 //                            branch (N_c x 3)}, what `bagnold homogenize` reads back.

@@ -77,8 +77,10 @@ SavedSnapshot read_saved_snapshot(const fs::path& file) {
     axis = vectors(r, "/axis", n, file);
     diameter = r.doubles("/diameter");
     length = r.doubles("/length");
+    if (r.exists("/scale")) s.scale = r.doubles("/scale");
   }
-  if (mass.size() != n || inertia.size() != (sphere ? n : 3) || (!sphere && (diameter.size() != n || length.size() != n)))
+  if (mass.size() != n || inertia.size() != (sphere ? n : 3) || (!sphere && (diameter.size() != n || length.size() != n)) ||
+      !(s.scale.empty() || s.scale.size() == n))
     throw std::runtime_error(file.string() + ": particle columns of different lengths");
   s.particles.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -93,8 +95,9 @@ SavedSnapshot read_saved_snapshot(const fs::path& file) {
       p.length = p.diameter = 2.0 * s.radius[k];
     } else {
       p.axis = axis[k];
-      p.axial_inertia = inertia[2];
-      p.transverse_inertia = inertia[0];
+      const double s5 = s.scale.empty() ? 1.0 : std::pow(s.scale[k], 5);  // the moments are of scale 1
+      p.axial_inertia = s5 * inertia[2];
+      p.transverse_inertia = s5 * inertia[0];
       p.diameter = diameter[k];
       p.length = length[k];
     }

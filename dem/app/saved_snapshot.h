@@ -18,6 +18,7 @@ struct SavedSnapshot {
   std::filesystem::path file;
   std::vector<homogenization::ParticleSample> particles;
   std::vector<double> radius;  // m (spheres: what their volume is summed from)
+  std::vector<double> scale;   // rigid bodies of several sizes: each body's factor; empty: one size
   bool has_contacts = false;   // written with Output/Snapshot contacts
   std::vector<homogenization::ContactSample> contacts;
   dem::Vec3 box_lengths;

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 #include <sys/resource.h>
 
@@ -93,6 +94,7 @@ void capture_simulation(const Simulation& sim, bool with_neighbors, ShearCellSta
     st.orientation = sim.state().orientation;
     st.angular_momentum = sim.state().angular_momentum;
     st.principal_moments = sim.state().inertia.moments;
+    st.scale = sim.state().scale;
   }
   st.box_lengths = sim.box().lengths();
   st.box_offset = sim.box().offset();
@@ -120,6 +122,7 @@ void restore_simulation(const ShearCellState& st, Simulation& sim) {
     sim.state().bodies = st.particles;
     sim.state().orientation = st.orientation;
     sim.state().angular_momentum = st.angular_momentum;
+    sim.state().scale = st.scale;
     sim.restore(box, st.neighbors, st.steps, st.candidates);
   } else {
     sim.particles() = st.particles;
@@ -408,7 +411,7 @@ ShearCellResult run_spheres(const ShearCellSettings& s, const ShearCellHooks& ho
 // radius r (rigid_contact_force_loop.h), the largest any contact uses, and the smallest effective
 // mass, that of a tip-to-tip impact with both lever arms (the bounding radius b) perpendicular to
 // the normal, 1/m* = 2/m + 2 b^2/I_perp. Initial orientations are isotropic (the packing's), spins
-// those of the mean flow.
+// those of the mean flow. A size spread scales each body (RigidBodyStore::scale).
 template <class Shape>
 ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape, const ShearCellHooks& hooks,
                                  const ShearCellState* resume) {
@@ -417,7 +420,8 @@ ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
   Vec3 box_lengths;
   if (resume) {
     run = *resume;
-    bodies = {resume->particles, resume->orientation, resume->angular_momentum, {resume->principal_moments}, {}};
+    bodies = {resume->particles, resume->orientation, resume->angular_momentum, {resume->principal_moments},
+              resume->scale};
     box_lengths = resume->box_lengths;
   } else {
     dem::RigidPackingRequest request;
@@ -428,6 +432,7 @@ ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
     request.seed = s.seed;
     request.threads = s.threads;
     request.start = s.packing_start;
+    request.size_spread = s.size_spread;
     dem::RigidPacking packing = dem::generate_rigid_packing(shape, request);
     bodies = std::move(packing.bodies);
     box_lengths = packing.box_lengths;
@@ -438,9 +443,23 @@ ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
 
   ShearCellResult result;
   result.shear_rate = s.shear_rate;
-  const double m = s.material.density * shape.volume(), b = shape.bounding_radius();
-  const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / bodies.inertia.moments.x);
-  const dem::contact::PresetLaw law = choose_time_step_and_law(s, m_eff, shape.radius, run.initial_box_height, result);
+  // With a size spread the smallest body, the shape scaled by 1 - spread (mass s^3, moments s^5),
+  // has the shortest contact; the shape itself for one size.
+  const double s_min = 1.0 - s.size_spread;
+  const Shape smallest = shape.scaled(s_min);
+  const double m = s.material.density * smallest.volume(), b = smallest.bounding_radius();
+  const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / (std::pow(s_min, 5) * bodies.inertia.moments.x));
+  const dem::contact::PresetLaw law =
+      choose_time_step_and_law(s, m_eff, smallest.radius, run.initial_box_height, result);
+  // Summed in tag order, so that a resumed run (its bodies in the checkpoint's order) has the same.
+  double solid_volume = double(s.number) * shape.volume();
+  if (bodies.sized()) {
+    std::vector<std::pair<std::uint64_t, double>> by_tag;
+    for (std::size_t k = 0; k < bodies.size(); ++k) by_tag.emplace_back(bodies.bodies.tag[k], bodies.scale[k]);
+    std::sort(by_tag.begin(), by_tag.end());
+    solid_volume = 0.0;
+    for (const auto& [tag, k] : by_tag) solid_volume += k * k * k * shape.volume();
+  }
   result.contact_law += std::string(" on ") + Shape::name + "s";
   return std::visit(
       [&](const auto& l) {
@@ -448,7 +467,7 @@ ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
                                      result.time_step, s.neighbor_skin * s.diameter, s.threads);
         if (resume) restore_simulation(*resume, sim);
         release_simulation(run);
-        return run_steady_shear(s, sim, double(s.number) * shape.volume(), std::move(result), run, hooks);
+        return run_steady_shear(s, sim, solid_volume, std::move(result), run, hooks);
       },
       law);
 }

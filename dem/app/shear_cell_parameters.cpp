@@ -27,7 +27,8 @@ void declare_shear_cell_parameters(cli::ParameterHandler& prm) {
   prm.declare_entry("Equivalent diameter", "1e-3", Pattern::real(0, inf, true),
                     "Diameter of the sphere of equal volume (the mean diameter for a size spread).", "m");
   prm.declare_entry("Size spread", "0", Pattern::real(0, 0.5, false, true),
-                    "Relative half-width s of a uniform diameter distribution d (1 +- s); 0 for monodisperse.");
+                    "Relative half-width s of a uniform diameter distribution d (1 +- s); 0 for monodisperse. "
+                    "Non-spherical bodies are the shape scaled (equivalent diameter d (1 +- s)).");
   prm.declare_entry("Density", "2500", Pattern::real(0, inf, true), "Material density of the particles.", "kg/m^3");
   prm.declare_entry("Number", "1000", Pattern::integer(2, 100'000'000), "Number of particles in the cell.");
   prm.leave_subsection();
@@ -113,8 +114,6 @@ ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) 
   s.spheres_per_particle = shape.spheres_per_particle;
   s.blockiness = shape.blockiness;
   s.size_spread = prm.get_double("Particles/Size spread");
-  if (s.shape != ParticleShape::sphere && s.size_spread != 0.0)
-    fail("Particles/Size spread", prm.get("Particles/Size spread"), "must be 0 for non-spherical shapes");
   s.material.density = prm.get_double("Particles/Density");
   s.number = std::size_t(prm.get_integer("Particles/Number"));
 
@@ -159,8 +158,9 @@ ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) 
 
   // The periodic box must exceed twice the pair range 2 d_max + skin in every direction, so that
   // each pair has one nearest image.
-  // d_max: the largest diameter, of the bounding sphere for non-spherical shapes.
-  double d_max = s.diameter * (1.0 + s.size_spread);
+  // d_max: the largest diameter, of the bounding sphere for non-spherical shapes (each body the
+  // shape scaled by its diameter over d).
+  double d_max = s.diameter;
   if (s.shape == ParticleShape::spherocylinder)
     d_max = 2.0 * dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio).bounding_radius();
   if (s.shape == ParticleShape::cylinder)
@@ -169,6 +169,7 @@ ShearCellSettings parse_shear_cell_parameters(const cli::ParameterHandler& prm) 
     d_max = 2.0 * glued_sphere_rod(s).bounding_radius();
   if (s.shape == ParticleShape::superquadric)
     d_max = 2.0 * superquadric_body(s).bounding_radius();
+  d_max *= 1.0 + s.size_spread;
   const double volume = double(s.number) * std::numbers::pi / 6.0 * std::pow(s.diameter, 3) *
                         (1.0 + s.size_spread * s.size_spread) / s.solid_fraction;
   const double scale = std::cbrt(volume / (s.box_aspect.x * s.box_aspect.y * s.box_aspect.z));

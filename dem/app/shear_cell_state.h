@@ -25,7 +25,8 @@ struct ShearCellState {
   dem::ParticleStore particles;                // spheres, or the rigid bodies' centre-of-mass columns
   std::vector<dem::Quaternion> orientation;    // rigid bodies only: body -> world
   std::vector<Vec3> angular_momentum;          // rigid bodies only: world frame, kg m^2/s
-  Vec3 principal_moments;                      // rigid bodies only: body frame, kg m^2
+  Vec3 principal_moments;                      // rigid bodies only: body frame, kg m^2 (of scale 1)
+  std::vector<double> scale;                   // rigid bodies of several sizes: each body's; else empty
   Vec3 box_lengths;                            // m
   double box_offset = 0, box_strain = 0;       // Lees-Edwards image offset (m) and accumulated strain
   dem::NeighborList::State neighbors;          // pairs, contact history and rebuild bookkeeping

@@ -3,7 +3,8 @@
 // velocities, spins, forces, contact history, time series, averages and the microstructure, whose
 // averages take in the samples before the checkpoint), for frictional spheres
 // under the pressure servo and for cylinders (whose contact history also carries the narrow
-// phase's tracked direction; at one thread, as rods are slow), the spheres at two threads.
+// phase's tracked direction; at one thread, as rods are slow), the spheres at two threads; and for
+// cylinders of a size spread, whose scales the checkpoint keeps.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -92,15 +93,18 @@ void expect_same_particles(const ShearCellState& a, const ShearCellState& b) {
   EXPECT_TRUE(bitwise_equal(a.particles.tag, b.particles.tag));
   EXPECT_TRUE(bitwise_equal(a.orientation, b.orientation));
   EXPECT_TRUE(bitwise_equal(a.angular_momentum, b.angular_momentum));
+  EXPECT_TRUE(bitwise_equal(a.scale, b.scale));
   EXPECT_EQ(a.box_lengths.y, b.box_lengths.y);
   EXPECT_EQ(a.box_offset, b.box_offset);
 }
 
-void expect_resume_is_bitwise(ParticleShape shape) {
-  const ShearCellSettings s = small_cell(shape);
+void expect_resume_is_bitwise(ParticleShape shape, double size_spread = 0.0) {
+  ShearCellSettings s = small_cell(shape);
+  s.size_spread = size_spread;
   Recorded straight;
   const ShearCellResult r0 = run(s, straight);
   ASSERT_GE(straight.checkpoints.size(), 3u);
+  EXPECT_EQ(straight.checkpoints[1].scale.size(), size_spread > 0.0 ? s.number : 0u);
 
   // Resume from the second checkpoint, through the file.
   const ShearCellState& middle = straight.checkpoints[1];
@@ -118,6 +122,7 @@ void expect_resume_is_bitwise(ParticleShape shape) {
   EXPECT_EQ(loaded.parameters, prov.parameters);
   EXPECT_EQ(loaded.start_time, prov.start_time);
   EXPECT_TRUE(bitwise_equal(loaded.state.neighbors.history, middle.neighbors.history));
+  EXPECT_TRUE(bitwise_equal(loaded.state.scale, middle.scale));
   const MicrostructureRecords &saved = middle.microstructure, &read = loaded.state.microstructure;
   ASSERT_EQ(read.snapshots.size(), saved.snapshots.size());
   EXPECT_EQ(read.snapshots.back().oriented_particles, saved.snapshots.back().oriented_particles);
@@ -167,6 +172,9 @@ TEST(CheckpointRestart, CylindersResumeBitwise) { expect_resume_is_bitwise(Parti
 // Superquadrics warm-start their midway point, and the capsule candidates decide which pairs refresh
 // it: the checkpoint keeps the candidates, so the resumed run refreshes the same ones.
 TEST(CheckpointRestart, SuperquadricsResumeBitwise) { expect_resume_is_bitwise(ParticleShape::superquadric); }
+
+// Cylinders of sizes d (1 +- 0.2): each body the shape scaled, the scales kept by the checkpoint.
+TEST(CheckpointRestart, SizedCylindersResumeBitwise) { expect_resume_is_bitwise(ParticleShape::cylinder, 0.2); }
 
 TEST(CheckpointRestart, ResumingSpheresAsRodsIsRefused) {
   Recorded straight;

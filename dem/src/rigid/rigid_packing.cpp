@@ -19,10 +19,12 @@ constexpr double rsa_fraction = 0.25;
 constexpr int nematic_spin_rounds = 200;     // RigidPackingStart::nematic (rigid_packing.h)
 constexpr double nematic_spin_turn = 0.5;    // rad
 
+// `scales`: of each body, or empty for one size.
 template <class Shape>
-RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number, double density, const Vec3& L,
-                                          RigidPackingStart start, Random& rng) {
-  const double reach = 2.0 * shape.bounding_radius();
+RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number, const std::vector<double>& scales,
+                                          double density, const Vec3& L, RigidPackingStart start, Random& rng) {
+  const double largest = scales.empty() ? 1.0 : *std::max_element(scales.begin(), scales.end());
+  const double reach = 2.0 * largest * shape.bounding_radius();
   const int nx = std::max(1, int(L.x / reach)), ny = std::max(1, int(L.y / reach)), nz = std::max(1, int(L.z / reach));
   std::vector<std::vector<std::uint32_t>> grid(std::size_t(nx) * ny * nz);
   const auto cell = [&](int cx, int cy, int cz) -> auto& {
@@ -32,13 +34,15 @@ RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number
   const LeesEdwardsBox box(L, 0.0);
   RigidBodyStore s;
   s.inertia = shape.principal_inertia(density);
-  const double mass = density * shape.volume();
   for (std::size_t k = 0; k < number; ++k) {
+    const double s_k = scales.empty() ? 1.0 : scales[k];
+    const Shape shape_k = scales.empty() ? shape : shape.scaled(s_k);
+    const double mass = density * shape_k.volume();
     bool placed = false;
     for (int attempt = 0; attempt < 200'000 && !placed; ++attempt) {
       const Vec3 x{rng.uniform(0, L.x), rng.uniform(0, L.y), rng.uniform(0, L.z)};
       const Quaternion q = start == RigidPackingStart::isotropic ? random_orientation(rng) : Quaternion{};
-      const auto body = shape.posed(x, q);
+      const auto body = shape_k.posed(x, q);
       const int cx = std::min(nx - 1, int(x.x / L.x * nx)), cy = std::min(ny - 1, int(x.y / L.y * ny)),
                 cz = std::min(nz - 1, int(x.z / L.z * nz));
       bool free = true;
@@ -47,15 +51,16 @@ RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number
           for (int dz = -1; dz <= 1 && free; ++dz)
             for (std::uint32_t j : cell(cx + dx, cy + dy, cz + dz)) {
               const Vec3 d = box.minimum_image(x, s.bodies.position[j]).dx;
-              if (norm2(d) >= reach * reach) continue;
-              if (Shape::intersect(body, shape.posed(x - d, s.orientation[j]))) {
+              const double reach_kj = shape_k.bounding_radius() + s.bodies.radius[j];
+              if (norm2(d) >= reach_kj * reach_kj) continue;
+              if (Shape::intersect(body, (s.sized() ? shape.scaled(s.scale[j]) : shape).posed(x - d, s.orientation[j]))) {
                 free = false;
                 break;
               }
             }
       if (!free) continue;
       cell(cx, cy, cz).push_back(std::uint32_t(s.size()));
-      s.add_body(x, q, mass, shape.bounding_radius());
+      s.add_body(x, q, mass, shape_k.bounding_radius(), s_k);
       placed = true;
     }
     if (!placed) throw std::runtime_error("random sequential addition failed to place a body");
@@ -140,14 +145,25 @@ RigidPacking generate_rigid_packing(const Shape& shape, const RigidPackingReques
     fail(m.str());
   }
   if (!(q.density > 0.0)) fail("density must be positive");
+  if (!(q.size_spread >= 0.0 && q.size_spread < 0.5)) fail("size spread must be in [0, 0.5)");
 
   Random rng(q.seed);
-  const double solid_volume = double(q.number) * shape.volume();
+  std::vector<double> scales;
+  double solid_volume = double(q.number) * shape.volume();
+  if (q.size_spread > 0.0) {
+    scales.resize(q.number);
+    double sum = 0.0;
+    for (double& s : scales) {
+      s = 1.0 + q.size_spread * (2.0 * rng.uniform() - 1.0);
+      sum += s * s * s;
+    }
+    solid_volume = sum * shape.volume();
+  }
   const double aspect_volume = q.box_aspect.x * q.box_aspect.y * q.box_aspect.z;
   const auto box_for = [&](double nu) { return std::cbrt(solid_volume / nu / aspect_volume) * q.box_aspect; };
   double nu = std::min(q.solid_fraction, rsa_fraction);
   Vec3 L = box_for(nu);
-  RigidBodyStore s = random_sequential_addition(shape, q.number, q.density, L, q.start, rng);
+  RigidBodyStore s = random_sequential_addition(shape, q.number, scales, q.density, L, q.start, rng);
 
   double overlap = 0.0;
   while (nu < q.solid_fraction) {

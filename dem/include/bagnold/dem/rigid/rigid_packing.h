@@ -37,6 +37,9 @@ struct RigidPackingRequest {
   int threads = 1;
   double overlap_tolerance = 2e-3;  // largest overlap left, in units of the body's smallest dimension
   RigidPackingStart start = RigidPackingStart::isotropic;
+  // Each body the shape scaled by s uniform in 1 +- size_spread (RigidBodyStore::scale), in [0, 0.5);
+  // 0: one size (an unsized store).
+  double size_spread = 0.0;
 };
 
 inline constexpr double max_rigid_packing_fraction = 0.6;
