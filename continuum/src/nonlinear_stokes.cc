@@ -33,6 +33,7 @@
 #include "bagnold/continuum/parallel_environment.h"
 #include "bagnold/continuum/regularization_continuation.h"
 #include "schur_complement_approximation.h"
+#include "velocity_block_preconditioner.h"
 
 namespace bagnold::continuum {
 
@@ -393,7 +394,8 @@ double NonlinearStokesSolver<dim>::residual_norm(const TrilinosWrappers::MPI::Bl
 //   P^{-1} = [A  B_1; 0  S]^{-1},   S = -B_2 A^{-1} B_1,
 // as in step-56/57 and ASPECT. The velocity block A (symmetric and positive definite thanks to the SPD safety
 // factor, up to the convective term) is approximated by one AMG V-cycle (Trilinos ML) with the step-32
-// settings, the Schur complement by one of the approximations of schur_complement_approximation.h: the
+// settings and a smoother that suits A (velocity_block_preconditioner.h: Chebyshev for the symmetric Stokes
+// block, ILU where the convective term makes it non-symmetric), the Schur complement by one of the approximations of schur_complement_approximation.h: the
 // 1/eta-weighted pressure mass matrix, or the weighted BFBT of Rudi, Stadler & Ghattas (2017), which follows
 // the viscosity from cell to cell. FGMRES is used because the inner CG solves make the preconditioner vary
 // from one application to the next. Everything here is independent of the partition except the AMG
@@ -473,13 +475,8 @@ void NonlinearStokesSolver<dim>::solve_directly(TrilinosWrappers::MPI::BlockVect
 template <int dim>
 unsigned int NonlinearStokesSolver<dim>::solve_iteratively(TrilinosWrappers::MPI::BlockVector& update) {
   TrilinosWrappers::PreconditionAMG velocity_preconditioner;
-  TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-  amg.constant_modes = velocity_constant_modes_;
-  amg.elliptic = true;
-  amg.higher_order_elements = true;
-  amg.smoother_sweeps = 2;
-  amg.aggregation_threshold = 0.02;
-  velocity_preconditioner.initialize(system_matrix_.block(0, 0), amg);
+  initialize_velocity_block_amg(velocity_preconditioner, system_matrix_.block(0, 0), velocity_constant_modes_,
+                                convection_density_ > 0.0);
   SolverControl control(settings_.max_linear_iterations, linear_tolerance_ * residual_.l2_norm());
   SolverFGMRES<TrilinosWrappers::MPI::BlockVector> fgmres(
       control, SolverFGMRES<TrilinosWrappers::MPI::BlockVector>::AdditionalData(100));

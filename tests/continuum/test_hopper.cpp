@@ -4,6 +4,7 @@
 // (weighted BFBT, continuation in the regularisation) against the direct one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -282,4 +283,34 @@ TEST(Hopper, IterativeSolveWithWeightedBfbtAndContinuationMatchesTheDirectSolve)
   EXPECT_GT(iterative.discharge_rate, 0.0);
   EXPECT_NEAR(iterative.inflow_rate / iterative.discharge_rate, 1.0, 1e-8);
   EXPECT_NEAR(iterative.discharge_rate / direct.discharge_rate, 1.0, 1e-7);
+}
+
+// The iterative solver on the convective hopper at the default regularisation, without continuation: the silo of
+// hopper.prm at Refinement 0 (3160 unknowns), whose Picard and Newton systems span viscosities of 1e7-1e8 between
+// quadrature points, with cell Peclet numbers rho |u| h / (2 eta) up to 1e4 at the orifice and its rim. There the
+// velocity block is convection-dominated and non-symmetric, and the V-cycle with ML's default Chebyshev smoother
+// (tuned to a real, positive spectrum) amplified instead of damping: FGMRES needed up to 833 iterations a system
+// even with continuation in the regularisation, and without it did not converge in 1000 in the fifth Picard
+// system. With the ILU(2) smoother (velocity_block_preconditioner.h) the solve takes at most 41 a system
+// (measured); the bound of 100 leaves room for other partitions of the AMG, not for the former smoother. The
+// converged state must be the direct solver's: W to 1e-8 (both stop at a relative residual of 1e-9).
+TEST(Hopper, IterativeSolveOfTheConvectiveSiloNeedsTensOfFgmresIterationsPerSystem) {
+  bc::HopperSettings s = coarse_silo();
+  s.height = 10.0 * s.orifice_width;
+  s.orifice_refinement = 3;
+  const bc::MuOfIRheology law = glass_beads(s);
+  const bc::HopperResult direct = bc::run_hopper(s, law);
+  s.solver.linear_solver = bc::LinearSolver::iterative;
+  s.solver.schur_complement = bc::SchurComplementApproximation::weighted_bfbt;
+  const bc::HopperResult iterative = bc::run_hopper(s, law);
+  const std::vector<unsigned int>& per_system = iterative.solver.linear_iteration_history;
+  ASSERT_FALSE(per_system.empty());
+  const unsigned int most = *std::max_element(per_system.begin(), per_system.end());
+  std::printf("W direct %.10g, iterative %.10g kg/(m s); %u Picard + %u Newton, %zu linear systems, %u FGMRES "
+              "iterations, at most %u a system\n",
+              direct.discharge_rate, iterative.discharge_rate, iterative.solver.picard_iterations,
+              iterative.solver.newton_iterations, per_system.size(), iterative.solver.linear_iterations, most);
+  ASSERT_TRUE(iterative.solver.converged);
+  EXPECT_LE(most, 100u);
+  EXPECT_NEAR(iterative.discharge_rate / direct.discharge_rate, 1.0, 1e-8);
 }
