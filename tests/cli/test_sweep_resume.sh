@@ -17,7 +17,9 @@ for attempt in 1 2 3; do
   setsid "$bagnold" sweep sweep.prm --output killed > /dev/null 2>&1 &
   pid=$!
   # Wait for the second point's first checkpoint (the first point is then finished), then a random moment.
-  for _ in $(seq 600); do [ -e killed/points/0001/checkpoint.h5 ] || ! kill -0 "$pid" 2> /dev/null && break; sleep 0.05; done
+  # The wait ends when the sweep does; its cap (10 min) only guards against a hung sweep: a 30 s cap
+  # was reached on a loaded machine, and the kill then came in the first point.
+  for _ in $(seq 12000); do [ -e killed/points/0001/checkpoint.h5 ] || ! kill -0 "$pid" 2> /dev/null && break; sleep 0.05; done
   sleep "0.$((RANDOM % 4))"
   kill -9 -- "-$pid" 2> /dev/null
   wait "$pid" 2> /dev/null
