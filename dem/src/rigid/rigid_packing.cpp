@@ -68,9 +68,9 @@ RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number
   return s;
 }
 
-// Frictionless soft bodies in units of the body's mass and a spring of time scale tau = 1: the
-// smallest effective mass of a contact (at the tip of a rod of aspect ratio 6) is about m/8, so
-// dt = 0.05 tau still resolves the shortest contact in some 20 steps.
+// Frictionless soft bodies in units of the smallest body's mass and a spring of time scale tau = 1:
+// the smallest effective mass of a contact (at the tip of a rod of aspect ratio 6) is about m/8, so
+// dt = 0.05 tau still resolves the shortest contact in some 20 steps (of a size spread too).
 using RelaxLaw = contact::ContactLaw<contact::HookeNormal, contact::RestitutionDamping, contact::NoTangential,
                                      contact::NoRolling>;
 constexpr double relaxation_time_step = 0.05;
@@ -78,7 +78,7 @@ constexpr double relaxation_time_step = 0.05;
 template <class Shape>
 RigidBodySimulation<Shape, RelaxLaw> soft_body_simulation(RigidBodyStore&& s, const Shape& shape, const Vec3& L,
                                                           int threads) {
-  const double m = s.bodies.mass[0];
+  const double m = *std::min_element(s.bodies.mass.begin(), s.bodies.mass.end());
   const RelaxLaw law{{m}, {contact::damping_for_restitution(0.3, contact::ElasticExponent::linear)}, {}, {}};
   return RigidBodySimulation<Shape, RelaxLaw>(std::move(s), shape, LeesEdwardsBox(L, 0.0), law, relaxation_time_step,
                                               0.3 * shape.smallest_dimension(), threads);

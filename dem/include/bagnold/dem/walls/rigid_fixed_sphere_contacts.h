@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "bagnold/dem/rigid/rigid_bodies.h"
@@ -62,6 +63,9 @@ class RigidFixedSphereContacts {
   // Adds the base's forces and torques on the bodies; dt is the time step the springs are
   // incremented by.
   void apply(RigidBodyStore& s, double dt) {
+    if (s.sized())
+      throw std::invalid_argument("RigidFixedSphereContacts: bodies of several sizes are not supported (the base "
+                                  "poses every body at the shape's own size)");
     const double smallest = shape_.smallest_dimension();
     evaluate_wall_contacts(
         s.size(), threads_, 1, history_, scratch_,
