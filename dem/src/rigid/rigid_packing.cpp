@@ -53,7 +53,7 @@ RigidBodyStore random_sequential_addition(const Shape& shape, std::size_t number
               const Vec3 d = box.minimum_image(x, s.bodies.position[j]).dx;
               const double reach_kj = shape_k.bounding_radius() + s.bodies.radius[j];
               if (norm2(d) >= reach_kj * reach_kj) continue;
-              if (Shape::intersect(body, (s.sized() ? shape.scaled(s.scale[j]) : shape).posed(x - d, s.orientation[j]))) {
+              if (Shape::intersect(body, s.shape_of(shape, j).posed(x - d, s.orientation[j]))) {
                 free = false;
                 break;
               }

@@ -32,6 +32,11 @@ struct RigidBodyStore {
   std::size_t size() const { return bodies.size(); }
   bool sized() const { return !scale.empty(); }
   double scale_of(std::size_t k) const { return scale.empty() ? 1.0 : scale[k]; }
+  // The shape of body k: `shape` (the unit body's) scaled by s_k.
+  template <class Shape>
+  Shape shape_of(const Shape& shape, std::size_t k) const {
+    return scale.empty() ? shape : shape.scaled(scale[k]);
+  }
   // The principal moments of body k: s_k^5 those of the unit body.
   PrincipalInertia inertia_of(std::size_t k) const {
     if (scale.empty()) return inertia;

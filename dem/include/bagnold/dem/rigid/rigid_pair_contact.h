@@ -43,7 +43,7 @@ struct PosedBody {
 
 template <class Shape>
 PosedBody<Shape> posed_body(const RigidBodyStore& s, const Shape& shape, std::uint32_t k, const Vec3& centre) {
-  return {centre, (s.sized() ? shape.scaled(s.scale[k]) : shape).posed(centre, s.orientation[k]), k};
+  return {centre, s.shape_of(shape, k).posed(centre, s.orientation[k]), k};
 }
 
 struct RigidPairContact {

@@ -98,7 +98,7 @@ class RigidWallContacts {
           [&](const auto& wall) {
             for (std::size_t i = first; i < last; ++i) {
               const Vec3& x = s.bodies.position[i];
-              const Shape shape = sized ? shape_.scaled(s.scale[i]) : shape_;
+              const Shape shape = s.shape_of(shape_, i);
               const double reach = sized ? s.bodies.radius[i] : unit_reach;
               const auto push = [&](std::uint32_t feature, const shapes::ShapeContact& c) {
                 out.push_back({std::uint32_t(i), std::uint32_t(w), feature, c, nullptr, {}});
