@@ -45,20 +45,15 @@ namespace bagnold::dem {
 template <class Shape, class Law>
 class RigidWallContacts {
  public:
-  // Throws std::invalid_argument for a mesh whose reach is below the shape's bounding radius.
   RigidWallContacts(std::vector<Wall> walls, const Shape& shape, Law law, int threads = 1)
       : walls_(std::move(walls)), shape_(shape), law_(law), threads_(std::max(1, threads)) {
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-      if (const auto* m = std::get_if<MeshWall>(&walls_[w].shape); m && m->reach() < shape_.bounding_radius())
-        throw std::invalid_argument("mesh wall " + std::to_string(w + 1) + " has a reach of " +
-                                    std::to_string(m->reach()) + " m, below the bodies' bounding radius " +
-                                    std::to_string(shape_.bounding_radius()) + " m");
-    }
     loads_.clear(walls_.size());
   }
 
   // Adds the wall forces and torques on the bodies at time t (the walls placed by their motion);
-  // dt is the time step the springs are incremented by.
+  // dt is the time step the springs are incremented by. Throws std::invalid_argument where a mesh
+  // wall's reach is below a body's own bounding radius (the body's scale times the shape's: a mesh
+  // lists only the triangles within its reach, so it must be built with the largest body's).
   void apply(RigidBodyStore& s, double dt, double t) {
     place_walls(walls_, t, placed_);
     const double smallest = shape_.smallest_dimension();
@@ -109,6 +104,11 @@ class RigidWallContacts {
                 const WallMotion& motion = wall.motion;
                 const Vec3 x0 = motion.pivot + motion.rotate(x - motion.pivot_at(wall.t), -wall.t);
                 const Quaternion q0 = motion.rotation(-wall.t) * s.orientation[i];
+                if (reach > wall.mesh->reach())
+                  throw std::invalid_argument("mesh wall " + std::to_string(w + 1) + " has a reach of " +
+                                              std::to_string(wall.mesh->reach()) + " m, below the bounding radius " +
+                                              std::to_string(reach) + " m of a body of scale " +
+                                              std::to_string(s.scale_of(i)));
                 rigid_touches(*wall.mesh, shape.posed(x0, q0), reach, [&](std::uint32_t f, shapes::ShapeContact c) {
                   c.normal = motion.rotate(c.normal, wall.t);
                   c.point = motion.place(c.point, wall.t);
