@@ -42,5 +42,6 @@ bagnold_add_test(unit_pair_contact_symmetry LABEL unit SOURCES test_pair_contact
 bagnold_add_test(unit_sized_rigid_bodies LABEL unit SOURCES test_sized_rigid_bodies.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_sized_rigid_wall_contacts LABEL unit SOURCES test_sized_rigid_wall_contacts.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_wall_geometry LABEL unit SOURCES test_rigid_wall_geometry.cpp LIBS bagnold_dem)
+bagnold_add_test(unit_rigid_convex_side_rims LABEL unit SOURCES test_rigid_convex_side_rims.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_fixed_sphere_geometry LABEL unit SOURCES test_rigid_fixed_sphere_geometry.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_wall_contact_phases LABEL unit SOURCES test_wall_contact_phases.cpp LIBS bagnold_dem)

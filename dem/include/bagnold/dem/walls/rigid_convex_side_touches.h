@@ -34,6 +34,11 @@
 //    alone, with the exact depth; as it turns onto a generator E shrinks to nothing with the
 //    curvature of D, so the contacts change continuously from one to the two of the line (E below
 //    1e-12 r, the depths' round-off where D is flat, is no contact).
+// Past a rim the wall ends: the profile is that of the part of the axis over the face, whose end
+// inside the body's length is the slice where the axis crosses the rim (for_each_convex_side_contact).
+// The one jump left: as that part shrinks to nothing (a rod sliding off past the rim), its two end
+// contacts meet and hand over to the rim's one, as a rod sliding off a rectangle's edge loses one of
+// its two plane contacts.
 // Features: `feature` for the tent, feature + 1 + f for end f (f = 0 at +h).
 // A disk's face against the wall (its depth flat along a chord of the face) is still touched at one
 // of the chord's ends, as the rim scan stops: an unstable pose on a convex wall (the disk tips off).
@@ -141,17 +146,59 @@ shapes::ShapeContact convex_side_end_contact(const shapes::Cylinder& body, const
   return convex_side_contact_at(y, depth_at(y, side), side, body.radius, shapes::SurfaceFeature::edge);
 }
 
+// Whether body point y lies over the face (its foot on the meridian segment, as the caller keeps
+// contacts: rigid_cone_touches.h).
+template <class Side>
+bool over_face_at(const Vec3& y, const Side& side) {
+  const double t = side.foot(y).t;
+  return t >= 0.0 && t <= 1.0;
+}
+
+// Where the axis leaves the face between s_in (its slice's point over the face) and s_out (not):
+// bisection to round-off in s, the last point over the face.
+template <class Posed, class Side>
+double face_crossing(const Posed& body, const Side& side, double s_in, double s_out) {
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (s_in + s_out);
+    if (mid == s_in || mid == s_out) break;
+    (over_face_at(convex_side_point(body, side, mid), side) ? s_in : s_out) = mid;
+  }
+  return s_in;
+}
+
 // touching(feature, contact) for the contacts (above) from the convex `side`, the tent's feature
-// `feature`.
+// `feature`. Past a rim there is no wall, so the profile is carried over the part of the axis whose
+// slices lie over the face, [s_lo, s_hi]: an end of it that is no end of the body is the slice
+// where the axis leaves the face, touched at its deepest point as an end is (feature of the end
+// beyond it, whose place it takes continuously as that end crosses the rim), and the tent is over
+// that part's chord (vanishing as s* reaches its end). A rod lying along a pillar longer than it
+// is held at both rims as on a plane; an end past the rim no longer takes its share off the tent.
 template <class Posed, class Side, class F>
 void for_each_convex_side_contact(const Posed& body, const Side& side, int feature, F&& touching) {
-  const double h = body.half_length;
-  const shapes::ShapeContact end[2] = {convex_side_end_contact(body, side, h), convex_side_end_contact(body, side, -h)};
+  const double h = body.half_length, at[2] = {h, -h};
   const double s = deepest_axis_point(body, side);
-  if (std::abs(s) < h) {
+  const auto over = [&](double q) { return over_face_at(convex_side_point(body, side, q), side); };
+  double inside = 0.0;  // an axis point whose slice lies over the face: s*, an end or the centre
+  const double candidates[4] = {s, h, -h, 0.0};
+  const double* found = std::find_if(candidates, candidates + 4, over);
+  if (found == candidates + 4) return;  // nothing over the face: the rims' contacts alone
+  inside = *found;
+  shapes::ShapeContact end[2];
+  double bound[2];
+  for (int f = 0; f < 2; ++f) {
+    if (over(at[f])) {
+      bound[f] = at[f];
+      end[f] = convex_side_end_contact(body, side, at[f]);
+    } else {
+      bound[f] = face_crossing(body, side, inside, at[f]);
+      const Vec3 y = convex_side_point(body, side, bound[f]);
+      end[f] = convex_side_contact_at(y, depth_at(y, side), side, body.radius, shapes::SurfaceFeature::side);
+    }
+  }
+  const double hi = bound[0], lo = bound[1];
+  if (s > lo && s < hi) {
     const Vec3 y = convex_side_point(body, side, s);
-    const double chord =
-        (std::max(end[1].overlap, 0.0) * (h - s) + std::max(end[0].overlap, 0.0) * (h + s)) / (2.0 * h);
+    const double chord = (std::max(end[1].overlap, 0.0) * (hi - s) + std::max(end[0].overlap, 0.0) * (s - lo)) / (hi - lo);
     if (const double tent = depth_at(y, side) - chord; tent > 1e-12 * body.radius)
       touching(feature, convex_side_contact_at(y, tent, side, body.radius, shapes::SurfaceFeature::side));
   }
