@@ -30,24 +30,28 @@ using dem::Vec3;
 constexpr double nominal_solid_fraction = 0.6;  // defines the particle number from Chute/Depth
 constexpr double fill_solid_fraction = 0.3;     // of the random initial placement
 
-// The base of spheres of diameter `base_diameter`, and the fill of particles of volume `volume`
-// placed as spheres of the diameter `bounding` (a rigid body's bounding sphere; d for spheres).
+// The base of spheres of diameter `base_diameter` (none for a flat base: the guard plane y = 0 is
+// the base surface), and the fill of particles of volume `volume` placed as spheres of the diameter
+// `bounding` (a rigid body's bounding sphere; d for spheres).
 ChuteLayout lay_out(const DemChuteSettings& s, double volume, double bounding, double base_diameter) {
-  const double d = s.diameter, r = 0.5 * base_diameter, b = 0.5 * bounding;
+  const double d = s.diameter, r = s.flat_base ? 0.0 : 0.5 * base_diameter, b = 0.5 * bounding;
   ChuteLayout c;
   const double lx = s.length * d, lz = s.width * d;
-  dem::RoughBaseRequest base;
-  base.length_x = lx;
-  base.length_z = lz;
-  base.diameter = base_diameter;
-  base.density = s.material.density;
-  base.height = r;
-  base.thickness = s.base_thickness * base_diameter;
-  base.seed = s.seed;
-  const std::size_t n_base = dem::add_rough_base(c.base, base);
-  double top = 0.0, mean = 0.0;
-  for (const Vec3& x : c.base.position) top = std::max(top, x.y), mean += x.y / double(n_base);
-  c.base_surface = mean + r;
+  double top = 0.0;
+  if (!s.flat_base) {
+    dem::RoughBaseRequest base;
+    base.length_x = lx;
+    base.length_z = lz;
+    base.diameter = base_diameter;
+    base.density = s.material.density;
+    base.height = r;
+    base.thickness = s.base_thickness * base_diameter;
+    base.seed = s.seed;
+    const std::size_t n_base = dem::add_rough_base(c.base, base);
+    double mean = 0.0;
+    for (const Vec3& x : c.base.position) top = std::max(top, x.y), mean += x.y / double(n_base);
+    c.base_surface = mean + r;
+  }
 
   // Flowing particles: random sequential addition of their bounding spheres in a periodic box
   // with the chute's periods, lifted above the base. Its box is (lx, fill height, lz) exactly, by

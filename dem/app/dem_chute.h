@@ -40,6 +40,7 @@ struct DemChuteSettings {
   double depth = 20.0;                       // H, in d: the layer's height at solid fraction 0.6
   double length = 10.0, width = 10.0;        // periods along x and z, in d
   double base_thickness = 0.5;               // spread of the base sphere heights, in d
+  bool flat_base = false;                    // no base spheres: the bed rests on the guard plane
   double gravity = 9.81;                     // m/s^2
   double wall_friction = 0.5;                // of the guard plane and the lid
   double time_step_factor = 0.02;            // of the pair contact time at the free-fall speed from the fill top

@@ -34,17 +34,22 @@ struct ChuteLayout {
   double base_surface = 0.0, lid = 0.0;
 };
 
-// The guard plane under the base and the lid.
+// The guard plane under the base (wall 0: the floor a flat base's bed rests on) and the lid.
 inline std::vector<dem::Wall> chute_walls(const ChuteLayout& c) {
   return {dem::Wall{dem::PlaneWall{{0, 0, 0}, {0, 1, 0}}}, dem::Wall{dem::PlaneWall{{0, c.lid, 0}, {0, -1, 0}}}};
 }
+
+// The y force of the guard plane on the particles at the last force evaluation (minus theirs on it):
+// part of the base's load, all of it on a flat base. The lid's is not: it bounds the top, and what
+// it pushes down (a grain bouncing off it) the base then carries as part of its load.
+inline double floor_load(const dem::WallLoads& loads) { return -loads.force[0].y; }
 
 // What a sampling step hands to the coarse graining and the velocity profile.
 struct ChuteSample {
   std::vector<homogenization::ParticleSample> particles;  // the base's included
   std::vector<homogenization::ContactSample> contacts;
   std::vector<homogenization::ParticleSample> flowing;    // the flowing particles only
-  double base_load = 0.0;  // the y force of the base's contacts on the flowing particles, N: their push on it
+  double base_load = 0.0;  // the y force of the base's contacts (the floor's too) on the flowing particles, N
 };
 
 template <class Law>
@@ -76,6 +81,7 @@ class SphereChuteEngine {
       if (!dem::is_fixed(p, i)) out.flowing.push_back(out.particles[i]);
     for (const homogenization::ContactSample& k : out.contacts)  // force: on i from j
       if (dem::is_fixed(p, k.i) != dem::is_fixed(p, k.j)) out.base_load += dem::is_fixed(p, k.j) ? k.force.y : -k.force.y;
+    out.base_load += floor_load(walls_->loads());
     return out;
   }
 
@@ -146,6 +152,7 @@ class RigidChuteEngine {
       out.contacts.push_back(k);
       out.base_load += c.force.y;
     });
+    out.base_load += floor_load(walls_->loads());
     return out;
   }
 

@@ -84,8 +84,10 @@ void write_dem_chute_results(const std::string& path, const DemChuteSettings& s,
                 "(second half - first half) / mean of the kinetic energy over the averaging window; near 0 when steady");
     f.write("/summary/basal_normal_stress", r.basal_normal_stress, "Pa");
     f.attribute("/summary/basal_normal_stress", "definition",
-                "the y force of the base's contacts on the flowing particles over the base's area, mean over the "
-                "averaging window's samples (steady: their weight per area, m g cos(theta) / A); the profile's "
+                "the y force of the base's contacts (its fixed spheres' and the plane's under them, all of a flat "
+                "base's) on the flowing particles over the base's area, mean over the averaging window's samples "
+                "(steady: their weight per area, m g cos(theta) / A, plus the lid's push where grains reach the "
+                "lid, which is left out: it bounds the top, and what it pushes down the base carries); the profile's "
                 "sigma_yy is below it near the base, where the kernel spreads these forces about the base spheres' "
                 "centres");
     f.write("/summary/basal_normal_stress_stderr", r.basal_normal_stress_stderr, "Pa");

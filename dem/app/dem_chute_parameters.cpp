@@ -44,6 +44,9 @@ void declare_dem_parameters(cli::ParameterHandler& prm) {
                     "Spread of the heights of the fixed base spheres' centres, in base sphere diameters (0: a flat "
                     "layer, less rough). The base spheres have the diameter d, for rigid bodies their smallest "
                     "dimension (so that none falls through the base).");
+  prm.declare_entry("Base", "rough", Pattern::selection({"rough", "flat"}),
+                    "The chute's base: rough, a layer of fixed spheres (Base thickness); flat, none, the bed "
+                    "resting on the plane under it (with the Wall friction).");
   prm.declare_entry("Gravity", "9.81", Pattern::real(0, inf, true), "Magnitude g of gravity.", "m/s^2");
   prm.declare_entry("Wall friction", "0.5", Pattern::real(0, inf),
                     "Coulomb friction of the two planes that bound the box in y (under the base, and the lid).");
@@ -96,6 +99,7 @@ DemChuteSettings parse_dem_chute_parameters(const cli::ParameterHandler& prm) {
   s.length = prm.get_double("Chute/Length");
   s.width = prm.get_double("Chute/Width");
   s.base_thickness = prm.get_double("Chute/Base thickness");
+  s.flat_base = prm.get("Chute/Base") == "flat";
   s.gravity = prm.get_double("Chute/Gravity");
   s.wall_friction = prm.get_double("Chute/Wall friction");
   s.time_step_factor = prm.get_double("Run/Time step factor");

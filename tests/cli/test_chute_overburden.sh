@@ -13,7 +13,10 @@
 #  * rods (true cylinders of aspect ratio 2, on base spheres of their diameter) at rest (20 deg): 3%
 #    (1.1%; 1.8%).
 # The basal normal stress (/summary/basal_normal_stress: the base's contact forces themselves) is the
-# weight per area to the same tolerances (1.0003, 1.0003, 1.006, 1.014).
+# weight per area to the same tolerances (1.0003, 1.0003, 1.006, 1.014), and so it is for spheres
+# on a flat base at 10 deg (Chute/Base = flat: the frictional plane under the bed, whose contacts
+# were left out of it: 0 before), to 3% as the flowing layer's (spheres roll on a flat base: 0.9995
+# +- 0.005; sigma_yy 1.1% off the overburden).
 # Near the base the profile is the kernel's average over the base's holding forces too, and falls
 # below the overburden: at the base surface to 0.77 of the weight per area for spheres at rest with
 # the default w = 0.5 d, 0.91 with w = 0.25 d (the overburden there 0.97: the kernel spreads 3% of
@@ -27,6 +30,8 @@ spheres=("${small[@]}" --set "Chute/Depth=6" --set "Run/Flow time=5")
 expect rest 0 "results" -- dem "$prm" "${spheres[@]}" --set "Chute/Inclination=10" --output rest
 expect rest_narrow 0 "results" -- dem "$prm" "${spheres[@]}" --set "Chute/Inclination=10" \
   --set "Profile/Kernel width=0.25" --output rest_narrow
+expect flat 0 "results" -- dem "$prm" "${spheres[@]}" --set "Chute/Inclination=10" --set "Chute/Base=flat" \
+  --output flat
 expect flowing 0 "results" -- dem "$prm" "${spheres[@]}" --set "Chute/Inclination=24" --set "Run/Flow time=12" \
   --set "Run/Average time=10" --output flowing
 expect rods 0 "results" -- dem "$prm" "${small[@]}" --set "Particles/Shape=cylinder" --set "Particles/Aspect ratio=2" \
@@ -61,7 +66,7 @@ def profile(folder):
     return off, at_base, abs(basal / weight - 1)
 
 ok = True
-for folder, tolerance in (("rest", 0.01), ("rest_narrow", 0.01), ("flowing", 0.03), ("rods", 0.03)):
+for folder, tolerance in (("rest", 0.01), ("rest_narrow", 0.01), ("flat", 0.03), ("flowing", 0.03), ("rods", 0.03)):
     off, _, basal_off = profile(folder)
     if not off < tolerance:
         print(f"FAIL {folder}: sigma_yy misses the overburden by {off:.4f} of the weight per area (tolerance {tolerance})")
