@@ -88,6 +88,11 @@ class SphereEngine {
     return std::max(sim_.contact_sums().max_overlap_ratio,
                     std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio));
   }
+  double solid_volume() const {
+    double v = 0.0;
+    for (double r : sim_.particles().radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    return v;
+  }
   void open_gate() { *gate_open_ = true; }
   const dem::WallLoads& wall_loads() const { return walls_->loads(); }
   std::size_t remove(dem::Outflow& outflow, double t) { return outflow.remove(sim_.particles(), sim_.neighbors(), t); }
@@ -126,6 +131,8 @@ class RigidEngine {
   std::uint64_t steps() const { return sim_.steps(); }
   std::uint64_t neighbor_builds() const { return sim_.neighbors().builds(); }
   dem::ParticleStore& particles() { return sim_.state().bodies; }
+  // From each body's own size: the shape's volume times its scale cubed.
+  double solid_volume() const { return dem::solid_volume(sim_.state(), sim_.shape().volume()); }
   double max_overlap_ratio() const {
     return std::max(sim_.contact_sums().max_overlap_ratio,
                     std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio));
@@ -244,6 +251,7 @@ DemSceneResult run_protocol(const DemScene& sc, const DemSceneRun& run, Engine& 
         removed_before = outflow.removed_mass();
         departures_before = first_departure = outflow.departures().size();
         res.filled_particles = p.size();
+        res.fill_solid_volume = sim.solid_volume();
         for (std::size_t i = 0; i < p.size(); ++i) {
           res.fill_mass += p.mass[i];
           if (sc.bulk_volume > 0.0 && sc.bulk_region.contains(p.position[i])) res.bulk_density += p.mass[i];

@@ -77,6 +77,7 @@ struct DemSceneResult {
   // Mass balance: inserted = in the scene + removed, at the end.
   double inserted_mass = 0.0, mass_in_scene = 0.0, removed_mass = 0.0;
   double fill_mass = 0.0;                               // in the scene when the discharge started
+  double fill_solid_volume = 0.0;                       // m^3, of the same particles, from their sizes
   double bulk_density = 0.0;                            // kg/m^3, of the fill (DemScene::bulk_region)
   std::size_t filled_particles = 0, inserted = 0, removed = 0;
   double fill_end_time = 0.0, settle_end_time = 0.0;    // s

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "bagnold/cli/command_line.h"
+#include "bagnold/dem/rigid/rigid_bodies.h"
 #include "coarse_grained_output.h"
 #include "microstructure_parameters.h"
 #include "output_folder.h"
@@ -41,7 +42,6 @@ namespace {
 // The particles' volume as the run sums it (shear_cell.cpp): spheres from their radii, bodies of
 // one shape as many times its volume, or, of several sizes, its volume times each scale cubed.
 double solid_volume(const ShearCellSettings& s, const SavedSnapshot& snapshot) {
-  const double n = double(snapshot.particles.size());
   double unit = 0.0;
   switch (s.shape) {
     case ParticleShape::spherocylinder:
@@ -62,10 +62,7 @@ double solid_volume(const ShearCellSettings& s, const SavedSnapshot& snapshot) {
       return v;
     }
   }
-  if (snapshot.scale.empty()) return n * unit;
-  double v = 0.0;
-  for (double k : snapshot.scale) v += k * k * k * unit;
-  return v;
+  return dem::solid_volume(snapshot.scale, snapshot.particles.size(), unit);
 }
 
 }  // namespace

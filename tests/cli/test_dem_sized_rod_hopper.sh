@@ -4,7 +4,9 @@
 # 0.8 d by volume half and half, particle types 0 and 1) and from a uniform spread of +-10%, pours,
 # settles and discharges, conserving mass (inserted = in the silo + removed, to round-off) and writing
 # the mass fed and discharged by type; the mix pours both sizes (by volume within the draw's noise)
-# and discharges both. A mix of densities, which one scaled shape cannot hold, exits with 2 naming
+# and discharges both. The bodies' solid volume when the gate opens, summed from each body's own
+# scale (s^3 times the shape's volume), is their mass (from the poured spheres) over the density, to
+# round-off: the scales are the sizes poured. A mix of densities, which one scaled shape cannot hold, exits with 2 naming
 # the parameter. Settings as test_dem_rigid_hopper.sh's rods, with a shallower fill (about 200 rods).
 source "$(dirname "$0")/command_test_setup.sh"
 prm=$2
@@ -30,6 +32,9 @@ for name in sys.argv[1:]:
         s = f["summary"]
         inserted, m = s["inserted_mass"][()], f["timeseries/discharged_mass"][()]
         assert s["max_overlap"][()] < 0.05, (name, s["max_overlap"][()])
+        rho = 2500.0  # Particles/Density of tiny_hopper.prm
+        solid, fill = s["fill_solid_volume"][()], s["fill_mass"][()]
+        assert fill > 0 and abs(rho * solid - fill) <= 1e-9 * fill, (name, "sum s^3 V is not the mass over rho", rho * solid, fill)
         by_type = f["timeseries/discharged_mass_by_type"][()]
         assert abs(by_type[:, -1].sum() - m[-1]) <= 1e-12 * m[-1], (name, by_type[:, -1], m[-1])
         fed = s["inserted_mass_by_type"][()]

@@ -1,8 +1,10 @@
 // Rigid bodies of several sizes (RigidBodyStore::scale): a body of scale s is the shape with every
 // length times s, of mass s^3 m and principal moments s^5 I.
-//  * Mass properties: a store's body of scale s has the closed-form mass and moments of the scaled
-//    cylinder (m = rho pi r^2 L, I_axis = m r^2 / 2, I_across = m (3 r^2 + L^2) / 12), and those
-//    each shape computes for its own equivalent diameter d s.
+//  * Mass properties: a packing's body of scale s (its mass and bounding radius given by the
+//    packing, its moments by the store) has those of a cylinder of diameter s D and length s L,
+//    D and L from the equivalent diameter and aspect ratio (pi D^2 L / 4 = pi d^3 / 6), in closed
+//    form (m = rho pi r^2 L, I_axis = m r^2 / 2, I_across = m (3 r^2 + L^2) / 12, bounding radius
+//    sqrt(r^2 + L^2 / 4)), and for the other shapes those of the shape built at d s.
 //  * Pair contacts: the pair loop's force and torque on two touching bodies of scales s_i != s_j
 //    in random poses (random velocities and spins, so that the damping sees the effective mass)
 //    equal those of the same contact computed from the shapes built at d s_i and d s_j, with their
@@ -17,6 +19,7 @@
 #include "bagnold/dem/contact/presets.h"
 #include "bagnold/dem/random_orientation.h"
 #include "bagnold/dem/rigid/rigid_body_simulation.h"
+#include "bagnold/dem/rigid/rigid_packing.h"
 
 namespace {
 
@@ -31,39 +34,60 @@ CylinderBody disk(double deq) { return CylinderBody::from_equivalent_diameter(de
 GluedSphereRodBody glued_rod(double deq) { return GluedSphereRodBody::from_equivalent_diameter(deq, 3.0, 4); }
 SuperquadricBody superquadric(double deq) { return SuperquadricBody::from_equivalent_diameter(deq, 1.8, 4.0); }
 
-TEST(SizedRigidBodies, MassAndMomentsScaleAsTheClosedForm) {
+// The bodies of a packing with a size spread (rigid_packing.h, which gives each body its mass,
+// bounding radius and scale) against values computed here independently of the shapes' code.
+RigidBodyStore sized_packing(const auto& shape) {
+  RigidPackingRequest request;
+  request.number = 30;
+  request.density = rho;
+  request.solid_fraction = 0.1;  // random sequential addition alone
+  request.size_spread = 0.3;
+  request.seed = 7;
+  return generate_rigid_packing(shape, request).bodies;
+}
+
+TEST(SizedRigidBodies, MassAndMomentsAreThoseOfTheCylinderAtItsScale) {
+  // A cylinder of aspect ratio L/D = 3 and equivalent diameter d: pi D^2 L / 4 = pi d^3 / 6.
+  constexpr double aspect = 3.0;
+  const double D = d * std::cbrt(2.0 / (3.0 * aspect)), L = aspect * D;
   const CylinderBody unit = cylinder(d);
-  RigidBodyStore s;
-  s.inertia = unit.principal_inertia(rho);
-  const double scales[] = {1.0, 0.55, 1.7};
-  for (double k : scales) s.add_body({}, {1, 0, 0, 0}, rho * unit.volume() * k * k * k, k * unit.bounding_radius(), k);
+  const RigidBodyStore s = sized_packing(unit);
   ASSERT_TRUE(s.sized());
-  for (std::size_t b = 0; b < s.size(); ++b) {
-    const double r = scales[b] * unit.radius, length = 2.0 * scales[b] * unit.half_length;
+  double smallest = 2.0, largest = 0.0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const double scale = s.scale[k], r = 0.5 * scale * D, length = scale * L;
+    smallest = std::min(smallest, scale), largest = std::max(largest, scale);
     const double m = rho * std::numbers::pi * r * r * length;
-    EXPECT_NEAR(s.bodies.mass[b] / m, 1.0, 1e-13);
-    const Vec3 I = s.inertia_of(b).moments;
-    EXPECT_NEAR(I.z / (0.5 * m * r * r), 1.0, 1e-13);
-    EXPECT_NEAR(I.x / (m * (3.0 * r * r + length * length) / 12.0), 1.0, 1e-13);
+    EXPECT_NEAR(s.bodies.mass[k] / m, 1.0, 1e-13) << "body " << k << " scale " << scale;
+    EXPECT_NEAR(s.bodies.radius[k] / std::hypot(r, 0.5 * length), 1.0, 1e-13) << "body " << k;
+    const Vec3 I = s.inertia_of(k).moments;
+    EXPECT_NEAR(I.z / (0.5 * m * r * r), 1.0, 1e-13) << "body " << k;
+    EXPECT_NEAR(I.x / (m * (3.0 * r * r + length * length) / 12.0), 1.0, 1e-13) << "body " << k;
     EXPECT_EQ(I.x, I.y);  // still a symmetric top
+    const CylinderBody own = s.shape_of(unit, k);
+    EXPECT_NEAR(own.radius / r, 1.0, 1e-13);
+    EXPECT_NEAR(own.half_length / (0.5 * length), 1.0, 1e-13);
   }
-  // Each shape's own mass properties at d s.
+  EXPECT_LT(smallest, 0.8);  // the spread is drawn over 1 +- 0.3
+  EXPECT_GT(largest, 1.2);
+}
+
+// The other shapes' bodies against each shape built directly at its equivalent diameter d s.
+TEST(SizedRigidBodies, MassAndMomentsAreThoseOfTheShapeBuiltAtItsSize) {
   const auto check = [&](const auto& make) {
-    const auto shape = make(d);
-    for (double k : {0.6, 1.45}) {
-      const auto direct = make(k * d);
-      RigidBodyStore one;
-      one.inertia = shape.principal_inertia(rho);
-      one.add_body({}, {1, 0, 0, 0}, rho * shape.volume() * k * k * k, k * shape.bounding_radius(), k);
-      EXPECT_NEAR(one.bodies.mass[0] / (rho * direct.volume()), 1.0, 1e-12) << decltype(shape)::name;
-      EXPECT_NEAR(one.bodies.radius[0] / direct.bounding_radius(), 1.0, 1e-12) << decltype(shape)::name;
-      const Vec3 I = one.inertia_of(0).moments, J = direct.principal_inertia(rho).moments;
-      EXPECT_NEAR(I.x / J.x, 1.0, 1e-12) << decltype(shape)::name;
-      EXPECT_NEAR(I.z / J.z, 1.0, 1e-12) << decltype(shape)::name;
+    const auto unit = make(d);
+    const RigidBodyStore s = sized_packing(unit);
+    ASSERT_TRUE(s.sized());
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const auto direct = make(s.scale[k] * d);
+      EXPECT_NEAR(s.bodies.mass[k] / (rho * direct.volume()), 1.0, 1e-12) << decltype(unit)::name;
+      EXPECT_NEAR(s.bodies.radius[k] / direct.bounding_radius(), 1.0, 1e-12) << decltype(unit)::name;
+      const Vec3 I = s.inertia_of(k).moments, J = direct.principal_inertia(rho).moments;
+      EXPECT_NEAR(I.x / J.x, 1.0, 1e-12) << decltype(unit)::name;
+      EXPECT_NEAR(I.z / J.z, 1.0, 1e-12) << decltype(unit)::name;
     }
   };
   check(spherocylinder);
-  check(cylinder);
   check(glued_rod);
   check(superquadric);
 }

@@ -1,5 +1,6 @@
 #include "bagnold/dem/rigid/rigid_bodies.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace bagnold::dem {
@@ -54,6 +55,23 @@ double kinetic_energy(const RigidBodyStore& s) {
     e += 0.5 * s.bodies.mass[k] * norm2(s.bodies.velocity[k]) +
          rotational_kinetic_energy(s.orientation[k], s.angular_momentum[k], s.inertia_of(k));
   return e;
+}
+
+double solid_volume(const std::vector<double>& scales, std::size_t count, double unit_volume) {
+  if (scales.empty()) return double(count) * unit_volume;
+  double cubes = 0.0;
+  for (double s : scales) cubes += s * s * s;
+  return cubes * unit_volume;
+}
+
+double solid_volume(const RigidBodyStore& s, double unit_volume) {
+  if (!s.sized()) return solid_volume({}, s.size(), unit_volume);
+  std::vector<std::pair<std::uint64_t, double>> by_tag;
+  for (std::size_t k = 0; k < s.size(); ++k) by_tag.emplace_back(s.bodies.tag[k], s.scale[k]);
+  std::sort(by_tag.begin(), by_tag.end());
+  std::vector<double> scales;
+  for (const auto& [tag, k] : by_tag) scales.push_back(k);
+  return solid_volume(scales, s.size(), unit_volume);
 }
 
 }  // namespace bagnold::dem

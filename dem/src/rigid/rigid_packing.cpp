@@ -149,16 +149,11 @@ RigidPacking generate_rigid_packing(const Shape& shape, const RigidPackingReques
 
   Random rng(q.seed);
   std::vector<double> scales;
-  double solid_volume = double(q.number) * shape.volume();
   if (q.size_spread > 0.0) {
     scales.resize(q.number);
-    double sum = 0.0;
-    for (double& s : scales) {
-      s = 1.0 + q.size_spread * (2.0 * rng.uniform() - 1.0);
-      sum += s * s * s;
-    }
-    solid_volume = sum * shape.volume();
+    for (double& s : scales) s = 1.0 + q.size_spread * (2.0 * rng.uniform() - 1.0);
   }
+  const double solid_volume = dem::solid_volume(scales, q.number, shape.volume());
   const double aspect_volume = q.box_aspect.x * q.box_aspect.y * q.box_aspect.z;
   const auto box_for = [&](double nu) { return std::cbrt(solid_volume / nu / aspect_volume) * q.box_aspect; };
   double nu = std::min(q.solid_fraction, rsa_fraction);

@@ -91,4 +91,10 @@ inline double inverse_inertia_quadratic_form(const Quaternion& q, const Principa
 // Total translational plus rotational kinetic energy, J.
 double kinetic_energy(const RigidBodyStore& s);
 
+// The solid volume of bodies of the scales `scales` (empty: `count` bodies of scale 1) whose unit
+// body has the volume `unit_volume`: V sum_k s_k^3, summed in the order given, m^3.
+double solid_volume(const std::vector<double>& scales, std::size_t count, double unit_volume);
+// The store's, summed in tag order: the same whatever the bodies' order (a resumed run's).
+double solid_volume(const RigidBodyStore& s, double unit_volume);
+
 }  // namespace bagnold::dem

@@ -57,13 +57,12 @@ class RigidWallContacts {
   void apply(RigidBodyStore& s, double dt, double t) {
     place_walls(walls_, t, placed_);
     const double smallest = shape_.smallest_dimension();
-    const bool sized = s.sized();
     evaluate_wall_contacts(
         s.size(), threads_, walls_.size(), history_, scratch_,
         [&](std::size_t first, std::size_t last, std::vector<Pending>& out) { find_touches(s, first, last, out); },
         [&](std::vector<Pending>& block) { attach_history(s.bodies, block); },
         [&](const Pending& c) { return add_contact(s, c, dt, t); },
-        [&](const Pending& c) { return c.contact.overlap / (sized ? s.scale[c.particle] * smallest : smallest); },
+        [&](const Pending& c) { return c.contact.overlap / (s.scale_of(c.particle) * smallest); },
         loads_);
   }
 
