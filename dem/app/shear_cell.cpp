@@ -21,6 +21,7 @@
 #include "bagnold/homogenization/engine_contact_samples.h"
 #include "bagnold/homogenization/engine_particle_samples.h"
 #include "bagnold/homogenization/snapshot_stress.h"
+#include "scene_time_step.h"
 #include "bagnold/homogenization/time_series_statistics.h"
 #include "shear_cell_averages.h"
 #include "shear_cell_state.h"
@@ -326,22 +327,10 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
 // radius r_eff, at the impact speed scale.
 dem::contact::PresetLaw choose_time_step_and_law(const ShearCellSettings& s, double m_eff, double r_eff,
                                                  double box_height, ShearCellResult& result) {
-  const double r = 0.5 * s.diameter;
-  const double e_star = dem::contact::effective_modulus(s.material);
   result.impact_speed_scale = impact_speed_scale(s, box_height);
-  result.rayleigh_time = dem::rayleigh_time(r, s.material.density, s.material.young_modulus, s.material.poisson_ratio);
-  if (s.normal_model == dem::contact::NormalModel::hertz) {
-    result.contact_time = dem::hertz_contact_time(m_eff, r_eff, e_star, result.impact_speed_scale);
-  } else {
-    result.normal_stiffness = s.normal_stiffness > 0.0
-                                  ? s.normal_stiffness
-                                  : dem::hertz_equivalent_stiffness(m_eff, r_eff, e_star, result.impact_speed_scale);
-    result.contact_time = dem::linear_contact_time(m_eff, result.normal_stiffness);
-  }
-  result.time_step = s.time_step > 0.0 ? s.time_step : s.time_step_factor * result.contact_time;
-  const dem::contact::PresetLaw law = dem::contact::make_contact_law(s.normal_model, s.material, result.normal_stiffness);
-  result.contact_law = dem::contact::describe(law);
-  return law;
+  result.rayleigh_time =
+      dem::rayleigh_time(0.5 * s.diameter, s.material.density, s.material.young_modulus, s.material.poisson_ratio);
+  return app::choose_time_step_and_law(s, m_eff, r_eff, result);
 }
 
 // Start from the mean shear flow plus small random fluctuations (10% of the shear velocity across a
@@ -451,15 +440,7 @@ ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
   const double m_eff = 1.0 / (2.0 / m + 2.0 * b * b / (std::pow(s_min, 5) * bodies.inertia.moments.x));
   const dem::contact::PresetLaw law =
       choose_time_step_and_law(s, m_eff, smallest.radius, run.initial_box_height, result);
-  // Summed in tag order, so that a resumed run (its bodies in the checkpoint's order) has the same.
-  double solid_volume = double(s.number) * shape.volume();
-  if (bodies.sized()) {
-    std::vector<std::pair<std::uint64_t, double>> by_tag;
-    for (std::size_t k = 0; k < bodies.size(); ++k) by_tag.emplace_back(bodies.bodies.tag[k], bodies.scale[k]);
-    std::sort(by_tag.begin(), by_tag.end());
-    solid_volume = 0.0;
-    for (const auto& [tag, k] : by_tag) solid_volume += k * k * k * shape.volume();
-  }
+  const double solid_volume = dem::solid_volume(bodies, shape.volume());
   result.contact_law += std::string(" on ") + Shape::name + "s";
   return std::visit(
       [&](const auto& l) {
@@ -472,12 +453,32 @@ ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
       law);
 }
 
+// A resumed run continues the checkpoint's, with its bodies: their scales must be ones the settings
+// draw (one size without a spread, within 1 +- spread with one), or the time step, which the
+// smallest scale the spread allows sets, would not resolve their contacts. (The command compares
+// all the parameters with the checkpoint's before: shear_cell_command.cpp.)
+void check_resumed_scales(const ShearCellSettings& s, const ShearCellState& resume) {
+  const std::vector<double>& scale = resume.scale;
+  const auto [lo, hi] = std::minmax_element(scale.begin(), scale.end());
+  const double tolerance = 1e-12;
+  if (scale.empty() == (s.size_spread == 0.0) &&
+      (scale.empty() || (*lo >= 1.0 - s.size_spread - tolerance && *hi <= 1.0 + s.size_spread + tolerance)))
+    return;
+  std::ostringstream m;
+  m << "Particles/Size spread = " << s.size_spread << " does not hold the checkpoint's bodies (";
+  if (scale.empty()) m << "all of one size";
+  else m << "scales " << *lo << " to " << *hi;
+  m << "): a run resumes with the size spread it was started with";
+  throw std::invalid_argument(m.str());
+}
+
 }  // namespace
 
 ShearCellResult run_shear_cell(const ShearCellSettings& s, const ShearCellHooks& hooks, const ShearCellState* resume) {
   if (resume && resume->rigid() != (s.shape != ParticleShape::sphere))
     throw std::invalid_argument("the checkpoint holds " + std::string(resume->rigid() ? "rigid bodies" : "spheres") +
                                 ", the settings ask for the other");
+  if (resume && resume->rigid()) check_resumed_scales(s, *resume);
   switch (s.shape) {
     case ParticleShape::spherocylinder:
       return run_rigid_bodies(s, dem::SpherocylinderBody::from_equivalent_diameter(s.diameter, s.aspect_ratio), hooks,

@@ -187,4 +187,30 @@ TEST(CheckpointRestart, ResumingSpheresAsRodsIsRefused) {
   EXPECT_THROW(run(small_cell(ParticleShape::cylinder), other, &straight.checkpoints[0]), std::invalid_argument);
 }
 
+// A resume with another size spread than the checkpoint's bodies were drawn with is refused, naming
+// the parameter: none for sized bodies, a narrower one than their scales, one for bodies of one size.
+TEST(CheckpointRestart, ResumingWithAnotherSizeSpreadIsRefused) {
+  const auto first_checkpoint = [](double spread) {
+    ShearCellSettings s = small_cell(ParticleShape::cylinder);
+    s.size_spread = spread;
+    s.max_strain = 0.1;
+    s.min_steady_strain = 0.05;
+    Recorded out;
+    run(s, out);
+    return out.checkpoints.at(0);
+  };
+  const ShearCellState sized = first_checkpoint(0.2), unsized = first_checkpoint(0.0);
+  for (const auto& [state, spread] : {std::pair{&sized, 0.0}, std::pair{&sized, 0.1}, std::pair{&unsized, 0.2}}) {
+    ShearCellSettings s = small_cell(ParticleShape::cylinder);
+    s.size_spread = spread;
+    Recorded other;
+    try {
+      run(s, other, state);
+      ADD_FAILURE() << "resumed with the size spread " << spread;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("Particles/Size spread"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
