@@ -103,7 +103,8 @@ class RigidWallContacts {
                 const WallMotion& motion = wall.motion;
                 const Vec3 x0 = motion.pivot + motion.rotate(x - motion.pivot_at(wall.t), -wall.t);
                 const Quaternion q0 = motion.rotation(-wall.t) * s.orientation[i];
-                if (reach > wall.mesh->reach())
+                // (Within round-off: a body's bounding radius and the reach are computed apart.)
+                if (reach > (1.0 + 1e-12) * wall.mesh->reach())
                   throw std::invalid_argument("mesh wall " + std::to_string(w + 1) + " has a reach of " +
                                               std::to_string(wall.mesh->reach()) + " m, below the bounding radius " +
                                               std::to_string(reach) + " m of a body of scale " +
