@@ -70,6 +70,12 @@ void declare_hopper_parameters(cli::ParameterHandler& prm) {
                     "largest indicators are refined and the flow is solved again. 0: no adaptation.");
   prm.declare_entry("Adaptive refinement fraction", "0.3", Pattern::real(0, 1, true),
                     "Fraction of the cells refined in each adaptive step (those with the largest indicators).");
+  prm.declare_entry("Top cell viscosity", "0.1", Pattern::real(0, inf),
+                    "kappa of a numerical viscosity kappa rho_b h sqrt(g h) added to mu(I) p / gamma_dot in the cells "
+                    "(of size h) along the top, where the level top at zero pressure meets the no-slip walls, the "
+                    "flow tears from them and the viscosity vanishes with the pressure: it bounds the cell Peclet "
+                    "number rho_b |u| h / (2 eta) there by |u| / (2 kappa sqrt(g h)), vanishes as h^{3/2} under "
+                    "refinement, and changes W by about 1e-5 (Newton stalls at Refinement 3 without it; 0: none).");
   prm.declare_entry("Grid sequencing", "false", Pattern::boolean(),
                     "Solve first on the mesh with one global refinement less (recursively down to Refinement 0) and "
                     "start Newton's method on each finer mesh, and each adaptive step, from the interpolated state; "
@@ -99,6 +105,7 @@ HopperRun parse_hopper_flow_parameters(const cli::ParameterHandler& prm) {
   s.adaptive_refinement_steps = unsigned(prm.get_integer("Mesh/Adaptive refinement steps"));
   s.adaptive_refinement_fraction = prm.get_double("Mesh/Adaptive refinement fraction");
   s.grid_sequencing = prm.get_bool("Mesh/Grid sequencing");
+  s.top_cell_viscosity = prm.get_double("Mesh/Top cell viscosity");
   s.solver = parse_solver_settings(prm);
   if (s.orifice_width >= s.width) fail_parameter(prm, "Hopper/Orifice width", "must be below Hopper/Width");
   if (continuum::hopper_wedge_height(s) + 0.5 * s.orifice_width > s.height)

@@ -208,8 +208,9 @@ HopperProblem<dim>::HopperProblem(const HopperSettings& s, const Rheology& rheol
   if (s.wall_friction) boundary_conditions.friction[wall] = *s.wall_friction;
   else boundary_conditions.velocity[wall] = &no_slip;
   boundary_conditions.traction[top] = &top_traction;
-
   const double bulk_density = s.solid_fraction * s.grains.density;
+  if (s.top_cell_viscosity > 0.0) boundary_conditions.cell_viscosity[top] = s.top_cell_viscosity * bulk_density * std::sqrt(s.gravity);
+
   RheologyInputs scale;
   scale.strain_rate = {std::sqrt(s.gravity / s.orifice_width)};
   scale.pressure = {bulk_density * s.gravity * s.orifice_width};

@@ -186,6 +186,16 @@ void NonlinearStokesSolver<dim>::setup_matrices() {
 // rho (u . grad) phi_j with the current u as the transporting velocity, Newton adds the other half of the
 // derivative, rho (phi_j . grad) u.
 //
+// The cell viscosity of the cells at the boundaries listed in boundary_conditions.cell_viscosity (value c):
+// eta + c h^{3/2} in place of eta, h the cell's size. Where the pressure vanishes, mu(I) p / gamma_dot does
+// too, and the momentum equation is then all convection: in the kept-full silo at the top corners, where the
+// level top at p = 0 meets a no-slip wall, the material tears from the wall with the pressure in tension,
+// eta ~ 1e-4 Pa s and cell Peclet numbers rho |u| h / (2 eta) of 500-2000 at Refinement 3, and the Galerkin
+// residual there is linear along a Newton step only over lengths below 2^-10: Newton stalls
+// (studies/continuum_hopper/README.md, "Refinement 3"). The added viscosity bounds the cell Peclet number by
+// rho |u| / (2 c h^{1/2}) in those cells and vanishes as h^{3/2} under refinement. It does not depend on the
+// state, so it enters both linearisations as part of eta.
+//
 // Friction walls (coulomb_wall.h) add int_wall beta u_t . v ds to R_v, beta = mu_w p_+ / s(|u_t|): Picard
 // freezes beta (a Navier slip wall), Newton adds its derivatives in u_t and p. Only the tangential part of a
 // test function enters, since u_t . v = u_t . v_t, and the constraints keep v . n = 0 on the wall anyway.
@@ -260,9 +270,18 @@ void NonlinearStokesSolver<dim>::assemble(const TrilinosWrappers::MPI::BlockVect
       in.pressure[q] = pressures[q];
     }
     rheology_->evaluate(in, out);
+    double cell_viscosity = 0.0;
+    for (const auto& face : cell->face_iterators())
+      if (face->at_boundary())
+        if (const auto layer = boundary_conditions_.cell_viscosity.find(face->boundary_id());
+            layer != boundary_conditions_.cell_viscosity.end()) {
+          const double h = cell->diameter() / std::sqrt(double(dim));
+          cell_viscosity = std::max(cell_viscosity, layer->second * h * std::sqrt(h));
+        }
 
     for (unsigned int q = 0; q < n_q_points; ++q) {
-      const double eta = linearization == Linearization::newtonian_start ? initial_viscosity_ : out.viscosity[q];
+      const double eta = linearization == Linearization::newtonian_start ? initial_viscosity_
+                                                                         : out.viscosity[q] + cell_viscosity;
       const SymmetricTensor<2, dim>& D = strain_rates[q];
       // Backward Euler adds rho (u - u_old) / dt to the momentum residual, and rho / dt times the velocity
       // mass matrix to both linearisations.

@@ -314,3 +314,52 @@ TEST(Hopper, IterativeSolveOfTheConvectiveSiloNeedsTensOfFgmresIterationsPerSyst
   EXPECT_LE(most, 100u);
   EXPECT_NEAR(iterative.discharge_rate / direct.discharge_rate, 1.0, 1e-8);
 }
+
+// The numerical viscosity kappa rho_b h sqrt(g h) of the cells along the top (StokesBoundaryConditions::
+// cell_viscosity, the command's Mesh/Top cell viscosity = 0.1) lets Newton converge at Refinement 3, where the
+// flow tears from the walls at the top corners. It acts only in the top row of cells, far above the orifice, so
+// it must change W by little: measured 1.5e-5 relative on the command's default silo at Refinement 0, and here
+// (test silo, kappa = 0.1) 2.4e-6. The bounds fail both ways: without the viscosity W does not move at all
+// (below 1e-7, the solver tolerance's reach), and the same viscosity in every cell lowers W by 3.0% (measured).
+TEST(Hopper, TopCellViscosityMovesTheDischargeByLittle) {
+  bc::HopperSettings s = coarse_silo();
+  const bc::MuOfIRheology law = glass_beads(s);
+  const bc::HopperResult plain = bc::run_hopper(s, law);
+  s.top_cell_viscosity = 0.1;
+  const bc::HopperResult viscous = bc::run_hopper(s, law);
+  const double change = std::abs(viscous.discharge_rate / plain.discharge_rate - 1.0);
+  std::printf("W %.10g without, %.10g with the top cell viscosity: relative change %.2e\n", plain.discharge_rate,
+              viscous.discharge_rate, change);
+  ASSERT_TRUE(viscous.solver.converged);
+  EXPECT_NEAR(viscous.inflow_rate / viscous.discharge_rate, 1.0, 1e-8);
+  EXPECT_GT(change, 1e-7);
+  EXPECT_LT(change, 1e-4);
+}
+
+// The discrete solution does not depend on the linear solver nor on where Newton starts. On the command's
+// default silo at Refinement 2 without the top cell viscosity it did: two roots 3.6e-6 apart in W (17.963134237
+// from the Newtonian flow, 17.963069512 with grid sequencing, by either solver; both at a relative residual of
+// 1.9e-12, the round-off floor, where Newton had converged quadratically), which differ at the top corners, where
+// the flow tore from the walls. With the top cell viscosity all four (direct or iterative, from the Newtonian
+// flow or grid-sequenced) give 17.963044524628 to 2e-16 (studies/continuum_hopper/README.md, "Refinement 3").
+// Here on the test silo at Refinement 1: the iterative solve from the Newtonian flow against the direct one from
+// the Refinement 0 state, both to a relative residual of 1e-11; W must agree to 1e-10 (measured: 4e-16).
+TEST(Hopper, DirectAndIterativeSolvesFromDifferentStartsReachTheSameDischarge) {
+  bc::HopperSettings s = coarse_silo();
+  s.refinement = 1;
+  s.orifice_refinement = 3;
+  s.top_cell_viscosity = 0.1;
+  s.solver.tolerance = 1e-11;
+  const bc::MuOfIRheology law = glass_beads(s);
+  s.grid_sequencing = true;
+  const bc::HopperResult direct = bc::run_hopper(s, law);
+  s.grid_sequencing = false;
+  s.solver.linear_solver = bc::LinearSolver::iterative;
+  s.solver.schur_complement = bc::SchurComplementApproximation::weighted_bfbt;
+  s.solver.linear_tolerance = 1e-10;
+  const bc::HopperResult iterative = bc::run_hopper(s, law);
+  std::printf("W direct (grid sequencing) %.15g, iterative (Newtonian start) %.15g kg/(m s): relative difference %.1e\n",
+              direct.discharge_rate, iterative.discharge_rate, iterative.discharge_rate / direct.discharge_rate - 1.0);
+  ASSERT_TRUE(direct.solver.converged && iterative.solver.converged);
+  EXPECT_NEAR(iterative.discharge_rate / direct.discharge_rate, 1.0, 1e-10);
+}

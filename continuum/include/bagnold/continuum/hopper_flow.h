@@ -67,6 +67,9 @@ struct HopperSettings {
   /// start each finer mesh (and each adaptive step) from the interpolant of the coarser state, not from the
   /// Newtonian flow. The converged state is the same either way.
   bool grid_sequencing = false;
+  /// kappa of the numerical viscosity kappa rho_b h sqrt(g h) in the cells along the top
+  /// (StokesBoundaryConditions::cell_viscosity); 0: none.
+  double top_cell_viscosity = 0.0;
   NonlinearSolverSettings solver;
   /// Where the VTU/PVD files go (written only after the solve converged); empty: no files.
   std::string output_directory;

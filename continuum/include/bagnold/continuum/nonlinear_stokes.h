@@ -58,6 +58,12 @@ struct StokesBoundaryConditions {
     unsigned int direction;
   };
   std::vector<PeriodicPair> periodic;
+  /// Numerical viscosity at these boundaries: the cells with a face on one get eta + c h^{3/2} in place of
+  /// eta, h the cell's size (its diameter / sqrt(dim)), c the map's value in Pa s m^{-3/2}. For an artificial
+  /// boundary where mu(I) p / gamma_dot vanishes with the pressure next to a no-slip wall (the kept-full
+  /// silo's top): it bounds the cell Peclet number rho |u| h / (2 eta) there by rho |u| / (2 c h^{1/2}) and
+  /// vanishes as h^{3/2} under refinement. It does not depend on the state, so the Jacobian stays exact.
+  std::map<dealii::types::boundary_id, double> cell_viscosity;
 };
 
 /// Rheology fields cell by cell (averages over the quadrature points; entries of cells this process does not
