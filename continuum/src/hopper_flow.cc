@@ -209,7 +209,10 @@ HopperProblem<dim>::HopperProblem(const HopperSettings& s, const Rheology& rheol
   else boundary_conditions.velocity[wall] = &no_slip;
   boundary_conditions.traction[top] = &top_traction;
   const double bulk_density = s.solid_fraction * s.grains.density;
-  if (s.top_cell_viscosity > 0.0) boundary_conditions.cell_viscosity[top] = s.top_cell_viscosity * bulk_density * std::sqrt(s.gravity);
+  // The numerical viscosity kappa rho_b h sqrt(g h) of the top row of cells, where the level top at p = 0 meets
+  // the walls (StokesBoundaryConditions::cell_viscosity).
+  if (s.top_cell_viscosity > 0.0)
+    boundary_conditions.cell_viscosity[top] = s.top_cell_viscosity * bulk_density * std::sqrt(s.gravity);
 
   RheologyInputs scale;
   scale.strain_rate = {std::sqrt(s.gravity / s.orifice_width)};
