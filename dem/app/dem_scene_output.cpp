@@ -93,7 +93,7 @@ void write_dem_scene_results(const std::string& path, const DemScene& scene, con
     f.write("/summary/fill_solid_volume", r.fill_solid_volume, "m^3");
     f.attribute("/summary/fill_solid_volume", "definition",
                 "solid volume of the particles in the scene when the gate opened, from each one's own size (rigid "
-                "bodies: the shape's volume times the body's scale cubed); fill_mass / density");
+                "bodies: the shape's volume times the body's scale cubed); fill_mass / density where all have one density");
     f.write("/summary/bulk_density", r.bulk_density, "kg/m^3");
     f.attribute("/summary/bulk_density", "definition",
                 "mass of the fill's centres in a slab of the silo (2 d above the bottom to 3 d under the fill height) "

@@ -468,7 +468,10 @@ void check_resumed_scales(const ShearCellSettings& s, const ShearCellState& resu
   m << "Particles/Size spread = " << s.size_spread << " does not hold the checkpoint's bodies (";
   if (scale.empty()) m << "all of one size";
   else m << "scales " << *lo << " to " << *hi;
-  m << "): a run resumes with the size spread it was started with";
+  if (scale.empty())
+    m << "): bodies of one size resume with Particles/Size spread = 0";
+  else
+    m << "): they resume with Particles/Size spread >= " << std::max(1.0 - *lo, *hi - 1.0) << " and > 0";
   throw std::invalid_argument(m.str());
 }
 

@@ -33,15 +33,16 @@ PY
 # The command's defaults (Refinement 2, 30 813 unknowns, direct solver) converge. With the former pressure floor
 # 1e-4 Newton stalled at a relative residual of 4.6e-3 (exit 3): the floor's curvature at the tensile points of the
 # top corners cut the line search's steps to 2^-10 (hopper_parameters.cpp). W must be that of the floor 1e-4
-# solved by continuation (Regularization continuation = 10, Continuation reduction = 2): 17.96318 kg/(m s); the
-# wider floor changes it by 2.5e-6, the stalled state was 2.6e-4 off. About 12 s of CPU time.
+# solved by continuation with the default Mesh/Top cell viscosity 0.1 in the top row of cells: 17.9630445 kg/(m s)
+# (every start and both solvers reach it to 2e-16; without that viscosity two roots lay 3.6e-6 apart, and the
+# stalled state of the former floor was 2.6e-4 off). About 12 s of CPU time.
 : > defaults.prm
 expect defaults 0 'discharge rate' -- hopper defaults.prm --output defaults
 /usr/bin/python3 - defaults/summary.h5 <<'PY' || fails=$((fails+1))
 import sys, h5py
 with h5py.File(sys.argv[1], "r") as f:
     W = f["/summary/discharge_rate"][()]
-    assert abs(W / 17.96318 - 1) < 5e-5, W
+    assert abs(W / 17.9630445 - 1) < 1e-6, W
 print("ok   defaults: discharge rate", W)
 PY
 [ $fails = 0 ] && echo "all hopper command-line checks passed" || exit 1

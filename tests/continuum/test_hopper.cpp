@@ -330,10 +330,11 @@ TEST(Hopper, TopCellViscosityMovesTheDischargeByLittle) {
   const double change = std::abs(viscous.discharge_rate / plain.discharge_rate - 1.0);
   std::printf("W %.10g without, %.10g with the top cell viscosity: relative change %.2e\n", plain.discharge_rate,
               viscous.discharge_rate, change);
+  ASSERT_TRUE(plain.solver.converged);
   ASSERT_TRUE(viscous.solver.converged);
   EXPECT_NEAR(viscous.inflow_rate / viscous.discharge_rate, 1.0, 1e-8);
   EXPECT_GT(change, 1e-7);
-  EXPECT_LT(change, 1e-4);
+  EXPECT_LT(change, 1e-5);
 }
 
 // The discrete solution does not depend on the linear solver nor on where Newton starts. On the command's

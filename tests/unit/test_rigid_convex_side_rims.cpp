@@ -1,7 +1,8 @@
 // Rods on the convex side of a cone wall where it ends (walls/rigid_convex_side_touches.h): past a
 // rim there is no wall, so a rod's contacts there are those of the part of its axis over the face.
 //  * A rod lying along the top of a horizontal pillar, 1% of its radius deep, with one end past the
-//    pillar's end rim or with both past its two rims (a pillar shorter than the rod), is held as on
+//    pillar's end rim or with both past its two rims (a pillar shorter than the rod, under its centre
+//    or under neither its centre nor its ends), is held as on
 //    the tangent plane: two contacts 1% deep, their Hertz load (sum of delta^(3/2) n) that of the
 //    rod on the plane, at the ends of the part over the face (at the rims' crossings), with the
 //    plane's moment about the rod's centre for those two points. (Before, an end past the rim
@@ -57,10 +58,12 @@ void check_held_past_the_rims(const Shape& rod) {
   // pillar of length h centred under the rod.
   const ConeWall long_pillar = cylinder_wall({-4 * h, 0, 0}, {1, 0, 0}, R, 4.6 * h, ConeWall::Side::outside);
   const ConeWall short_pillar = cylinder_wall({-0.5 * h, 0, 0}, {1, 0, 0}, R, h, ConeWall::Side::outside);
+  // A pillar of length 0.5 h under neither the rod's centre nor its ends (from 0.2 h to 0.7 h).
+  const ConeWall off_centre = cylinder_wall({0.2 * h, 0, 0}, {1, 0, 0}, R, 0.5 * h, ConeWall::Side::outside);
   const struct {
     const ConeWall& wall;
     double lo, hi;  // the part of the axis over the face
-  } cases[2] = {{long_pillar, -h, 0.6 * h}, {short_pillar, -0.5 * h, 0.5 * h}};
+  } cases[3] = {{long_pillar, -h, 0.6 * h}, {short_pillar, -0.5 * h, 0.5 * h}, {off_centre, 0.2 * h, 0.7 * h}};
   for (const auto& c : cases) {
     const Vec3 centre{0, 0, z};
     const Load l = hertz_load(c.wall, rod, centre, along);

@@ -68,7 +68,8 @@ struct HopperSettings {
   /// Newtonian flow. The converged state is the same either way.
   bool grid_sequencing = false;
   /// kappa of the numerical viscosity kappa rho_b h sqrt(g h) in the cells along the top
-  /// (StokesBoundaryConditions::cell_viscosity); 0: none.
+  /// (StokesBoundaryConditions::cell_viscosity); 0: none. The command's default is 0.1
+  /// (Mesh/Top cell viscosity): from Refinement 3 on Newton stalls without it, at the top corners.
   double top_cell_viscosity = 0.0;
   NonlinearSolverSettings solver;
   /// Where the VTU/PVD files go (written only after the solve converged); empty: no files.

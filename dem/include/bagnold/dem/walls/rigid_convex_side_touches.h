@@ -171,17 +171,24 @@ double face_crossing(const Posed& body, const Side& side, double s_in, double s_
 // slices lie over the face, [s_lo, s_hi]: an end of it that is no end of the body is the slice
 // where the axis leaves the face, touched at its deepest point as an end is (feature of the end
 // beyond it, whose place it takes continuously as that end crosses the rim), and the tent is over
-// that part's chord (vanishing as s* reaches its end). A rod lying along a pillar longer than it
+// that part's chord (vanishing as s* reaches its end). A rod lying along a pillar shorter than it
 // is held at both rims as on a plane; an end past the rim no longer takes its share off the tent.
 template <class Posed, class Side, class F>
 void for_each_convex_side_contact(const Posed& body, const Side& side, int feature, F&& touching) {
   const double h = body.half_length, at[2] = {h, -h};
   const double s = deepest_axis_point(body, side);
   const auto over = [&](double q) { return over_face_at(convex_side_point(body, side, q), side); };
-  double inside = 0.0;  // an axis point whose slice lies over the face: s*, an end or the centre
-  const double candidates[4] = {s, h, -h, 0.0};
-  const double* found = std::find_if(candidates, candidates + 4, over);
-  if (found == candidates + 4) return;  // nothing over the face: the rims' contacts alone
+  // An axis point whose slice lies over the face: s*, an end, the centre, or the point whose foot
+  // is midway between the rims, t = 1/2, from the feet of the ends (t is affine in s along a
+  // generator, nearly so off it): a pillar shorter than the rod under neither its centre nor its
+  // ends lies under that point alone (s* is an end there: the depth is level).
+  double inside = 0.0;
+  const double t_lo = side.foot(convex_side_point(body, side, -h)).t;
+  const double t_hi = side.foot(convex_side_point(body, side, h)).t;
+  const double midway = t_hi != t_lo ? std::clamp(-h + 2.0 * h * (0.5 - t_lo) / (t_hi - t_lo), -h, h) : 0.0;
+  const double candidates[5] = {s, h, -h, 0.0, midway};
+  const double* found = std::find_if(candidates, candidates + 5, over);
+  if (found == candidates + 5) return;  // nothing over the face: the rims' contacts alone
   inside = *found;
   shapes::ShapeContact end[2];
   double bound[2];
