@@ -43,5 +43,6 @@ bagnold_add_test(unit_sized_rigid_bodies LABEL unit SOURCES test_sized_rigid_bod
 bagnold_add_test(unit_sized_rigid_wall_contacts LABEL unit SOURCES test_sized_rigid_wall_contacts.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_wall_geometry LABEL unit SOURCES test_rigid_wall_geometry.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_convex_side_rims LABEL unit SOURCES test_rigid_convex_side_rims.cpp LIBS bagnold_dem)
+bagnold_add_test(unit_rigid_cone_rim_reach LABEL unit SOURCES test_rigid_cone_rim_reach.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_fixed_sphere_geometry LABEL unit SOURCES test_rigid_fixed_sphere_geometry.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_wall_contact_phases LABEL unit SOURCES test_wall_contact_phases.cpp LIBS bagnold_dem)

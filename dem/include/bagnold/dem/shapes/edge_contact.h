@@ -83,21 +83,24 @@ inline ShapeContact sharp_feature_contact(const Support& s, const Vec3& u, doubl
   return c;
 }
 
-// The contact of `body` with the edge from v0 to v1 of a wall whose face has unit normal n (towards
-// the body) and whose unit in-plane normal m points out of the face across the edge; the cone
-// spans theta in [0, theta_max]. Empty when apart or when the face or a vertex carries the contact.
+// The least separation delta(u) = h_B(-u) + v0 . u of `body` from the edge through v0 over its
+// normals u(theta) = cos(theta) n + sin(theta) m, theta in [0, theta_max]: the direction u, the
+// body's support point in -u (its point nearest to the edge's line, or deepest behind it), delta
+// there (< 0 apart), and whether the scan found it at theta_max (the other face's normal).
+struct EdgeSeparation {
+  Vec3 direction;
+  Support support;
+  double delta;
+  bool at_far_face;
+};
+
 template <class Posed>
-std::optional<ShapeContact> edge_contact(const Posed& body, const Vec3& v0, const Vec3& v1, const Vec3& n,
-                                         const Vec3& m, double theta_max) {
+EdgeSeparation least_edge_separation(const Posed& body, const Vec3& v0, const Vec3& n, const Vec3& m, double theta_max) {
   const auto direction = [&](double theta) { return std::cos(theta) * n + std::sin(theta) * m; };
   const auto overlap = [&](double theta) {
     const Vec3 u = direction(theta);
     return support(body, -1.0 * u).value + dot(v0, u);
   };
-  // The face holds the body unless its deepest point lies beyond the edge, d delta / d theta < 0
-  // at theta = 0+; the support point just inside the cone breaks a tie (a side or a face lying
-  // parallel to the face) towards the face, which then carries it.
-  if (dot(support(body, -1.0 * direction(1e-9)).point - v0, m) <= 0.0) return {};
   constexpr int scan = 32;
   int best = 0;
   double best_overlap = overlap(0.0);
@@ -105,10 +108,9 @@ std::optional<ShapeContact> edge_contact(const Posed& body, const Vec3& v0, cons
     const double o = overlap(theta_max * k / scan);
     if (o < best_overlap) best = k, best_overlap = o;
   }
-  if (best == scan || best_overlap <= 0.0) return {};  // the other face carries it, or apart
   // Golden section on the scan's bracket around the best direction.
   constexpr double golden = 0.61803398874989485;
-  double lo = theta_max * std::max(best - 1, 0) / scan, hi = theta_max * (best + 1) / scan;
+  double lo = theta_max * std::max(best - 1, 0) / scan, hi = theta_max * std::min(best + 1, scan) / scan;
   double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo), fa = overlap(a), fb = overlap(b);
   while (hi - lo > 1e-10) {
     if (fa < fb) {
@@ -117,15 +119,28 @@ std::optional<ShapeContact> edge_contact(const Posed& body, const Vec3& v0, cons
       lo = a, a = b, fa = fb, b = lo + golden * (hi - lo), fb = overlap(b);
     }
   }
-  const double theta = 0.5 * (lo + hi);
-  const Vec3 u = direction(theta);
+  const Vec3 u = direction(0.5 * (lo + hi));
   const Support s = support(body, -1.0 * u);
-  const double depth = s.value + dot(v0, u);
-  if (!(depth > 0.0)) return {};
+  return {u, s, s.value + dot(v0, u), best == scan};
+}
+
+// The contact of `body` with the edge from v0 to v1 of a wall whose face has unit normal n (towards
+// the body) and whose unit in-plane normal m points out of the face across the edge; the cone
+// spans theta in [0, theta_max]. Empty when apart or when the face or a vertex carries the contact.
+template <class Posed>
+std::optional<ShapeContact> edge_contact(const Posed& body, const Vec3& v0, const Vec3& v1, const Vec3& n,
+                                         const Vec3& m, double theta_max) {
+  // The face holds the body unless its deepest point lies beyond the edge, d delta / d theta < 0
+  // at theta = 0+; the support point just inside the cone breaks a tie (a side or a face lying
+  // parallel to the face) towards the face, which then carries it.
+  const Vec3 just_inside = std::cos(1e-9) * n + std::sin(1e-9) * m;
+  if (dot(support(body, -1.0 * just_inside).point - v0, m) <= 0.0) return {};
+  const EdgeSeparation least = least_edge_separation(body, v0, n, m, theta_max);
+  if (least.at_far_face || !(least.delta > 0.0)) return {};  // the other face carries it, or apart
   const Vec3 e = v1 - v0;
-  const double t = dot(s.point - v0, e) / norm2(e);
+  const double t = dot(least.support.point - v0, e) / norm2(e);
   if (t < 0.0 || t > 1.0) return {};  // beyond an end: a vertex's contact
-  return sharp_feature_contact(s, u, depth);
+  return sharp_feature_contact(least.support, least.direction, least.delta);
 }
 
 // The side of a two-sided sheet's free edge through v0 on which a body lies, for a face of unit

@@ -42,7 +42,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <optional>
 
 #include "bagnold/dem/shapes/edge_contact.h"
 #include "bagnold/dem/shapes/half_space_contacts.h"
@@ -255,23 +254,29 @@ void rigid_touches(const ConeWall& w, const Posed& body, double reach, F&& touch
     const double ra = rim == 0 ? w.a0 : w.a1, rr = rim == 0 ? w.r0 : w.r1;
     if (rr <= 0.0) continue;
     const double beyond = rim == 0 ? -1.0 : 1.0;  // along the meridian, out past this rim
-    Vec3 towards = body.centre;                  // the rim point nearest to it is the edge's
-    std::optional<shapes::ShapeContact> contact;
-    Vec3 v{};
-    for (int it = 0; it < 20; ++it) {
+    // The rim point v and the edge there: its tangent line, the sheet's normal and the meridian's
+    // outward tangent, in the meridian through x.
+    const auto rim_edge = [&](const Vec3& x, Vec3& v, Vec3& along, Vec3& n, Vec3& out) {
       double a, rho;
-      const Vec3 e = s.radial(towards, a, rho);
-      const Vec3 rim_point = w.base + ra * w.axis + rr * e;
-      if (it > 0 && norm(rim_point - v) < 1e-12 * reach) break;
-      v = rim_point;
-      if (it == 0 && norm(body.centre - v) >= reach) break;
-      const Vec3 along = cross(w.axis, e), n = s.na * w.axis + s.nr * e;
-      const Vec3 out = beyond * (s.ta * w.axis + s.tr * e);
-      contact = shapes::edge_contact(body, v - (2.0 * reach) * along, v + (2.0 * reach) * along, n, out, std::numbers::pi);
-      if (!contact) break;
-      towards = contact->point - (0.5 * contact->overlap) * contact->normal;  // the body's support point
+      const Vec3 e = s.radial(x, a, rho);
+      v = w.base + ra * w.axis + rr * e;
+      along = cross(w.axis, e), n = s.na * w.axis + s.nr * e, out = beyond * (s.ta * w.axis + s.tr * e);
+    };
+    Vec3 v, along, n, out;
+    rim_edge(body.centre, v, along, n, out);
+    if (norm(body.centre - v) >= reach) continue;  // the rim's nearest point is out of reach
+    // The rim point whose meridian holds the body's point nearest to the rim, or deepest past it:
+    // the fixed point of v <- the rim point under the support point of least separation from the
+    // tangent line at v, followed whether the two touch there or not. (A tangent line lies outside
+    // the circle, so the one under the centre may miss a body the rim cuts into elsewhere.)
+    for (int it = 0; it < 20; ++it) {
+      const Vec3 previous = v;
+      rim_edge(shapes::least_edge_separation(body, v, n, out, std::numbers::pi).support.point, v, along, n, out);
+      if (norm(v - previous) < 1e-12 * reach) break;
     }
-    if (contact) touching(rim_feature + rim, *contact);
+    if (const auto contact = shapes::edge_contact(body, v - (2.0 * reach) * along, v + (2.0 * reach) * along, n, out,
+                                                  std::numbers::pi))
+      touching(rim_feature + rim, *contact);
   }
 }
 
