@@ -36,9 +36,11 @@
 //
 // The rims. Past a rim the edge pokes into a body hanging over it: the contact of shapes/
 // edge_contact.h with the rim's tangent line at the rim point v nearest to the body's support
-// point, which the same kind of iteration finds (the tangent line and the circle agree there to
-// second order). Feature slots * starts + 0 for the rim at (a0, r0), + 1 for the one at (a1, r1). A
-// cone's apex (a rim of radius 0) is a point and makes no contact.
+// point, which the same kind of iteration finds from the rim point under the centre, followed
+// whether the two touch there or not (the tangent line and the circle agree there to second order;
+// elsewhere the line lies outside the circle and may miss a body the rim cuts into). Feature
+// slots * starts + 0 for the rim at (a0, r0), + 1 for the one at (a1, r1). A cone's apex (a rim
+// of radius 0) is a point and makes no contact.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
