@@ -270,11 +270,14 @@ void rigid_touches(const ConeWall& w, const Posed& body, double reach, F&& touch
     // The rim point whose meridian holds the body's point nearest to the rim, or deepest past it:
     // the fixed point of v <- the rim point under the support point of least separation from the
     // tangent line at v, followed whether the two touch there or not. (A tangent line lies outside
-    // the circle, so the one under the centre may miss a body the rim cuts into elsewhere.)
+    // the circle, so the one under the centre may miss a body the rim cuts into elsewhere.) To
+    // 1e-6 of the reach: the tangent line then misses the circle at the contact by the sagitta,
+    // 1e-12 of the reach squared over the rim's radius, and the support point's round-off (the
+    // refined direction's 1e-10 rad) moves v by 1e-9 of the reach, where a tighter test stalls.
     for (int it = 0; it < 20; ++it) {
       const Vec3 previous = v;
       rim_edge(shapes::least_edge_separation(body, v, n, out, std::numbers::pi).support.point, v, along, n, out);
-      if (norm(v - previous) < 1e-12 * reach) break;
+      if (norm(v - previous) < 1e-6 * reach) break;
     }
     if (const auto contact = shapes::edge_contact(body, v - (2.0 * reach) * along, v + (2.0 * reach) * along, n, out,
                                                   std::numbers::pi))
