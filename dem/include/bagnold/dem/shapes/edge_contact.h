@@ -124,17 +124,23 @@ EdgeSeparation least_edge_separation(const Posed& body, const Vec3& v0, const Ve
   return {u, s, s.value + dot(v0, u), best == scan};
 }
 
+// Whether the face holds the body at the edge through v0 (face normal n, in-plane outward normal
+// m): unless its deepest point lies beyond the edge, d delta / d theta < 0 at theta = 0+; the
+// support point just inside the cone breaks a tie (a side or a face lying parallel to the face)
+// towards the face, which then carries it.
+template <class Posed>
+bool face_holds_across_edge(const Posed& body, const Vec3& v0, const Vec3& n, const Vec3& m) {
+  const Vec3 just_inside = std::cos(1e-9) * n + std::sin(1e-9) * m;
+  return dot(support(body, -1.0 * just_inside).point - v0, m) <= 0.0;
+}
+
 // The contact of `body` with the edge from v0 to v1 of a wall whose face has unit normal n (towards
 // the body) and whose unit in-plane normal m points out of the face across the edge; the cone
 // spans theta in [0, theta_max]. Empty when apart or when the face or a vertex carries the contact.
 template <class Posed>
 std::optional<ShapeContact> edge_contact(const Posed& body, const Vec3& v0, const Vec3& v1, const Vec3& n,
                                          const Vec3& m, double theta_max) {
-  // The face holds the body unless its deepest point lies beyond the edge, d delta / d theta < 0
-  // at theta = 0+; the support point just inside the cone breaks a tie (a side or a face lying
-  // parallel to the face) towards the face, which then carries it.
-  const Vec3 just_inside = std::cos(1e-9) * n + std::sin(1e-9) * m;
-  if (dot(support(body, -1.0 * just_inside).point - v0, m) <= 0.0) return {};
+  if (face_holds_across_edge(body, v0, n, m)) return {};
   const EdgeSeparation least = least_edge_separation(body, v0, n, m, theta_max);
   if (least.at_far_face || !(least.delta > 0.0)) return {};  // the other face carries it, or apart
   const Vec3 e = v1 - v0;

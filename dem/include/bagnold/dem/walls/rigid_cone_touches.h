@@ -267,10 +267,15 @@ void rigid_touches(const ConeWall& w, const Posed& body, double reach, F&& touch
     Vec3 v, along, n, out;
     rim_edge(body.centre, v, along, n, out);
     if (norm(body.centre - v) >= reach) continue;  // the rim's nearest point is out of reach
+    // Where the face holds the body under its centre (edge_contact's test), the face's contact
+    // carries it: the body's point deepest towards the face lies over it, and its meridian is no
+    // rim contact's (on a pillar's convex side the tangent line there would rise into a rod lying
+    // on the face).
+    if (shapes::face_holds_across_edge(body, v, n, out)) continue;
     // The rim point whose meridian holds the body's point nearest to the rim, or deepest past it:
     // the fixed point of v <- the rim point under the support point of least separation from the
-    // tangent line at v, followed whether the two touch there or not. (A tangent line lies outside
-    // the circle, so the one under the centre may miss a body the rim cuts into elsewhere.) To
+    // tangent line at v, followed whether the two touch there or not (a tangent line lies outside
+    // the circle, so the one under the centre may miss a body the rim cuts into elsewhere). To
     // 1e-6 of the reach: the tangent line then misses the circle at the contact by the sagitta,
     // 1e-12 of the reach squared over the rim's radius, and the support point's round-off (the
     // refined direction's 1e-10 rad) moves v by 1e-9 of the reach, where a tighter test stalls.
