@@ -36,13 +36,14 @@
 //
 // The rims. Past a rim the edge pokes into a body hanging over it: the contact of shapes/
 // edge_contact.h with the rim's tangent line at the rim point v nearest to the body's support
-// point, which the same kind of iteration finds (the tangent line and the circle agree there to
-// second order). Feature slots * starts + 0 for the rim at (a0, r0), + 1 for the one at (a1, r1). A
-// cone's apex (a rim of radius 0) is a point and makes no contact.
+// point, which the same kind of iteration finds from the rim point under the centre, followed
+// whether the two touch there or not (the tangent line and the circle agree there to second order;
+// elsewhere the line lies outside the circle and may miss a body the rim cuts into). Feature
+// slots * starts + 0 for the rim at (a0, r0), + 1 for the one at (a1, r1). A cone's apex (a rim
+// of radius 0) is a point and makes no contact.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <optional>
 
 #include "bagnold/dem/shapes/edge_contact.h"
 #include "bagnold/dem/shapes/half_space_contacts.h"
@@ -255,23 +256,37 @@ void rigid_touches(const ConeWall& w, const Posed& body, double reach, F&& touch
     const double ra = rim == 0 ? w.a0 : w.a1, rr = rim == 0 ? w.r0 : w.r1;
     if (rr <= 0.0) continue;
     const double beyond = rim == 0 ? -1.0 : 1.0;  // along the meridian, out past this rim
-    Vec3 towards = body.centre;                  // the rim point nearest to it is the edge's
-    std::optional<shapes::ShapeContact> contact;
-    Vec3 v{};
-    for (int it = 0; it < 20; ++it) {
+    // The rim point v and the edge there: its tangent line, the sheet's normal and the meridian's
+    // outward tangent, in the meridian through x.
+    const auto rim_edge = [&](const Vec3& x, Vec3& v, Vec3& along, Vec3& n, Vec3& out) {
       double a, rho;
-      const Vec3 e = s.radial(towards, a, rho);
-      const Vec3 rim_point = w.base + ra * w.axis + rr * e;
-      if (it > 0 && norm(rim_point - v) < 1e-12 * reach) break;
-      v = rim_point;
-      if (it == 0 && norm(body.centre - v) >= reach) break;
-      const Vec3 along = cross(w.axis, e), n = s.na * w.axis + s.nr * e;
-      const Vec3 out = beyond * (s.ta * w.axis + s.tr * e);
-      contact = shapes::edge_contact(body, v - (2.0 * reach) * along, v + (2.0 * reach) * along, n, out, std::numbers::pi);
-      if (!contact) break;
-      towards = contact->point - (0.5 * contact->overlap) * contact->normal;  // the body's support point
+      const Vec3 e = s.radial(x, a, rho);
+      v = w.base + ra * w.axis + rr * e;
+      along = cross(w.axis, e), n = s.na * w.axis + s.nr * e, out = beyond * (s.ta * w.axis + s.tr * e);
+    };
+    Vec3 v, along, n, out;
+    rim_edge(body.centre, v, along, n, out);
+    if (norm(body.centre - v) >= reach) continue;  // the rim's nearest point is out of reach
+    // Where the face holds the body under its centre (edge_contact's test), the face's contact
+    // carries it: the body's point deepest towards the face lies over it, and its meridian is no
+    // rim contact's (on a pillar's convex side the tangent line there would rise into a rod lying
+    // on the face).
+    if (shapes::face_holds_across_edge(body, v, n, out)) continue;
+    // The rim point whose meridian holds the body's point nearest to the rim, or deepest past it:
+    // the fixed point of v <- the rim point under the support point of least separation from the
+    // tangent line at v, followed whether the two touch there or not (a tangent line lies outside
+    // the circle, so the one under the centre may miss a body the rim cuts into elsewhere). To
+    // 1e-6 of the reach: the tangent line then misses the circle at the contact by the sagitta,
+    // 1e-12 of the reach squared over the rim's radius, and the support point's round-off (the
+    // refined direction's 1e-10 rad) moves v by 1e-9 of the reach, where a tighter test stalls.
+    for (int it = 0; it < 20; ++it) {
+      const Vec3 previous = v;
+      rim_edge(shapes::least_edge_separation(body, v, n, out, std::numbers::pi).support.point, v, along, n, out);
+      if (norm(v - previous) < 1e-6 * reach) break;
     }
-    if (contact) touching(rim_feature + rim, *contact);
+    if (const auto contact = shapes::edge_contact(body, v - (2.0 * reach) * along, v + (2.0 * reach) * along, n, out,
+                                                  std::numbers::pi))
+      touching(rim_feature + rim, *contact);
   }
 }
 
