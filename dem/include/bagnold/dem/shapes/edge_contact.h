@@ -94,8 +94,11 @@ struct EdgeSeparation {
   bool at_far_face;
 };
 
+// With `touching_only`, a scan that finds the body apart or at the far face is not refined (the
+// contact's caller has no use for it: edge_contact's cost on every body near an edge).
 template <class Posed>
-EdgeSeparation least_edge_separation(const Posed& body, const Vec3& v0, const Vec3& n, const Vec3& m, double theta_max) {
+EdgeSeparation least_edge_separation(const Posed& body, const Vec3& v0, const Vec3& n, const Vec3& m, double theta_max,
+                                     bool touching_only = false) {
   const auto direction = [&](double theta) { return std::cos(theta) * n + std::sin(theta) * m; };
   const auto overlap = [&](double theta) {
     const Vec3 u = direction(theta);
@@ -108,6 +111,7 @@ EdgeSeparation least_edge_separation(const Posed& body, const Vec3& v0, const Ve
     const double o = overlap(theta_max * k / scan);
     if (o < best_overlap) best = k, best_overlap = o;
   }
+  if (touching_only && (best == scan || best_overlap <= 0.0)) return {{}, {}, best_overlap, best == scan};
   // Golden section on the scan's bracket around the best direction.
   constexpr double golden = 0.61803398874989485;
   double lo = theta_max * std::max(best - 1, 0) / scan, hi = theta_max * std::min(best + 1, scan) / scan;
@@ -141,7 +145,7 @@ template <class Posed>
 std::optional<ShapeContact> edge_contact(const Posed& body, const Vec3& v0, const Vec3& v1, const Vec3& n,
                                          const Vec3& m, double theta_max) {
   if (face_holds_across_edge(body, v0, n, m)) return {};
-  const EdgeSeparation least = least_edge_separation(body, v0, n, m, theta_max);
+  const EdgeSeparation least = least_edge_separation(body, v0, n, m, theta_max, true);
   if (least.at_far_face || !(least.delta > 0.0)) return {};  // the other face carries it, or apart
   const Vec3 e = v1 - v0;
   const double t = dot(least.support.point - v0, e) / norm2(e);
