@@ -131,6 +131,16 @@ void restore_simulation(const ShearCellState& st, Simulation& sim) {
   }
 }
 
+// n steps of `sim` that nothing observes in between: fused where the simulation can fuse them
+// (SphereSimulation::advance), one step() after another otherwise.
+template <class Simulation>
+void advance_unobserved(Simulation& sim, std::uint64_t n) {
+  if constexpr (requires { sim.advance(n); })
+    sim.advance(n);
+  else
+    for (std::uint64_t k = 0; k < n; ++k) sim.step();
+}
+
 // Shears `sim` (a SphereSimulation or a RigidBodySimulation) to a steady state and averages. `run`
 // holds the runner's state: empty for a fresh run, a checkpoint's for a resumed one.
 template <class Simulation>
@@ -223,14 +233,28 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
     release_simulation(run);
     run.snapshot_contacts = {};
   };
-  // Due after the step that ends at `steps` (the box's strain is that step's from its start).
-  const auto snapshot_due = [&](std::uint64_t steps) {
+  // Due after the step that ends at `steps` with the box at `strain`.
+  const auto snapshot_due_at = [&](std::uint64_t steps, double strain) {
     if (!hooks.snapshot) return false;
     if (run.snapshots.empty()) return true;
     const SnapshotRecord& last = run.snapshots.back();
     const double w = s.snapshot_interval_strain;
     return (s.snapshot_interval_steps > 0 && steps - last.step >= s.snapshot_interval_steps) ||
-           (w > 0 && std::floor(sim.box().strain() / w) > std::floor(last.strain / w));
+           (w > 0 && std::floor(strain / w) > std::floor(last.strain / w));
+  };
+  // Due after the step that ends at `steps` (the box's strain is that step's from its start).
+  const auto snapshot_due = [&](std::uint64_t steps) { return snapshot_due_at(steps, sim.box().strain()); };
+  // How many of the sample's steps from the k-th on nothing looks at: not the sample step, no servo
+  // update, no snapshot after them. Those run back to back (advance_unobserved). The box's strain
+  // after each is found by advancing a copy, the same arithmetic as the simulation's.
+  const auto unobserved_steps = [&](std::uint64_t k) {
+    dem::LeesEdwardsBox box = sim.box();
+    std::uint64_t n = 0;
+    for (; k + n < steps_per_sample && !(servo && (k + n) % servo_interval == 0); ++n) {
+      box.advance(sim.time_step());
+      if (snapshot_due_at(sim.steps() + n + 1, box.strain())) break;
+    }
+    return n;
   };
   const auto checkpoint_due = [&]() {
     if (!hooks.checkpoint) return false;
@@ -245,6 +269,11 @@ ShearCellResult run_steady_shear(const ShearCellSettings& s, Simulation& sim, do
   }
   while (true) {
     for (std::uint64_t k = 1; k <= steps_per_sample; ++k) {
+      if (const std::uint64_t quiet = unobserved_steps(k); quiet > 0) {
+        advance_unobserved(sim, quiet);
+        k += quiet - 1;
+        continue;
+      }
       const bool servo_step = servo && k % servo_interval == 0, sample_step = k == steps_per_sample;
       const auto take_contacts = [&](const Simulation& at_forces) {
         if (sample_step) contacts = contact_samples(at_forces, s.threads);

@@ -2,31 +2,31 @@
 
 #include <algorithm>
 
+#include "bagnold/dem/block_chunks.h"
+
 namespace bagnold::dem {
 
 void velocity_verlet_first_half(ParticleStore& p, const LeesEdwardsBox& box, NeighborList& list, double dt,
                                 const ThreadBlocks& blocks) {
   require_blocks_cover(blocks, p.size());
-  std::vector<Vec3>& u = list.nonaffine_displacement();
-  const double half = 0.5 * dt;
-  std::vector<double> block_max_u2(std::size_t(blocks.count()), 0.0);
+  Vec3* u = list.nonaffine_displacement().data();
+  std::vector<double> thread_max_u2(std::size_t(blocks.count()), 0.0);  // a max: exact in any order
+  BlockChunks chunks(blocks, 512);
   for_each_block(blocks, [&](int b) {
-    double max_u2 = 0.0;
-    for (std::size_t i = blocks.first(b); i < blocks.last(b); ++i) {
-      const double inv_m = 1.0 / p.mass[i], inv_i = 1.0 / p.inertia[i];
-      Vec3& v = p.velocity[i];
-      v += (half * inv_m) * p.force[i];
-      p.angular_velocity[i] += (half * inv_i) * p.torque[i];
-      max_u2 = std::max(max_u2, drift_and_wrap(p.position[i], v, u[i], box, dt));
-    }
-    block_max_u2[std::size_t(b)] = max_u2;
+    double& max_u2 = thread_max_u2[std::size_t(omp_get_thread_num())];
+    chunks.run(b, [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i) max_u2 = std::max(max_u2, first_half_kick_and_drift(p, u, box, dt, i));
+    });
   });
-  list.set_max_displacement_squared(*std::max_element(block_max_u2.begin(), block_max_u2.end()));
+  list.set_max_displacement_squared(*std::max_element(thread_max_u2.begin(), thread_max_u2.end()));
 }
 
 void velocity_verlet_second_half(ParticleStore& p, double dt, const ThreadBlocks& blocks) {
   require_blocks_cover(blocks, p.size());
-  for_each_block(blocks, [&](int b) { second_half_kick(p, dt, blocks.first(b), blocks.last(b)); });
+  BlockChunks chunks(blocks, 512);
+  for_each_block(blocks, [&](int b) {
+    chunks.run(b, [&](std::size_t first, std::size_t last) { second_half_kick(p, dt, first, last); });
+  });
 }
 
 }  // namespace bagnold::dem

@@ -115,14 +115,19 @@ TEST(Conservation, IsolatedClusterConservesAngularMomentum) {
   EXPECT_LT(norm(j1 - j0), 1e-6 * s0);
 }
 
+// A dense frictional gas in a sheared box: the determinism tests' system.
+SphereSimulation<Frictional<HertzNormal>> sheared_gas(int threads, unsigned seed) {
+  const Material m = glass(0.8, 0.5);
+  auto gas = bagnold::test::random_gas(400, 0.4, d, 1.0, seed);
+  const auto l = std::get<Frictional<HertzNormal>>(make_contact_law(NormalModel::hertz, m, 0));
+  return SphereSimulation(std::move(gas.particles), LeesEdwardsBox(gas.box_lengths, 1000.0), l, time_step(m, 2.0),
+                          0.2 * d, threads);
+}
+
 // The same inputs give bitwise the same trajectory; another thread count only reorders additions.
 TEST(Determinism, SameSeedSameResultAndThreadCountWithinRoundOff) {
-  const Material m = glass(0.8, 0.5);
   const auto run = [&](int threads) {
-    auto gas = bagnold::test::random_gas(400, 0.4, d, 1.0, 11);
-    const auto l = std::get<Frictional<HertzNormal>>(make_contact_law(NormalModel::hertz, m, 0));
-    SphereSimulation sim(std::move(gas.particles), LeesEdwardsBox(gas.box_lengths, 1000.0), l, time_step(m, 2.0),
-                         0.2 * d, threads);
+    auto sim = sheared_gas(threads, 11);
     for (int s = 0; s < 300; ++s) sim.step();
     // Compared by tag: round-off can put two particles near a cell boundary in the other order.
     const ParticleStore& p = sim.particles();
@@ -145,13 +150,9 @@ TEST(Determinism, SameSeedSameResultAndThreadCountWithinRoundOff) {
 // compute_forces_and_kick); with one, after it. Both must be the same arithmetic: a do-nothing external
 // force switches to the separate kick, and the trajectories must agree bit for bit, on 1 and 2 threads.
 TEST(Determinism, KickInsidePairLoopEqualsSeparateKick) {
-  const Material m = glass(0.8, 0.5);
   for (int threads : {1, 2}) {
     const auto run = [&](bool external) {
-      auto gas = bagnold::test::random_gas(400, 0.4, d, 1.0, 5);
-      const auto l = std::get<Frictional<HertzNormal>>(make_contact_law(NormalModel::hertz, m, 0));
-      SphereSimulation sim(std::move(gas.particles), LeesEdwardsBox(gas.box_lengths, 1000.0), l, time_step(m, 2.0),
-                           0.2 * d, threads);
+      auto sim = sheared_gas(threads, 5);
       if (external) sim.add_external_force([](ParticleStore&, double) {});
       for (int s = 0; s < 300; ++s) sim.step(s % 50 == 0);
       return sim.particles();
@@ -165,6 +166,45 @@ TEST(Determinism, KickInsidePairLoopEqualsSeparateKick) {
       EXPECT_EQ(fused.velocity[i].y, separate.velocity[i].y);
       EXPECT_EQ(fused.angular_velocity[i].z, separate.angular_velocity[i].z);
     }
+  }
+}
+
+// SphereSimulation::advance(n) runs the second half-kick of one step and the first half-kick and
+// drift of the next in one pass: the same operations in the same order as n calls of step(), so the
+// trajectories must agree bit for bit, neighbour rebuilds inside the fused runs included, on 1 and
+// 2 threads. Runs of 1 (no fusion), 2 and 37 steps alternate with observed steps.
+TEST(Determinism, AdvanceEqualsSteps) {
+  for (int threads : {1, 2}) {
+    const auto run = [&](bool fused) {
+      auto sim = sheared_gas(threads, 5);
+      for (int chunk = 0; chunk < 32; ++chunk) {
+        const std::uint64_t n = chunk < 2 ? std::uint64_t(chunk + 1) : 37;
+        if (fused)
+          sim.advance(n);
+        else
+          for (std::uint64_t k = 0; k < n; ++k) sim.step();
+        sim.step(true);
+      }
+      return sim;
+    };
+    const auto fused = run(true), stepped = run(false);
+    EXPECT_EQ(fused.steps(), stepped.steps());
+    EXPECT_GT(fused.neighbors().builds(), 5u);  // rebuilds happened inside the fused runs
+    EXPECT_EQ(fused.neighbors().builds(), stepped.neighbors().builds());
+    EXPECT_EQ(fused.box().offset(), stepped.box().offset());
+    EXPECT_EQ(fused.box().strain(), stepped.box().strain());
+    const ParticleStore &a = fused.particles(), &b = stepped.particles();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.tag[i], b.tag[i]);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(a.position[i][c], b.position[i][c]);
+        EXPECT_EQ(a.velocity[i][c], b.velocity[i][c]);
+        EXPECT_EQ(a.angular_velocity[i][c], b.angular_velocity[i][c]);
+        EXPECT_EQ(a.force[i][c], b.force[i][c]);
+      }
+    }
+    EXPECT_EQ(fused.contact_sums().virial.a[0][1], stepped.contact_sums().virial.a[0][1]);
   }
 }
 

@@ -9,7 +9,7 @@
 
 namespace bagnold::dem {
 
-// finish(first, last) runs on each block of particles once their forces are complete
+// finish(first, last) runs on chunks of particles once all forces are complete
 // (for_each_row_in_parallel).
 template <class Law, bool gather, class Finish>
 void compute_contact_forces(ParticleStore& p, const LeesEdwardsBox& box, NeighborList& list, const Law& law,
@@ -76,7 +76,7 @@ void compute_contact_forces(ParticleStore& p, const LeesEdwardsBox& box, Neighbo
 template <class Law, bool gather>
 void compute_contact_forces(ParticleStore& p, const LeesEdwardsBox& box, NeighborList& list, const Law& law,
                             double dt, int threads, ForceScratch& scratch, ContactSums* sums) {
-  compute_contact_forces<Law, gather>(p, box, list, law, dt, threads, scratch, sums, [](std::size_t, std::size_t) {});
+  compute_contact_forces<Law, gather>(p, box, list, law, dt, threads, scratch, sums, NoFinish{});
 }
 
 }  // namespace bagnold::dem

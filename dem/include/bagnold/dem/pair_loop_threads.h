@@ -11,9 +11,11 @@
 // so results are bitwise reproducible; another thread count changes the order of additions only
 // (round-off).
 #include <algorithm>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "bagnold/dem/block_chunks.h"
 #include "bagnold/dem/contact_sums.h"
 #include "bagnold/dem/neighbor_list.h"
 #include "bagnold/dem/particles.h"
@@ -113,48 +115,49 @@ class ForceScratch {
   std::size_t builds_seen_ = ~std::size_t(0);
 };
 
+// The `finish` of a pair loop that has none.
+struct NoFinish {
+  void operator()(std::size_t, std::size_t) const {}
+};
+
 // Runs row(i, F, T, local) for every row i of the neighbour list, where F and T are the calling
 // block's BlockAccumulators over p.force and p.torque (zeroed first) and `local` its ContactSums;
-// then gathers the blocks' buffered contributions, and the sums into *sums (gather only). Once a
-// block's particles have all their pair forces, finish(first, last) runs on them in the same thread
-// (e.g. the second half-kick, while the forces are still in that core's cache).
-template <bool gather, class Row, class Finish>
+// then gathers the blocks' buffered contributions, and the sums into *sums (gather only). Once all
+// particles have all their pair forces, finish(first, last) runs on chunks of them in the same
+// region, each thread on its own block first (BlockChunks): e.g. the second half-kick, while the
+// forces are still in that core's cache. `finish` must give the same result whichever thread runs
+// a chunk.
+template <bool gather, class Row, class Finish = NoFinish>
 void for_each_row_in_parallel(ParticleStore& p, const NeighborList& list, int threads, ForceScratch& scratch,
-                              ContactSums* sums, Row&& row, Finish&& finish) {
+                              ContactSums* sums, Row&& row, Finish&& finish = {}) {
   scratch.prepare(threads, p.size(), list);
   const bool renew = !scratch.outside_current();
   const ThreadBlocks& blocks = scratch.blocks();
   std::vector<ContactSums> block_sums(gather ? std::size_t(threads) : 0);
   Vec3* force = p.force.data();
   Vec3* torque = p.torque.data();
-  for_each_block_phases(
-      blocks,
-      [&](int b) {
-        if (renew) scratch.find_outside(b, list);
-        const std::uint32_t first = blocks.first(b), last = blocks.last(b);
-        std::fill(force + first, force + last, Vec3{});
-        std::fill(torque + first, torque + last, Vec3{});
-        const BlockAccumulator F = scratch.force(b, force), T = scratch.torque(b, torque);
-        ContactSums local;
-        for (std::uint32_t i = first; i < last; ++i) row(i, F, T, local);
-        if constexpr (gather) block_sums[std::size_t(b)] = local;
-      },
-      [&](int b) {
-        scratch.gather_into(b, force, torque);
-        finish(std::size_t(blocks.first(b)), std::size_t(blocks.last(b)));
-      });
+  const auto pairs = [&](int b) {
+    if (renew) scratch.find_outside(b, list);
+    const std::uint32_t first = blocks.first(b), last = blocks.last(b);
+    std::fill(force + first, force + last, Vec3{});
+    std::fill(torque + first, torque + last, Vec3{});
+    const BlockAccumulator F = scratch.force(b, force), T = scratch.torque(b, torque);
+    ContactSums local;
+    for (std::uint32_t i = first; i < last; ++i) row(i, F, T, local);
+    if constexpr (gather) block_sums[std::size_t(b)] = local;
+  };
+  const auto collect = [&](int b) { scratch.gather_into(b, force, torque); };
+  if constexpr (std::is_same_v<std::decay_t<Finish>, NoFinish>) {
+    for_each_block_phases(blocks, pairs, collect);
+  } else {
+    BlockChunks chunks(blocks, 512);
+    for_each_block_phases(blocks, pairs, collect, [&](int b) { chunks.run(b, finish); });
+  }
   scratch.mark_outside_current();
   if constexpr (gather) {
     *sums = ContactSums{};
     for (const auto& s : block_sums) sums->merge(s);
   }
-}
-
-template <bool gather, class Row>
-void for_each_row_in_parallel(ParticleStore& p, const NeighborList& list, int threads, ForceScratch& scratch,
-                              ContactSums* sums, Row&& row) {
-  for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, std::forward<Row>(row),
-                                   [](std::size_t, std::size_t) {});
 }
 
 }  // namespace bagnold::dem

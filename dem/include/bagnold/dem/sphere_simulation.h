@@ -34,12 +34,33 @@ class SphereSimulation {
   // collected (virial, contact count, largest overlap). `before_forces`, when set, sees the state
   // the forces are computed from (half-step velocities, the history before the update).
   void step(bool gather = false, const std::function<void(const SphereSimulation&)>& before_forces = {}) {
-    box_.advance(dt_);
-    scratch_.prepare(threads_, particles_.size(), list_);  // no-op unless the list or particles changed
-    velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.particle_blocks());
+    begin_step();
     if (list_.needs_rebuild(box_)) rebuild();
     if (before_forces) before_forces(*this);
     compute_forces_and_kick(gather, double(steps_ + 1) * dt_);
+    ++steps_;
+  }
+
+  // Advances by n steps that nothing observes in between (no contact sums, no hook). Between two
+  // such steps the second half-kick of the first and the box advance, first half-kick and drift of
+  // the second run in one pass over the particles, in the pair loop's region right after the forces
+  // are complete: the particle arrays are streamed once per step instead of twice. The operations and
+  // their order are those of n calls of step(), so the result is bitwise the same. External forces
+  // act between the two kicks, so with any of them this is n calls of step().
+  void advance(std::uint64_t n) {
+    if (n == 0) return;
+    if (!external_forces_.empty()) {
+      for (std::uint64_t k = 0; k < n; ++k) step();
+      return;
+    }
+    begin_step();
+    for (std::uint64_t k = 1;; ++k) {
+      if (list_.needs_rebuild(box_)) rebuild();
+      if (k == n) break;
+      compute_forces_kick_and_begin_next_step();
+      ++steps_;
+    }
+    compute_forces_and_kick(false, double(steps_ + 1) * dt_);
     ++steps_;
   }
 
@@ -84,6 +105,35 @@ class SphereSimulation {
                              [this](const std::vector<std::uint32_t>& order) { particles_.reorder(order); });
   }
 
+  // The box advance, first half-kick and drift that open a step.
+  void begin_step() {
+    box_.advance(dt_);
+    scratch_.prepare(threads_, particles_.size(), list_);  // no-op unless the list or particles changed
+    velocity_verlet_first_half(particles_, box_, list_, dt_, scratch_.particle_blocks());
+  }
+
+  // This step's forces and second half-kick, then the next step's begin_step(), on each chunk of
+  // particles in the pair loop's region as soon as all forces are complete (advance()). The drift
+  // wraps positions with the next step's box, a copy that becomes box_ once the region is done.
+  void compute_forces_kick_and_begin_next_step() {
+    LeesEdwardsBox next = box_;
+    next.advance(dt_);
+    Vec3* u = list_.nonaffine_displacement().data();
+    std::vector<double> thread_max_u2(std::size_t(threads_), 0.0);  // a max: exact in any order
+    const auto kick_and_drift = [&](std::size_t first, std::size_t last) {
+      double max_u2 = 0.0;
+      for (std::size_t i = first; i < last; ++i) {
+        second_half_kick(particles_, dt_, i);
+        max_u2 = std::max(max_u2, first_half_kick_and_drift(particles_, u, next, dt_, i));
+      }
+      double& m = thread_max_u2[std::size_t(omp_get_thread_num())];
+      m = std::max(m, max_u2);
+    };
+    compute_contact_forces<Law, false>(particles_, box_, list_, law_, dt_, threads_, scratch_, nullptr, kick_and_drift);
+    box_ = next;
+    list_.set_max_displacement_squared(*std::max_element(thread_max_u2.begin(), thread_max_u2.end()));
+  }
+
   void compute_forces(bool gather, double time) {
     if (gather)
       compute_contact_forces<Law, true>(particles_, box_, list_, law_, dt_, threads_, scratch_, &sums_);
@@ -92,9 +142,9 @@ class SphereSimulation {
     for (auto& f : external_forces_) f(particles_, time);
   }
 
-  // The forces at the end of a step and the second half-kick. Without external forces each block's
-  // kick runs inside the pair loop as soon as the block's forces are complete: one pass over the
-  // particles and one parallel region fewer per step, with the same arithmetic (bitwise equal).
+  // The forces at the end of a step and the second half-kick. Without external forces the kick runs
+  // in the pair loop's region as soon as the forces are complete: one parallel region fewer per
+  // step, with the same arithmetic (bitwise equal).
   void compute_forces_and_kick(bool gather, double time) {
     if (!external_forces_.empty()) {
       compute_forces(gather, time);

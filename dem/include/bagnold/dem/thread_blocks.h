@@ -45,16 +45,22 @@ void for_each_block(const ThreadBlocks& blocks, Body&& body) {
   }
 }
 
-// Two phases over all blocks with a barrier between them: phase2 of any block starts only after
-// phase1 has finished for every block.
-template <class Phase1, class Phase2>
-void for_each_block_phases(const ThreadBlocks& blocks, Phase1&& phase1, Phase2&& phase2) {
+// Phases over all blocks with a barrier between two phases: phase k + 1 of any block starts only
+// after phase k has finished for every block.
+template <class... Phases>
+void for_each_block_phases(const ThreadBlocks& blocks, Phases&&... phases) {
 #pragma omp parallel num_threads(blocks.count())
   {
     const int stride = omp_get_num_threads();
-    for (int b = omp_get_thread_num(); b < blocks.count(); b += stride) phase1(b);
+    bool first = true;
+    const auto run = [&](auto& phase) {
+      if (!first) {
 #pragma omp barrier
-    for (int b = omp_get_thread_num(); b < blocks.count(); b += stride) phase2(b);
+      }
+      first = false;
+      for (int b = omp_get_thread_num(); b < blocks.count(); b += stride) phase(b);
+    };
+    (run(phases), ...);
   }
 }
 

@@ -24,23 +24,38 @@ inline double drift_and_wrap(Vec3& x, Vec3& v, Vec3& u, const LeesEdwardsBox& bo
   return norm2(u);
 }
 
-// First half-kick and drift; also accumulates each particle's displacement relative to the mean
-// shear flow into the neighbour list's rebuild bookkeeping, and wraps particles into the box.
-// Each block of `blocks` is one thread's share (the pair loop's partition).
+// The first half-kick and drift of particle i, with u the neighbour list's non-affine displacements;
+// returns |u_i|^2.
+inline double first_half_kick_and_drift(ParticleStore& p, Vec3* u, const LeesEdwardsBox& box, double dt,
+                                        std::size_t i) {
+  const double half = 0.5 * dt;
+  const double inv_m = 1.0 / p.mass[i], inv_i = 1.0 / p.inertia[i];
+  Vec3& v = p.velocity[i];
+  v += (half * inv_m) * p.force[i];
+  p.angular_velocity[i] += (half * inv_i) * p.torque[i];
+  return drift_and_wrap(p.position[i], v, u[i], box, dt);
+}
+
+// The second half-kick of particle i with its new force and torque.
+inline void second_half_kick(ParticleStore& p, double dt, std::size_t i) {
+  const double half = 0.5 * dt;
+  p.velocity[i] += (half / p.mass[i]) * p.force[i];
+  p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+}
+
+// First half-kick and drift of every particle; also accumulates each particle's displacement
+// relative to the mean shear flow into the neighbour list's rebuild bookkeeping, and wraps particles
+// into the box. Each block of `blocks` is a thread's share, evened out at run time (BlockChunks).
 void velocity_verlet_first_half(ParticleStore& p, const LeesEdwardsBox& box, NeighborList& list, double dt,
                                 const ThreadBlocks& blocks);
 
 // Second half-kick with the new forces.
 void velocity_verlet_second_half(ParticleStore& p, double dt, const ThreadBlocks& blocks);
 
-// The second half-kick of particles [first, last) alone: a pair loop runs it for a block as soon
-// as that block's forces are complete (SphereSimulation, when no external force follows).
+// The second half-kick of particles [first, last) alone: a pair loop runs it on chunks of particles
+// as soon as all forces are complete (SphereSimulation, when no external force follows).
 inline void second_half_kick(ParticleStore& p, double dt, std::size_t first, std::size_t last) {
-  const double half = 0.5 * dt;
-  for (std::size_t i = first; i < last; ++i) {
-    p.velocity[i] += (half / p.mass[i]) * p.force[i];
-    p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
-  }
+  for (std::size_t i = first; i < last; ++i) second_half_kick(p, dt, i);
 }
 
 }  // namespace bagnold::dem
