@@ -8,12 +8,18 @@
 #   studies/performance/thread_scaling.sh [N] [NU] [STEPS] [REPEATS]    defaults: 10000 0.5 15000 3
 #   BAGNOLD=path/to/bagnold overrides the executable (to compare two builds).
 # Run it on an otherwise idle machine: spinning OpenMP threads lose most of their speed when
-# another process holds a core.
+# another process holds a core. Also prints the cores' cache-line round trip (core_round_trip, built
+# beside bagnold): the threads exchange their blocks' border particles every step, so a machine whose
+# two cores are far apart (on a virtual machine this can change from minute to minute) scales less
+# than its ceiling.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 N=${1:-10000}; NU=${2:-0.5}; STEPS=${3:-15000}; REPEATS=${4:-3}
 bagnold=${BAGNOLD:-$root/build/bagnold}
+round_trip=$(dirname "$bagnold")/studies/core_round_trip
 work=$(mktemp -d)
+latency() { if [ -x "$round_trip" ]; then "$round_trip"; else echo "?"; fi; }
+before=$(latency)
 run() {  # run OUTPUT THREADS
   "$bagnold" shear-cell "$root/studies/performance/shear_N10000_nu0.5.prm" --output "$1" \
     --set "Particles/Number=$N" --set "Shear cell/Solid fraction=$NU" --set "Run/Threads=$2" \
@@ -24,9 +30,11 @@ for r in $(seq "$REPEATS"); do
   run "$work/T2.$r" 2
   run "$work/A.$r" 1 & run "$work/B.$r" 1; wait
 done
-/usr/bin/python3 - "$work" "$REPEATS" "$N" "$NU" <<'PY'
+after=$(latency)
+/usr/bin/python3 - "$work" "$REPEATS" "$N" "$NU" "$before" "$after" <<'PY'
 import sys, statistics, h5py
 work, repeats, n, nu = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
+before, after = sys.argv[5], sys.argv[6]
 def rate(name, r):
     with h5py.File(f"{work}/{name}.{r}/results.h5", "r") as f:
         return f["summary/particle_steps_per_second"][()]
@@ -39,6 +47,7 @@ print(f"N = {n}, nu = {nu}: 1 thread {m1:.3g} particle-steps/s, 2 threads {m2:.3
       f"two 1-thread copies {mp:.3g} together")
 print(f"  2 threads / 1 thread {m2 / m1:.2f}; machine ceiling (two copies / one) {mp / m1:.2f}; "
       f"2 threads / ceiling {m2 / mp:.2f}")
+print(f"  core-to-core cache-line round trip: {before} ns before, {after} ns after")
 print("  runs (1 thread / 2 threads / two copies):",
       "  ".join(f"{a:.3g}/{b:.3g}/{c:.3g}" for a, b, c in zip(one, two, pair)))
 PY

@@ -4,8 +4,8 @@
 // The rows are split into contiguous blocks (ThreadBlocks), balanced by pair count, one per thread.
 // A block owns the force and torque entries of its own particles and writes them in place; a
 // contribution to a particle of another block (the j of a pair that straddles a block boundary)
-// goes to the block's private buffer instead. After a barrier each block adds the other blocks'
-// contributions to its own particles, in block order, and clears those buffer entries. With
+// goes to the block's private buffer instead. After a barrier the other blocks' contributions are
+// added to each particle, in block order, and those buffer entries cleared. With
 // particles in spatial order only the pairs near a block boundary take that path, so the threads
 // share almost no cache lines. For a given thread count every sum is carried out in the same order,
 // so results are bitwise reproducible; another thread count changes the order of additions only
@@ -84,12 +84,12 @@ class ForceScratch {
   BlockAccumulator force(int b, Vec3* own) { return {own, force_[std::size_t(b)].data(), blocks_.first(b), blocks_.last(b)}; }
   BlockAccumulator torque(int b, Vec3* own) { return {own, torque_[std::size_t(b)].data(), blocks_.first(b), blocks_.last(b)}; }
 
-  // Adds every other block's buffered contributions to block b's own particles, in block order,
-  // and clears them (the buffers are all zero again once every block has gathered).
-  void gather_into(int b, Vec3* force, Vec3* torque) {
-    const std::uint32_t first = blocks_.first(b), last = blocks_.last(b);
+  // Adds the blocks' buffered contributions to particles [first, last), in block order, and clears
+  // them (the buffers are all zero again once every particle has been gathered). A block buffers
+  // only particles outside it, so each particle gets exactly the other blocks' contributions, and
+  // any thread may gather any range.
+  void gather_range(std::uint32_t first, std::uint32_t last, Vec3* force, Vec3* torque) {
     for (int s = 0; s < blocks_.count(); ++s) {
-      if (s == b) continue;
       const std::vector<std::uint32_t>& out = outside_[std::size_t(s)];
       Vec3* fs = force_[std::size_t(s)].data();
       Vec3* ts = torque_[std::size_t(s)].data();
@@ -122,9 +122,9 @@ struct NoFinish {
 
 // Runs row(i, F, T, local) for every row i of the neighbour list, where F and T are the calling
 // block's BlockAccumulators over p.force and p.torque (zeroed first) and `local` its ContactSums;
-// then gathers the blocks' buffered contributions, and the sums into *sums (gather only). Once all
-// particles have all their pair forces, finish(first, last) runs on chunks of them in the same
-// region, each thread on its own block first (BlockChunks): e.g. the second half-kick, while the
+// then, after a barrier, gathers the blocks' buffered contributions, and the sums into *sums
+// (gather only). With a `finish`, the gather and then finish(first, last) run on chunks of
+// particles, each thread on its own block first (BlockChunks): e.g. the second half-kick, while the
 // forces are still in that core's cache. `finish` must give the same result whichever thread runs
 // a chunk.
 template <bool gather, class Row, class Finish = NoFinish>
@@ -146,12 +146,16 @@ void for_each_row_in_parallel(ParticleStore& p, const NeighborList& list, int th
     for (std::uint32_t i = first; i < last; ++i) row(i, F, T, local);
     if constexpr (gather) block_sums[std::size_t(b)] = local;
   };
-  const auto collect = [&](int b) { scratch.gather_into(b, force, torque); };
   if constexpr (std::is_same_v<std::decay_t<Finish>, NoFinish>) {
-    for_each_block_phases(blocks, pairs, collect);
+    for_each_block_phases(blocks, pairs, [&](int b) { scratch.gather_range(blocks.first(b), blocks.last(b), force, torque); });
   } else {
     BlockChunks chunks(blocks, 512);
-    for_each_block_phases(blocks, pairs, collect, [&](int b) { chunks.run(b, finish); });
+    for_each_block_phases(blocks, pairs, [&](int b) {
+      chunks.run(b, [&](std::size_t first, std::size_t last) {
+        scratch.gather_range(std::uint32_t(first), std::uint32_t(last), force, torque);
+        finish(first, last);
+      });
+    });
   }
   scratch.mark_outside_current();
   if constexpr (gather) {
