@@ -120,8 +120,12 @@ DemChuteResult run_protocol(const DemChuteSettings& s, Engine& sim, const ChuteL
   std::vector<double> base_load;  // of each sample of the window, N
 
   Clock::time_point last_report = start;
+  // Wall (and base) overlaps are watched at every step, the pairs' at the sample steps that gather
+  // them (as in the hopper scenes, dem_scene.cpp).
+  double wall_overlap = 0.0;  // the largest since the last check
   const auto check = [&](const dem::ParticleStore& p) {
-    const double max_overlap = sim.max_overlap_ratio();
+    const double max_overlap = std::max(sim.pair_overlap_ratio(), wall_overlap);
+    wall_overlap = 0.0;
     result.max_overlap = std::max(result.max_overlap, max_overlap);
     bool finite = true;
     for (const Vec3& v : p.velocity) finite = finite && std::isfinite(v.x + v.y + v.z);
@@ -141,6 +145,7 @@ DemChuteResult run_protocol(const DemChuteSettings& s, Engine& sim, const ChuteL
     if (step == settle_steps + 1) sim.set_gravity(dem::inclined_gravity(s.gravity, s.inclination));
     const bool sample = step % sample_steps == 0;
     sim.step(sample);
+    wall_overlap = std::max(wall_overlap, sim.wall_overlap_ratio());
     if (!sample) continue;
     const dem::ParticleStore& p = sim.particles();
     check(p);

@@ -69,9 +69,9 @@ class SphereChuteEngine {
   void step(bool sample) { sim_.step(sample); }
   void set_gravity(const dem::Gravity& g) { *gravity_ = g; }
   const dem::ParticleStore& particles() const { return sim_.particles(); }
-  double max_overlap_ratio() const {
-    return std::max(sim_.contact_sums().max_overlap_ratio, walls_->loads().max_overlap_ratio);
-  }
+  // The pairs' largest overlap of the last gathered step; the walls' of the last step.
+  double pair_overlap_ratio() const { return sim_.contact_sums().max_overlap_ratio; }
+  double wall_overlap_ratio() const { return walls_->loads().max_overlap_ratio; }
   std::uint64_t steps() const { return sim_.steps(); }
   std::uint64_t neighbor_builds() const { return sim_.neighbors().builds(); }
   ChuteSample sample() const {
@@ -122,9 +122,10 @@ class RigidChuteEngine {
   void step(bool sample) { sim_.step(sample); }
   void set_gravity(const dem::Gravity& g) { *gravity_ = g; }
   const dem::ParticleStore& particles() const { return sim_.particles(); }
-  double max_overlap_ratio() const {
-    return std::max({sim_.contact_sums().max_overlap_ratio, walls_->loads().max_overlap_ratio,
-                     base_->loads().max_overlap_ratio});
+  // The pairs' largest overlap of the last gathered step; the walls' and the base's of the last step.
+  double pair_overlap_ratio() const { return sim_.contact_sums().max_overlap_ratio; }
+  double wall_overlap_ratio() const {
+    return std::max(walls_->loads().max_overlap_ratio, base_->loads().max_overlap_ratio);
   }
   std::uint64_t steps() const { return sim_.steps(); }
   std::uint64_t neighbor_builds() const { return sim_.neighbors().builds(); }

@@ -84,9 +84,10 @@ class SphereEngine {
   std::uint64_t steps() const { return sim_.steps(); }
   std::uint64_t neighbor_builds() const { return sim_.neighbors().builds(); }
   dem::ParticleStore& particles() { return sim_.particles(); }
-  double max_overlap_ratio() const {
-    return std::max(sim_.contact_sums().max_overlap_ratio,
-                    std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio));
+  // The pairs' largest overlap of the last gathered step; the walls' and the gate's of the last step.
+  double pair_overlap_ratio() const { return sim_.contact_sums().max_overlap_ratio; }
+  double wall_overlap_ratio() const {
+    return std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio);
   }
   double solid_volume() const {
     double v = 0.0;
@@ -133,9 +134,10 @@ class RigidEngine {
   dem::ParticleStore& particles() { return sim_.state().bodies; }
   // From each body's own size: the shape's volume times its scale cubed.
   double solid_volume() const { return dem::solid_volume(sim_.state(), sim_.shape().volume()); }
-  double max_overlap_ratio() const {
-    return std::max(sim_.contact_sums().max_overlap_ratio,
-                    std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio));
+  // The pairs' largest overlap of the last gathered step; the walls' and the gate's of the last step.
+  double pair_overlap_ratio() const { return sim_.contact_sums().max_overlap_ratio; }
+  double wall_overlap_ratio() const {
+    return std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio);
   }
   void open_gate() { *gate_open_ = true; }
   const dem::WallLoads& wall_loads() const { return walls_->loads(); }
@@ -200,8 +202,13 @@ DemSceneResult run_protocol(const DemScene& sc, const DemSceneRun& run, Engine& 
   std::vector<double> by_type(types, 0.0);
   Clock::time_point last_report = start;
 
+  // The walls are evaluated at every step, so their overlaps are watched at every step (a wall
+  // contact that jumps deep and recoils between two samples must not go unseen); the pairs' only at
+  // the sample steps, whose contact sums are gathered.
+  double wall_overlap = 0.0;  // the largest since the last check
   const auto check = [&](const dem::ParticleStore& p) {
-    const double overlap = sim.max_overlap_ratio();
+    const double overlap = std::max(sim.pair_overlap_ratio(), wall_overlap);
+    wall_overlap = 0.0;
     res.max_overlap = std::max(res.max_overlap, overlap);
     bool finite = true;
     for (const Vec3& v : p.velocity) finite = finite && std::isfinite(v.x + v.y + v.z);
@@ -221,6 +228,7 @@ DemSceneResult run_protocol(const DemScene& sc, const DemSceneRun& run, Engine& 
     const bool sample = (sim.steps() + 1) % sample_steps == 0;
     particle_steps += double(sim.particles().size());
     sim.step(sample);
+    wall_overlap = std::max(wall_overlap, sim.wall_overlap_ratio());
     const double t = double(sim.steps()) * dt;
     dem::ParticleStore& p = sim.particles();
     if (sim.steps() % exchange_steps == 0) {

@@ -3,7 +3,8 @@
 # it pours, settles and discharges, writes results.h5 with the discharge rate and its time series,
 # and conserves mass: inserted = in the silo + removed, to round-off. A binary mix of two labels
 # of the same sphere writes a segregation index; an assembled funnel (Scene/Preset = none) empties. Bad hopper and scene parameters exit with 2,
-# naming the parameter; a malformed STL wall names the file and line.
+# naming the parameter; a malformed STL wall names the file and line; a wall overlap beyond 5% of a
+# diameter between two samples stops the run (exit 3).
 source "$(dirname "$0")/command_test_setup.sh"
 prm=$2
 expect wide_orifice 2 "Hopper/Orifice width" "below Hopper/Width" -- dem "$prm" --set "Hopper/Orifice width=9" --output bad
@@ -18,6 +19,11 @@ expect bad_wall 2 "Parts/Walls" "plane, rectangle, cylinder, cone or stl" -- dem
   --set "Parts/Walls=sphere 1 2 3" --output bad
 expect params 0 "Hopper half-angle" "Orifice width" "Outflow regions" -- params dem
 [ ! -e bad ] || { echo "FAIL: bad input wrote output"; fails=$((fails+1)); }
+# Wall overlaps are watched at every step, not only at the samples: grains 50x softer than the file's
+# press 8% of a diameter into the gate as the first ones land (the pour's impacts), then recoil long
+# before the first sample (5 tau); watched at the samples only, this run passed with 4.2%.
+expect wall_kick 3 "overlap reached" "limit 5%" -- dem "$prm" --set "Material/Young modulus=2e5" \
+  --set "Discharge/Sample interval=5" --output kick
 expect smoke 0 "discharge rate" "mass balance" -- dem "$prm" --output hopper
 [ -s hopper/results.h5 ] || { echo "FAIL: no results.h5"; exit 1; }
 /usr/bin/python3 "$(dirname "$0")/check_provenance.py" hopper/results.h5 || fails=$((fails+1))
