@@ -9,10 +9,15 @@
 //    dropped out with its share still taken off the tent: one contact, or none at all.)
 //  * A rod lying obliquely across the pillar (10 degrees off its axis) slid along it from lying
 //    wholly on the face to half past the end rim in 600 steps: no step changes the Hertz load by
-//    more than 2% of the load on the face, as an end and then the deepest point cross the rim.
+//    more than a continuous load can, as an end and then the deepest point cross the rim. The bound
+//    (check_continuous_across_the_rim) is 0.22% (cylinder) and 0.12% (spherocylinder) of the load
+//    on the face; measured 0.053% and 0.031%. It fails the old code's jumps (48% as an end crossed
+//    the rim, 1.3-3.1% as the deepest point did) and a tent over the body's chord in place of the
+//    face's (1.1% and 0.45%, where the former bound of 2% let both through).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -80,6 +85,24 @@ TEST(RigidConvexSideRims, RodAlongAPillarPastItsRimsIsHeldAsOnThePlane) {
   check_held_past_the_rims(SpherocylinderBody::from_equivalent_diameter(1e-3, 4.0));
 }
 
+// The bound on a continuous load's change per step. The pillar is the same under a translation
+// along its axis, so sliding the rod along it changes no contact but those at the rim's crossing of
+// the rod's axis, s_c, which moves along the axis by ds = 1.7 h / 600 per step. The depth of the
+// rod's slice at s, D(s) = D(0) - (s sin phi)^2 / (2 rho), rho >= z the axis point's distance from
+// the pillar's axis, has the slope |D'| <= h sin^2 phi / z: the crossing end's depth changes by at
+// most |D'| ds per step, the tent's (D(s*) less the chord, one end of which moves) by at most
+// 2 |D'| ds, and the crossing end's normal turns by ds sin phi / z. Every depth is at most that
+// under the centre, delta_max = 0.1 r, so sum delta^(3/2) n changes by at most
+//   B = (3/2) delta_max^(1/2) 3 |D'| ds + delta_max^(3/2) ds sin phi / z
+// per step (the bound takes every contact at the deepest depth and the steepest slope: the measured
+// change stays a factor 4 below it). A contact lost or gained, or one of wrong depth, jumps by more.
+template <class Shape>
+double continuous_change_bound(const Shape& rod, double z, double phi, double steps) {
+  const double h = rod.half_length, ds = 1.7 * h / steps, delta_max = 0.1 * rod.radius;
+  const double slope = h * std::sin(phi) * std::sin(phi) / z;
+  return 1.5 * std::sqrt(delta_max) * 3.0 * slope * ds + std::pow(delta_max, 1.5) * ds * std::sin(phi) / z;
+}
+
 template <class Shape>
 void check_continuous_across_the_rim(const Shape& rod) {
   const double R = 4.0 * rod.bounding_radius(), h = rod.half_length, phi = 10.0 * pi / 180.0;
@@ -101,7 +124,10 @@ void check_continuous_across_the_rim(const Shape& rod) {
     worst = std::max(worst, norm(l.force - last.force) / norm(on_face.force));
     last = l;
   }
-  EXPECT_LT(worst, 2e-2) << Shape::name;
+  const double bound = continuous_change_bound(rod, z, phi, 600.0) / norm(on_face.force);
+  std::printf("%s: largest change of the load in a step %.2e of the load on the face (bound %.2e)\n", Shape::name,
+              worst, bound);
+  EXPECT_LT(worst, bound) << Shape::name;
 }
 
 TEST(RigidConvexSideRims, RodSlidingAcrossTheRimKeepsItsLoadContinuous) {
