@@ -7,7 +7,10 @@
 //  * On a mesh: a mesh wall lists the triangles within its reach only, so a body larger than the
 //    reach would miss facets. A body of scale 2 over a flat mesh built with the unit body's
 //    bounding radius as its reach is refused, naming the mesh's reach; with the large body's own
-//    radius it touches as on the plane.
+//    radius it touches as on the plane. The check allows round-off only (1e-12 relative: the CLI
+//    computes the reach and the bodies' bounding radii apart, which then differ in the last bits):
+//    a body whose bounding radius is the reach times 1 + 5e-13 is accepted (and touches the mesh),
+//    at 1 + 2e-12 it is refused.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -124,30 +127,60 @@ TEST(SizedRigidWallContacts, BodyOnAPlaneIsTheShapeBuiltAtItsSize) {
   check_plane<SuperquadricBody>([](double e) { return SuperquadricBody::from_equivalent_diameter(e, 1.8, 4.0); }, 4);
 }
 
+// The square |x|, |y| <= half in the plane z = 0, as two triangles.
+TriangleMesh flat_square(double half) {
+  return weld({{Vec3{-half, -half, 0}, Vec3{half, -half, 0}, Vec3{half, half, 0}},
+               {Vec3{-half, -half, 0}, Vec3{half, half, 0}, Vec3{-half, half, 0}}});
+}
+
 TEST(SizedRigidWallContacts, MeshReachMustHoldTheLargestBody) {
   const CylinderBody unit = CylinderBody::from_equivalent_diameter(d, 3.0);
   const double scale = 2.0, large = scale * unit.bounding_radius(), half = 4.0 * large;
-  const std::vector<std::array<Vec3, 3>> square = {
-      {Vec3{-half, -half, 0}, Vec3{half, -half, 0}, Vec3{half, half, 0}},
-      {Vec3{-half, -half, 0}, Vec3{half, half, 0}, Vec3{-half, half, 0}}};
   const CylinderBody direct = CylinderBody::from_equivalent_diameter(scale * d, 3.0);
   Pose p;
   p.q = quaternion_from_axis_angle({1, 0, 0}, 0.3);  // tilted: one rim low, the centre 0.6 b up
   p.x = {0.1 * large, -0.2 * large, pressed_height(direct, p.q)};
   const double smallest = direct.smallest_dimension();
-  const std::vector<Wall> short_reach = {Wall{MeshWall(weld(square), unit.bounding_radius())}};
+  const std::vector<Wall> short_reach = {Wall{MeshWall(flat_square(half), unit.bounding_radius())}};
   try {
     apply_walls(unit, scale, p, short_reach, smallest);
     ADD_FAILURE() << "a mesh whose reach is the unit body's was accepted for a body of scale 2";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("reach"), std::string::npos) << e.what();
   }
-  const std::vector<Wall> mesh = {Wall{MeshWall(weld(square), large)}};
+  const std::vector<Wall> mesh = {Wall{MeshWall(flat_square(half), large)}};
   const std::vector<Wall> plane = {Wall{PlaneWall{{0, 0, 0}, {0, 0, 1}}}};
   const Applied<CylinderBody> on_mesh = apply_walls(unit, scale, p, mesh, smallest);
   const Applied<CylinderBody> on_plane = apply_walls(direct, 1.0, p, plane, smallest);
   ASSERT_GT(norm(on_plane.force), 0.0);
   EXPECT_LT(norm(on_mesh.force - on_plane.force), 1e-9 * norm(on_plane.force));
+}
+
+// The reach check at its round-off allowance: the body of scale 2 with its bounding radius set to
+// the mesh's reach times `factor`.
+bool accepted_at_reach(double factor) {
+  const CylinderBody unit = CylinderBody::from_equivalent_diameter(d, 3.0);
+  const double scale = 2.0, reach = scale * unit.bounding_radius(), half = 4.0 * reach;
+  const CylinderBody direct = CylinderBody::from_equivalent_diameter(scale * d, 3.0);
+  const Quaternion q = quaternion_from_axis_angle({1, 0, 0}, 0.3);
+  RigidBodyStore s;
+  s.inertia = unit.principal_inertia(rho);
+  s.add_body({0, 0, pressed_height(direct, q)}, q, rho * unit.volume() * scale * scale * scale, factor * reach, scale);
+  RigidWallContacts<CylinderBody, Law> loop({Wall{MeshWall(flat_square(half), reach)}}, unit, law());
+  try {
+    loop.apply(s, dt, 0.0);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("reach"), std::string::npos) << e.what();
+    return false;
+  }
+  EXPECT_GT(norm(s.bodies.force[0]), 0.0) << "pressed into the mesh, the body must touch it";
+  return true;
+}
+
+TEST(SizedRigidWallContacts, MeshReachCheckAllowsRoundOffOnly) {
+  EXPECT_TRUE(accepted_at_reach(1.0));
+  EXPECT_TRUE(accepted_at_reach(1.0 + 5e-13)) << "just inside the round-off allowance";
+  EXPECT_FALSE(accepted_at_reach(1.0 + 2e-12)) << "just outside it";
 }
 
 }  // namespace
