@@ -5,12 +5,18 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <string>
 
 #include "material_parameters.h"
 
 namespace bagnold::app {
 
 using cli::Pattern;
+
+namespace {
+// Declared once, and compared with on a flat base, where the rough base's parameter cannot act.
+constexpr const char* default_base_thickness = "0.5";
+}  // namespace
 
 void declare_dem_parameters(cli::ParameterHandler& prm) {
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -40,10 +46,10 @@ void declare_dem_parameters(cli::ParameterHandler& prm) {
                     "fraction 0.6 (the measured height is in the profiles).");
   prm.declare_entry("Length", "10", Pattern::real(0, inf, true), "Period along the flow (x), in diameters.");
   prm.declare_entry("Width", "10", Pattern::real(0, inf, true), "Period across the flow (z), in diameters.");
-  prm.declare_entry("Base thickness", "0.5", Pattern::real(0, 2),
+  prm.declare_entry("Base thickness", default_base_thickness, Pattern::real(0, 2),
                     "Spread of the heights of the fixed base spheres' centres, in base sphere diameters (0: a flat "
                     "layer, less rough). The base spheres have the diameter d, for rigid bodies their smallest "
-                    "dimension (so that none falls through the base).");
+                    "dimension (so that none falls through the base). Only with Base = rough.");
   prm.declare_entry("Base", "rough", Pattern::selection({"rough", "flat"}),
                     "The chute's base: rough, a layer of fixed spheres (Base thickness); flat, none, the bed "
                     "resting on the plane under it (with the Wall friction).");
@@ -127,6 +133,10 @@ DemChuteSettings parse_dem_chute_parameters(const cli::ParameterHandler& prm) {
       << (s.shape.shape == ParticleShape::sphere ? "d" : "2b, the bodies' bounding diameter,") << " + skin)";
   if (s.length <= needed) fail("Chute/Length", why.str());
   if (s.width <= needed) fail("Chute/Width", why.str());
+  // A flat base has no base spheres, so their thickness cannot act: refused rather than ignored.
+  if (s.flat_base && s.base_thickness != std::stod(default_base_thickness))
+    fail("Chute/Base thickness", "has no effect with \"Chute/Base\" = \"flat\" (no base spheres): leave it at its "
+                                 "default " + std::string(default_base_thickness) + " or set Chute/Base = rough");
   if (s.average_time > s.flow_time) fail("Run/Average time", "must not exceed Run/Flow time");
   if (s.sample_interval > s.average_time) fail("Run/Sample interval", "must not exceed Run/Average time");
   return s;

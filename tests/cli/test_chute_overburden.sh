@@ -22,6 +22,8 @@
 # the default w = 0.5 d, 0.91 with w = 0.25 d (the overburden there 0.97: the kernel spreads 3% of
 # the flowing mass below the surface); asserted: the narrower kernel's deficit there is less than
 # half the default's. About 8 s of CPU.
+# A flat base has no base spheres: a Chute/Base thickness other than its default is refused there
+# (exit 2, the message naming both parameters and their values), not ignored.
 source "$(dirname "$0")/command_test_setup.sh"
 prm=$2
 small=(--set "Chute/Length=5" --set "Chute/Width=5" --set "Run/Settle time=8" --set "Run/Average time=3"
@@ -32,6 +34,9 @@ expect rest_narrow 0 "results" -- dem "$prm" "${spheres[@]}" --set "Chute/Inclin
   --set "Profile/Kernel width=0.25" --output rest_narrow
 expect flat 0 "results" -- dem "$prm" "${spheres[@]}" --set "Chute/Inclination=10" --set "Chute/Base=flat" \
   --output flat
+expect flat_thickness 2 '"Chute/Base thickness" = "1"' '"Chute/Base" = "flat"' -- dem "$prm" "${spheres[@]}" \
+  --set "Chute/Base=flat" --set "Chute/Base thickness=1" --output flat_thickness
+[ ! -e flat_thickness ] || { echo "FAIL flat_thickness: a refused run created its output folder"; fails=$((fails+1)); }
 expect flowing 0 "results" -- dem "$prm" "${spheres[@]}" --set "Chute/Inclination=24" --set "Run/Flow time=12" \
   --set "Run/Average time=10" --output flowing
 expect rods 0 "results" -- dem "$prm" "${small[@]}" --set "Particles/Shape=cylinder" --set "Particles/Aspect ratio=2" \
