@@ -15,8 +15,14 @@
 # The basal normal stress (/summary/basal_normal_stress: the base's contact forces themselves) is the
 # weight per area to the same tolerances (1.0003, 1.0003, 1.006, 1.014), and so it is for spheres
 # on a flat base at 10 deg (Chute/Base = flat: the frictional plane under the bed, whose contacts
-# were left out of it: 0 before), to 3% as the flowing layer's (spheres roll on a flat base: 0.9995
-# +- 0.005; sigma_yy 1.1% off the overburden).
+# were left out of it: 0 before). There the plane's holding forces act on the bottom spheres, whose
+# centres lie d/2 above it, and the kernel spreads them over 3 w about those centres: the band
+# starts at 3 w + d/2 (at 3 w, the node 1.6 d up was 1.0-1.3% below the overburden, for seeds 1-7,
+# where the ones above were 0.51% at most). The spheres roll on the plane and the layer fluctuates
+# more than at rest: standard errors up to 0.55% (sigma_yy) and 0.63% (basal); measured, seeds 1-7,
+# sigma_yy within 0.51% of the overburden and the basal stress within 0.73% of the weight (seed 1:
+# 0.9995 +- 0.005); asserted 2%, over 3 of the largest standard errors (was 3%, the flowing
+# layer's, with the kernel's 1.1% at the lowest node inside it).
 # Near the base the profile is the kernel's average over the base's holding forces too, and falls
 # below the overburden: at the base surface to 0.77 of the weight per area for spheres at rest with
 # the default w = 0.5 d, 0.91 with w = 0.25 d (the overburden there 0.97: the kernel spreads 3% of
@@ -46,7 +52,7 @@ if /usr/bin/python3 -c "import h5py" 2>/dev/null; then
   /usr/bin/python3 - <<'PY' || fails=$((fails+1))
 import math, h5py, numpy as np
 
-def profile(folder):
+def profile(folder, lowest_centre=0.0):
     with h5py.File(folder + "/results.h5") as f:
         s, p = f["summary"], f["profile"]
         d, g, theta, rho = s["diameter"][()], s["gravity"][()], s["inclination"][()], s["density"][()]
@@ -60,19 +66,21 @@ def profile(folder):
     column = phi * rho * g * math.cos(theta) * (h[1] - h[0])
     overburden = np.cumsum(column[::-1])[::-1] - 0.5 * column  # midpoint rule from the top
     top = h[phi > 0.5 * phi.max()].max()
-    band = (h >= 3 * w) & (h <= top - 3 * w)
+    band = (h >= 3 * w + lowest_centre * d) & (h <= top - 3 * w)
     assert band.sum() >= 3, (folder, "no nodes away from the base and the surface", band.sum())
     off = np.abs(syy - overburden)[band].max() / weight
     at_base = (np.interp(0.0, h, overburden) - np.interp(0.0, h, syy)) / weight
-    print(f"{folder:12s} |sigma_yy - overburden| <= {off:.4f} of the weight per area over [{3 * w / d:.2f}, {(top - 3 * w) / d:.2f}] d"
+    print(f"{folder:12s} |sigma_yy - overburden| <= {off:.4f} of the weight per area over [{3 * w / d + lowest_centre:.2f}, {(top - 3 * w) / d:.2f}] d"
           f" (standard error <= {error[band].max() / weight:.4f});"
           f" at the base surface sigma_yy {np.interp(0.0, h, syy) / weight:.3f}, overburden {np.interp(0.0, h, overburden) / weight:.3f}")
     print(f"{folder:12s} basal normal stress {basal / weight:.4f} +- {basal_error / weight:.4f} of the weight per area")
     return off, at_base, abs(basal / weight - 1)
 
 ok = True
-for folder, tolerance in (("rest", 0.01), ("rest_narrow", 0.01), ("flat", 0.03), ("flowing", 0.03), ("rods", 0.03)):
-    off, _, basal_off = profile(folder)
+# (folder, tolerance, height of the lowest centres above the base surface in d: the flat base's spheres)
+for folder, tolerance, lowest in (("rest", 0.01, 0.0), ("rest_narrow", 0.01, 0.0), ("flat", 0.02, 0.5),
+                                  ("flowing", 0.03, 0.0), ("rods", 0.03, 0.0)):
+    off, _, basal_off = profile(folder, lowest)
     if not off < tolerance:
         print(f"FAIL {folder}: sigma_yy misses the overburden by {off:.4f} of the weight per area (tolerance {tolerance})")
         ok = False
