@@ -40,7 +40,8 @@ void declare_homogenize_parameters(cli::ParameterHandler& prm) {
 namespace {
 
 // The particles' volume as the run sums it (shear_cell.cpp): spheres from their radii, bodies of
-// one shape as many times its volume, or, of several sizes, its volume times each scale cubed.
+// one shape as many times its volume, or, of several sizes, its volume times each scale cubed, in
+// tag order as the run does (the snapshot's order is the engine's at that step), to the same bits.
 double solid_volume(const ShearCellSettings& s, const SavedSnapshot& snapshot) {
   double unit = 0.0;
   switch (s.shape) {
@@ -62,7 +63,7 @@ double solid_volume(const ShearCellSettings& s, const SavedSnapshot& snapshot) {
       return v;
     }
   }
-  return dem::solid_volume(snapshot.scale, snapshot.particles.size(), unit);
+  return dem::solid_volume_in_tag_order(snapshot.scale, snapshot.tag, snapshot.particles.size(), unit);
 }
 
 }  // namespace

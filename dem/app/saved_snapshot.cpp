@@ -79,8 +79,9 @@ SavedSnapshot read_saved_snapshot(const fs::path& file) {
     length = r.doubles("/length");
     if (r.exists("/scale")) s.scale = r.doubles("/scale");
   }
+  s.tag = r.uint64s("/tag");
   if (mass.size() != n || inertia.size() != (sphere ? n : 3) || (!sphere && (diameter.size() != n || length.size() != n)) ||
-      !(s.scale.empty() || s.scale.size() == n))
+      !(s.scale.empty() || s.scale.size() == n) || s.tag.size() != n)
     throw std::runtime_error(file.string() + ": particle columns of different lengths");
   s.particles.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -106,11 +107,10 @@ SavedSnapshot read_saved_snapshot(const fs::path& file) {
   s.has_contacts = r.exists("/contacts/count");
   const std::size_t contacts = s.has_contacts ? whole_number(r.scalar("/contacts/count"), "/contacts/count", file) : 0;
   if (contacts == 0) return s;
-  const std::vector<std::uint64_t> tag = r.uint64s("/tag"), pair = r.uint64s("/contacts/tags");
-  if (tag.size() != n || pair.size() != 2 * contacts)
-    throw std::runtime_error(file.string() + ": /tag or /contacts/tags of the wrong length");
+  const std::vector<std::uint64_t> pair = r.uint64s("/contacts/tags");
+  if (pair.size() != 2 * contacts) throw std::runtime_error(file.string() + ": /contacts/tags of the wrong length");
   std::unordered_map<std::uint64_t, std::size_t> index;
-  for (std::size_t k = 0; k < n; ++k) index[tag[k]] = k;
+  for (std::size_t k = 0; k < n; ++k) index[s.tag[k]] = k;
   const auto particle = [&](std::uint64_t t) {
     const auto it = index.find(t);
     if (it == index.end()) throw std::runtime_error(file.string() + ": a contact names tag " + std::to_string(t) + ", which no particle has");

@@ -19,6 +19,7 @@ struct SavedSnapshot {
   std::vector<homogenization::ParticleSample> particles;
   std::vector<double> radius;  // m (spheres: what their volume is summed from)
   std::vector<double> scale;   // rigid bodies of several sizes: each body's factor; empty: one size
+  std::vector<std::uint64_t> tag;  // each particle's identity (ParticleStore::tag)
   bool has_contacts = false;   // written with Output/Snapshot contacts
   std::vector<homogenization::ContactSample> contacts;
   dem::Vec3 box_lengths;

@@ -64,14 +64,19 @@ double solid_volume(const std::vector<double>& scales, std::size_t count, double
   return cubes * unit_volume;
 }
 
-double solid_volume(const RigidBodyStore& s, double unit_volume) {
-  if (!s.sized()) return solid_volume({}, s.size(), unit_volume);
+double solid_volume_in_tag_order(const std::vector<double>& scales, const std::vector<std::uint64_t>& tags,
+                                 std::size_t count, double unit_volume) {
+  if (scales.empty()) return solid_volume({}, count, unit_volume);
   std::vector<std::pair<std::uint64_t, double>> by_tag;
-  for (std::size_t k = 0; k < s.size(); ++k) by_tag.emplace_back(s.bodies.tag[k], s.scale[k]);
+  for (std::size_t k = 0; k < scales.size(); ++k) by_tag.emplace_back(tags.at(k), scales[k]);
   std::sort(by_tag.begin(), by_tag.end());
-  std::vector<double> scales;
-  for (const auto& [tag, k] : by_tag) scales.push_back(k);
-  return solid_volume(scales, s.size(), unit_volume);
+  std::vector<double> sorted;
+  for (const auto& [tag, scale] : by_tag) sorted.push_back(scale);
+  return solid_volume(sorted, count, unit_volume);
+}
+
+double solid_volume(const RigidBodyStore& s, double unit_volume) {
+  return solid_volume_in_tag_order(s.scale, s.bodies.tag, s.size(), unit_volume);
 }
 
 }  // namespace bagnold::dem

@@ -14,6 +14,7 @@
 // s_k that of the shape. A store of one size leaves `scale` empty, and every reader of it takes the
 // unit body's properties unchanged (bit for bit, at no cost in the pair loop, which is compiled for
 // either case: rigid_contact_force_loop.h).
+#include <cstdint>
 #include <vector>
 
 #include "bagnold/dem/particles.h"
@@ -94,7 +95,11 @@ double kinetic_energy(const RigidBodyStore& s);
 // The solid volume of bodies of the scales `scales` (empty: `count` bodies of scale 1) whose unit
 // body has the volume `unit_volume`: V sum_k s_k^3, summed in the order given, m^3.
 double solid_volume(const std::vector<double>& scales, std::size_t count, double unit_volume);
-// The store's, summed in tag order: the same whatever the bodies' order (a resumed run's).
+// The same summed in the order of the bodies' tags (`tags[k]` of the body of `scales[k]`): the same
+// bits whatever the bodies' order, a run's at any step, a resumed run's, or a snapshot's of it.
+double solid_volume_in_tag_order(const std::vector<double>& scales, const std::vector<std::uint64_t>& tags,
+                                 std::size_t count, double unit_volume);
+// The store's, in tag order.
 double solid_volume(const RigidBodyStore& s, double unit_volume);
 
 }  // namespace bagnold::dem
