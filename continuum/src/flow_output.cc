@@ -26,6 +26,7 @@ std::vector<std::string> write_flow_files(const NonlinearStokesSolver<dim>& solv
   data_out.add_data_vector(fields.inertial_number, "inertial_number", DataOut<dim>::type_cell_data);
   data_out.add_data_vector(fields.friction, "mu", DataOut<dim>::type_cell_data);
   data_out.add_data_vector(fields.viscosity, "viscosity", DataOut<dim>::type_cell_data);
+  data_out.add_data_vector(fields.numerical_viscosity, "numerical_viscosity", DataOut<dim>::type_cell_data);
   data_out.add_data_vector(fields.outside_validity, "outside_validity", DataOut<dim>::type_cell_data);
   data_out.add_data_vector(fields.ill_posed, "ill_posed", DataOut<dim>::type_cell_data);
   // The owning process of each cell; every process writes its own cells (vtu_output.h), so the output is

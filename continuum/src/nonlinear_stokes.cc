@@ -270,14 +270,7 @@ void NonlinearStokesSolver<dim>::assemble(const TrilinosWrappers::MPI::BlockVect
       in.pressure[q] = pressures[q];
     }
     rheology_->evaluate(in, out);
-    double cell_viscosity = 0.0;
-    for (const auto& face : cell->face_iterators())
-      if (face->at_boundary())
-        if (const auto layer = boundary_conditions_.cell_viscosity.find(face->boundary_id());
-            layer != boundary_conditions_.cell_viscosity.end()) {
-          const double h = cell->diameter() / std::sqrt(double(dim));
-          cell_viscosity = std::max(cell_viscosity, layer->second * h * std::sqrt(h));
-        }
+    const double cell_viscosity = numerical_viscosity(cell);
 
     for (unsigned int q = 0; q < n_q_points; ++q) {
       const double eta = linearization == Linearization::newtonian_start ? initial_viscosity_
@@ -726,7 +719,23 @@ NonlinearSolverStatistics NonlinearStokesSolver<dim>::solve(
   return statistics;
 }
 
+template <int dim>
+double NonlinearStokesSolver<dim>::numerical_viscosity(
+    const typename DoFHandler<dim>::active_cell_iterator& cell) const {
+  double viscosity = 0.0;
+  for (const auto& face : cell->face_iterators())
+    if (face->at_boundary())
+      if (const auto layer = boundary_conditions_.cell_viscosity.find(face->boundary_id());
+          layer != boundary_conditions_.cell_viscosity.end()) {
+        const double h = cell->diameter() / std::sqrt(double(dim));
+        viscosity = std::max(viscosity, layer->second * h * std::sqrt(h));
+      }
+  return viscosity;
+}
+
 // @sect3{Rheology fields for output}
+// The viscosity written is the one the assembly uses, the rheology's plus the cell's numerical viscosity
+// (the kept-full silo's top row of cells), and the numerical part beside it.
 template <int dim>
 RheologyFields NonlinearStokesSolver<dim>::rheology_fields() const {
   const QGauss<dim> quadrature(fe_.degree + 1);
@@ -743,7 +752,7 @@ RheologyFields NonlinearStokesSolver<dim>::rheology_fields() const {
   RheologyFields fields;
   const unsigned int n_cells = triangulation_.n_active_cells();
   for (Vector<double>* v : {&fields.strain_rate, &fields.inertial_number, &fields.friction, &fields.viscosity,
-                            &fields.outside_validity, &fields.ill_posed})
+                            &fields.numerical_viscosity, &fields.outside_validity, &fields.ill_posed})
     v->reinit(n_cells);
   fields.min_inertial_number = std::numeric_limits<double>::infinity();
   fields.max_inertial_number = 0.0;
@@ -768,6 +777,8 @@ RheologyFields NonlinearStokesSolver<dim>::rheology_fields() const {
       fields.min_inertial_number = std::min(fields.min_inertial_number, out.inertial_number[q]);
       fields.max_inertial_number = std::max(fields.max_inertial_number, out.inertial_number[q]);
     }
+    fields.numerical_viscosity[c] = numerical_viscosity(cell);
+    fields.viscosity[c] += fields.numerical_viscosity[c];
     fields.points += n_q_points;
   }
   fields.points = Utilities::MPI::sum(fields.points, communicator_);

@@ -6,3 +6,4 @@ bagnold_add_test(unit_continuum_rheology LABEL unit SOURCES test_rheology.cpp LI
 bagnold_add_test(invariants_hopper LABEL invariants SOURCES test_hopper.cpp LIBS bagnold_continuum)
 bagnold_add_test(unit_chute_stability LABEL unit SOURCES test_chute_stability.cpp LIBS bagnold_continuum)
 bagnold_add_test(invariants_coulomb_wall LABEL invariants SOURCES test_coulomb_wall.cpp LIBS bagnold_continuum)
+bagnold_add_test(unit_numerical_viscosity_output LABEL unit SOURCES test_numerical_viscosity_output.cpp LIBS bagnold_continuum)

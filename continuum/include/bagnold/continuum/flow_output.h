@@ -1,8 +1,8 @@
 /**
  * @file
  * @brief The VTU and PVD files of a converged flow, shared by the scenes: velocity and pressure as degree-2
- *        patches, and the rheology fields (strain rate, I, mu, viscosity, the validity and ill-posedness flags)
- *        as cell data, and the owning process (`subdomain`).
+ *        patches, and the rheology fields (strain rate, I, mu, the viscosity the solver uses and its numerical
+ *        part, the validity and ill-posedness flags) as cell data, and the owning process (`subdomain`).
  */
 #pragma once
 

@@ -70,7 +70,12 @@ struct StokesBoundaryConditions {
 /// own are zero), for output, and counts of the quadrature points outside the closure's validity range or in
 /// the ill-posed regime (summed over all processes, as are the extremes of I).
 struct RheologyFields {
-  dealii::Vector<double> strain_rate, inertial_number, friction, viscosity;
+  dealii::Vector<double> strain_rate, inertial_number, friction;
+  /// The viscosity the solver uses: the rheology's eta plus, in the cells at the boundaries of
+  /// StokesBoundaryConditions::cell_viscosity, the numerical viscosity c h^{3/2} (Pa s).
+  dealii::Vector<double> viscosity;
+  /// Of that the numerical part c h^{3/2} alone (zero in the other cells): viscosity less it is the rheology's.
+  dealii::Vector<double> numerical_viscosity;
   dealii::Vector<double> outside_validity;  ///< 1 where any quadrature point of the cell is outside the range
   dealii::Vector<double> ill_posed;         ///< 1 where any quadrature point of the cell is ill-posed
   std::size_t points = 0, points_outside_validity = 0, points_ill_posed = 0;
@@ -133,6 +138,9 @@ class NonlinearStokesSolver {
   /// wanted, the matrix of the given linearisation. `state` is a fully distributed vector.
   void assemble(const dealii::TrilinosWrappers::MPI::BlockVector& state, Linearization linearization, bool with_matrix);
   double residual_norm(const dealii::TrilinosWrappers::MPI::BlockVector& state);
+  /// The numerical viscosity c h^{3/2} of a cell (StokesBoundaryConditions::cell_viscosity): the largest c of
+  /// the boundaries its faces lie on; 0 for a cell on none. What the assembly adds and the output writes.
+  double numerical_viscosity(const typename dealii::DoFHandler<dim>::active_cell_iterator& cell) const;
   /// Solves matrix * update = -residual; returns the number of Krylov iterations (0 for the direct solver).
   unsigned int solve_linear_system(dealii::TrilinosWrappers::MPI::BlockVector& update);
   void solve_directly(dealii::TrilinosWrappers::MPI::BlockVector& update);
