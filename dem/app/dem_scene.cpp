@@ -89,11 +89,7 @@ class SphereEngine {
   double wall_overlap_ratio() const {
     return std::max(walls_->loads().max_overlap_ratio, gate_->loads().max_overlap_ratio);
   }
-  double solid_volume() const {
-    double v = 0.0;
-    for (double r : sim_.particles().radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    return v;
-  }
+  double solid_volume() const { return dem::sphere_volume_in_tag_order(sim_.particles().radius, sim_.particles().tag); }
   void open_gate() { *gate_open_ = true; }
   const dem::WallLoads& wall_loads() const { return walls_->loads(); }
   std::size_t remove(dem::Outflow& outflow, double t) { return outflow.remove(sim_.particles(), sim_.neighbors(), t); }

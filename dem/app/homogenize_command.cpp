@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <numbers>
 
 #include "bagnold/cli/command_line.h"
 #include "bagnold/dem/rigid/rigid_bodies.h"
@@ -57,11 +56,8 @@ double solid_volume(const ShearCellSettings& s, const SavedSnapshot& snapshot) {
     case ParticleShape::superquadric:
       unit = superquadric_body(s).volume();
       break;
-    default: {
-      double v = 0.0;
-      for (double r : snapshot.radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-      return v;
-    }
+    default:
+      return dem::sphere_volume_in_tag_order(snapshot.radius, snapshot.tag);
   }
   return dem::solid_volume_in_tag_order(snapshot.scale, snapshot.tag, snapshot.particles.size(), unit);
 }

@@ -80,12 +80,6 @@ double process_cpu_seconds() {
   return seconds(u.ru_utime) + seconds(u.ru_stime);
 }
 
-double sum_volume(const dem::ParticleStore& p) {
-  double v = 0.0;
-  for (double r : p.radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  return v;
-}
-
 // The simulation's part of the run's state (shear_cell_state.h), taken out for checkpoints and
 // snapshots (these need no neighbour list) and put back on resuming.
 template <class Simulation>
@@ -418,7 +412,7 @@ ShearCellResult run_spheres(const ShearCellSettings& s, const ShearCellHooks& ho
         dem::SphereSimulation sim(std::move(particles), dem::LeesEdwardsBox(box_lengths, s.shear_rate), l,
                                   result.time_step, s.neighbor_skin * s.diameter, s.threads);
         if (resume) restore_simulation(*resume, sim);
-        const double solid_volume = sum_volume(sim.particles());
+        const double solid_volume = dem::sphere_volume_in_tag_order(sim.particles().radius, sim.particles().tag);
         release_simulation(run);
         return run_steady_shear(s, sim, solid_volume, std::move(result), run, hooks);
       },

@@ -1,6 +1,8 @@
 #include "bagnold/dem/particles.h"
 
+#include <algorithm>
 #include <numbers>
+#include <utility>
 
 namespace bagnold::dem {
 
@@ -42,6 +44,16 @@ void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
   permute(inertia, order);
   permute(type, order);
   permute(tag, order);
+}
+
+double sphere_volume_in_tag_order(const std::vector<double>& radius, const std::vector<std::uint64_t>& tag) {
+  std::vector<std::pair<std::uint64_t, double>> by_tag;
+  by_tag.reserve(radius.size());
+  for (std::size_t k = 0; k < radius.size(); ++k) by_tag.emplace_back(tag.at(k), radius[k]);
+  std::sort(by_tag.begin(), by_tag.end());
+  double v = 0.0;
+  for (const auto& [t, r] : by_tag) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return v;
 }
 
 }  // namespace bagnold::dem

@@ -4,10 +4,11 @@
 # homogenized results (every /summary mean and error, the time series, the distributions and the
 # coarse-grained fields) equal the on-the-fly ones to round-off (compare_homogenized.py), for
 # spheres and for cylinders; and it refuses snapshots without contacts (exit 2). Cylinders of a
-# size spread: the solid volume V sum s_k^3 is summed in tag order by both (dem::solid_volume_in_
-# tag_order; a snapshot lists the bodies in the engine's order at that step), so the solid
-# fractions agree bit for bit (seed 2: summed in its snapshots' order, the volume differs in the
-# last bit, 2e-16; seed 1's orders happen to give the same bits).
+# size spread, and spheres of one: the solid volume (V sum s_k^3, sum 4/3 pi r^3) is summed in tag
+# order by both (dem::solid_volume_in_tag_order, dem::sphere_volume_in_tag_order; a snapshot lists
+# the particles in the engine's order at that step), so the solid fractions agree bit for bit
+# (seed 2: summed in its snapshots' order, the volume differs in the last bit, 2e-16; seed 1's
+# orders happen to give the same bits).
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/command_test_setup.sh"
 fail() { echo "FAIL $*"; fails=$((fails+1)); }
@@ -41,13 +42,9 @@ expect homogenize_cylinders 0 "(from 1)" -- homogenize cylinders/particles.h5 \
   --set "Homogenize/First snapshot=1" --set "Homogenize/Threads=2" --output cylinders_h
 /usr/bin/python3 "$here/compare_homogenized.py" cylinders/results.h5 cylinders_h/results.h5 || fail "cylinders"
 
-expect sized 0 "results" -- shear-cell cell.prm --output sized --set "Particles/Shape=cylinder" \
-  --set "Particles/Aspect ratio=2" --set "Particles/Size spread=0.3" --set "Run/Max strain=0.05" \
-  --set "Run/Min steady strain=0.02" --set "Run/Time step=5e-8" --set "Output/Snapshot interval steps=200" \
-  --set "Run/Seed=2"
-expect homogenize_sized 0 "(from 1)" -- homogenize sized --set "Homogenize/First snapshot=1" --output sized_h
-/usr/bin/python3 "$here/compare_homogenized.py" sized/results.h5 sized_h/results.h5 || fail "sized cylinders"
-/usr/bin/python3 - sized/results.h5 sized_h/results.h5 <<'PY' || fail "sized cylinders: solid fraction not bitwise"
+# Solid fractions of a run and of its homogenization, bit for bit.
+same_solid_fraction() {  # RUN HOMOGENIZED LABEL
+  /usr/bin/python3 - "$1/results.h5" "$2/results.h5" "$3" <<'PY' || fail "$3: solid fraction not bitwise"
 import sys
 import h5py
 import numpy as np
@@ -56,8 +53,20 @@ for name in ("timeseries/solid_fraction", "summary/solid_fraction"):
     a, b = run[name][()], homogenized[name][()]
     if not np.array_equal(a, b):
         sys.exit(f"{name}: differs by up to {np.max(np.abs(a - b)):.3g} (relative {np.max(np.abs(a / b - 1)):.3g})")
-print("ok   sized cylinders: the solid fractions agree bit for bit")
+print(f"ok   {sys.argv[3]}: the solid fractions agree bit for bit")
 PY
+}
+for shape in cylinder sphere; do
+  aspect=2; [ $shape = sphere ] && aspect=1
+  expect sized_$shape 0 "results" -- shear-cell cell.prm --output sized_$shape --set "Particles/Shape=$shape" \
+    --set "Particles/Aspect ratio=$aspect" --set "Particles/Size spread=0.3" --set "Run/Max strain=0.05" \
+    --set "Run/Min steady strain=0.02" --set "Run/Time step=5e-8" --set "Output/Snapshot interval steps=200" \
+    --set "Run/Seed=2"
+  expect homogenize_sized_$shape 0 "(from 1)" -- homogenize sized_$shape --set "Homogenize/First snapshot=1" \
+    --output sized_${shape}_h
+  /usr/bin/python3 "$here/compare_homogenized.py" sized_$shape/results.h5 sized_${shape}_h/results.h5 || fail "sized ${shape}s"
+  same_solid_fraction sized_$shape sized_${shape}_h "sized ${shape}s"
+done
 
 expect without_contacts_run 0 "results" -- shear-cell cell.prm --output bare --set "Output/Snapshot contacts=false" \
   --set "Run/Max strain=0.02" --set "Run/Min steady strain=0.01"

@@ -6,7 +6,10 @@
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/command_test_setup.sh"
 
-write_cell_prm base.prm 200 1 0.5 "Run/Checkpoint interval steps=400"
+# Points long enough (10 strain units, ~90k steps, ~2 s) that the kill, at most 0.35 s after the second
+# point's first checkpoint (step 400), falls inside it: with 1 strain unit a point took 0.4 s and
+# all three attempts could miss it.
+write_cell_prm base.prm 200 10 8 "Run/Checkpoint interval steps=400"
 write_sweep_prm sweep.prm base.prm 1
 
 "$bagnold" sweep sweep.prm --output straight > /dev/null 2>&1 || fail "uninterrupted sweep"

@@ -32,4 +32,9 @@ struct ParticleStore {
   void reorder(const std::vector<std::uint32_t>& order);
 };
 
+// The spheres' volume, sum 4/3 pi r^3 (m^3), summed in the order of their tags (tag[k] of the sphere
+// of radius[k]): the same bits whatever the particles' order, a run's at any step, a resumed run's,
+// or a snapshot's of it.
+double sphere_volume_in_tag_order(const std::vector<double>& radius, const std::vector<std::uint64_t>& tag);
+
 }  // namespace bagnold::dem
