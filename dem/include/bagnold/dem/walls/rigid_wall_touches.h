@@ -11,7 +11,9 @@
 //    with that half-space, kept where the contact point lies over the face (its projection inside
 //    the closed rectangle or triangle); the side is the one whose contacts over the face are
 //    shallower (touching_side), not the centre's, which may lie beyond a free edge.
-//    Exact for a body whose contact points lie over the face.
+//    Exact for a body whose contact points lie over the face. A rectangle's face contacts are
+//    capped at its edges' least separation (sheet_contact_capped), so that a body point that
+//    reached behind the plane around an edge touches no deeper than the edge does.
 //    A mesh's triangles are taken together: where several triangles' planes coincide (a flat
 //    mesh), a body point over their shared edge or vertex is kept once, so a flat mesh gives the
 //    plane's contacts and a body slides across its edges without a bump or a snag; in a
@@ -37,6 +39,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "bagnold/dem/shapes/edge_contact.h"
@@ -75,6 +78,26 @@ inline double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
   return norm(x - (a + t * e));
 }
 
+// A face contact of a sheet capped at `cap`, the least separation of the body from the sheet along
+// the normals of its edges (edge_contact.h's delta; over a free edge's normal cone the sheet's
+// support is the edge's, so delta(u) is the exact separation of the body from the whole sheet
+// along u): no contact is deeper than the body's penetration of the sheet, which is at most that
+// cap. A body point behind the plane over the face got there through the face, or around an edge,
+// as a rod standing beside the edge of an opening whose lower rim reaches under the face: its depth
+// behind the plane is no overlap of the sheet, which the rod touches only by the edge's least
+// separation, and uncapped it would switch on at that depth as the rim point's projection crosses
+// the edge. Capped, it appears at the edge's overlap and changes continuously with the pose (delta
+// is continuous); the point moves to the middle of the capped overlap. A body lying on the face
+// has its least separation at theta = 0, delta(n) = its depth: the cap changes nothing, nor where
+// the face hands over to the edge (the two are equal there). Nothing where the cap is no overlap.
+inline std::optional<shapes::ShapeContact> sheet_contact_capped(shapes::ShapeContact c, double cap) {
+  if (!(c.overlap > cap)) return c;
+  if (!(cap > 0.0)) return {};
+  c.point = c.point - (0.5 * (c.overlap - cap)) * c.normal;
+  c.overlap = cap;
+  return c;
+}
+
 // `reach`: the body's bounding radius (farther edges are passed over).
 template <class Posed, class F>
 void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& touching) {
@@ -97,13 +120,38 @@ void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& 
     return shapes::side_across_edge(body, corner[nearest], n, out[nearest]);
   };
   const shapes::HalfSpace h = touching_side(body, w.centre, n, over_face, nearest_edge_side);
+  // The face's contacts, capped at the edges' least separation (sheet_contact_capped). Edge e's
+  // delta(theta) = max over body points x of (v0 - x) . u(theta) is at least that of any one point:
+  // of the contact's body point (depth d behind the plane, w inside the edge line), cos d + sin w
+  // >= min(d, w) over theta in [0, pi/2]; of the centre (height z above the plane, w_c inside),
+  // |cos| z + sin w_c >= min(z, w_c) over [pi/2, pi]. Where both bounds reach d the cap cannot bind
+  // and its search (a hundred support evaluations) is skipped: a body lying on the face well inside
+  // its edges.
+  bool near[4];
+  double edge_cap[4];
+  for (int e = 0; e < 4; ++e) {
+    near[e] = distance_to_segment(body.centre, corner[e], corner[(e + 1) % 4]) < reach;
+    edge_cap[e] = std::numeric_limits<double>::quiet_NaN();
+  }
   shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& c) {
-    if (over_face(c.point)) touching(k, c);
+    if (!over_face(c.point)) return;
+    const Vec3 x = c.point - (0.5 * c.overlap) * h.normal;
+    double cap = std::numeric_limits<double>::infinity();
+    for (int e = 0; e < 4; ++e) {
+      if (!near[e]) continue;
+      const double w = dot(corner[e] - x, out[e]), w_c = dot(corner[e] - body.centre, out[e]);
+      const double z = dot(body.centre - corner[e], h.normal);
+      if (w >= c.overlap && std::min(z, w_c) >= c.overlap) continue;
+      if (std::isnan(edge_cap[e]))
+        edge_cap[e] = shapes::least_edge_separation(body, corner[e], h.normal, out[e], std::numbers::pi).delta;
+      cap = std::min(cap, edge_cap[e]);
+    }
+    if (const auto capped = sheet_contact_capped(c, cap)) touching(k, *capped);
   });
   const int slots = shapes::half_space_contact_slots(body);
   for (int e = 0; e < 4; ++e) {
+    if (!near[e]) continue;
     const Vec3 &v0 = corner[e], &v1 = corner[(e + 1) % 4];
-    if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
     if (const auto c = shapes::edge_contact(body, v0, v1, h.normal, out[e], std::numbers::pi)) touching(slots + e, *c);
   }
   for (int k = 0; k < 4; ++k) {
