@@ -21,7 +21,9 @@ namespace bagnold::dem {
 
 class BlockChunks {
  public:
-  BlockChunks(const ThreadBlocks& blocks, std::uint32_t chunk)
+  // 512 particles: a few dozen claims per block and step at N = 10k-40k, small enough that the
+  // last chunks even out the threads.
+  explicit BlockChunks(const ThreadBlocks& blocks, std::uint32_t chunk = 512)
       : ranges_(std::size_t(blocks.count())), chunk_(chunk) {
     for (int b = 0; b < blocks.count(); ++b) ranges_[std::size_t(b)].r.store(pack(blocks.first(b), blocks.last(b)));
   }

@@ -149,7 +149,7 @@ void for_each_row_in_parallel(ParticleStore& p, const NeighborList& list, int th
   if constexpr (std::is_same_v<std::decay_t<Finish>, NoFinish>) {
     for_each_block_phases(blocks, pairs, [&](int b) { scratch.gather_range(blocks.first(b), blocks.last(b), force, torque); });
   } else {
-    BlockChunks chunks(blocks, 512);
+    BlockChunks chunks(blocks);
     for_each_block_phases(blocks, pairs, [&](int b) {
       chunks.run(b, [&](std::size_t first, std::size_t last) {
         scratch.gather_range(std::uint32_t(first), std::uint32_t(last), force, torque);
