@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "bagnold/dem/shapes/contact_curvature.h"
 #include "bagnold/dem/shapes/oriented_boxes.h"
@@ -113,14 +114,19 @@ double support(const Superquadric& b, const Vec3& w) {
   return root_dual(s, n, integer_n);
 }
 
-// Whether the tangent plane of i's gauge at the previous midway point X (kept in `state`, in i's
-// frame) still separates the pair; `normal` is set to its normal, from j to i. Convex bodies
-// symmetric about their centres lie on opposite sides of a plane of unit normal d exactly when
-// d.(c_i - c_j) > h_i(d) + h_j(d). At a midway point with mu > 1 the margin is (mu - 1)(h_i + h_j)
-// (the bodies scaled by mu touch in that plane), so a pair that was apart at its last solve stays
-// provably apart, without iteration, until it has closed that margin. Exact: a touching pair is
-// never rejected (the slack keeps round-off from doing so).
-bool separated_by_previous_plane(const Superquadric& i, const Superquadric& j, const double* state, Vec3& normal) {
+// The tangent plane of i's gauge at the previous midway point X (kept in `state`, in i's frame),
+// with its normal, from j to i, and its clearance. Convex bodies symmetric about their centres lie
+// on opposite sides of a plane of unit normal d exactly when d.(c_i - c_j) > h_i(d) + h_j(d), and
+// the difference is the plane's clearance, a lower bound of their distance. At a midway point with
+// mu > 1 it is (mu - 1)(h_i + h_j) (the bodies scaled by mu touch in that plane), so a pair that was
+// apart at its last solve stays provably apart, without iteration, until it has closed that margin.
+struct Plane {
+  Vec3 normal;
+  double clearance = -std::numeric_limits<double>::infinity();  // no previous point: no plane
+};
+Plane previous_plane(const Superquadric& i, const Superquadric& j, const double* state) {
+  Plane p;
+  if (!(state[3] > 0.0)) return p;
   // i's outward normal at X, body frame: the direction of grad g_i, e_k = sign_k t_k^(n-1) / a_k.
   const double n = i.blockiness;
   const int integer_n = (n == 2.0 || n == 4.0 || n == 8.0) ? int(n) : 0;
@@ -129,12 +135,20 @@ bool separated_by_previous_plane(const Superquadric& i, const Superquadric& j, c
   for (int k = 0; k < 3; ++k)
     e[k] = std::copysign(power_n_minus_1(std::abs(state[k]) / axis[k], n, integer_n), state[k]) / axis[k];
   const double length2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-  if (!(length2 > 0.0)) return false;
+  if (!(length2 > 0.0)) return p;
   const Vec3 w = (1.0 / std::sqrt(length2)) * Vec3{e[0], e[1], e[2]};
-  normal = -rotate(i.orientation, w);
-  const double margin = dot(normal, i.centre - j.centre) - support(i, w) - support(j, rotate_inverse(j.orientation, normal));
+  p.normal = -rotate(i.orientation, w);
+  p.clearance = dot(p.normal, i.centre - j.centre) - support(i, w) - support(j, rotate_inverse(j.orientation, p.normal));
+  return p;
+}
+
+// Whether that plane still separates the pair. Exact: a touching pair is never rejected (the slack
+// keeps round-off from doing so).
+bool separated_by_previous_plane(const Superquadric& i, const Superquadric& j, const double* state, Vec3& normal) {
+  const Plane p = previous_plane(i, j, state);
+  normal = p.normal;
   const Vec3 sizes = i.half_axes + j.half_axes;
-  return margin > 1e-12 * (sizes.x + sizes.y + sizes.z);
+  return p.clearance > 1e-12 * (sizes.x + sizes.y + sizes.z);
 }
 
 // Solves the 4x4 system A z = b by Gaussian elimination with partial pivoting; false if singular.
@@ -372,12 +386,16 @@ ShapeContact superquadric_superquadric_contact(const Superquadric& i, const Supe
   // "apart, gap not computed".
   ShapeContact apart;
   apart.overlap = -0.0;
-  if (state[3] > 0.0 && separated_by_previous_plane(i, j, state, apart.normal)) return apart;
+  if (separated_by_previous_plane(i, j, state, apart.normal)) return apart;
   if (!oriented_boxes_overlap(i.centre, i.orientation, i.half_axes, j.centre, j.orientation, j.half_axes)) {
     apart.normal = (1.0 / norm(i.centre - j.centre)) * (i.centre - j.centre);
     return apart;
   }
   return superquadric_midway_contact(i, j, state);
+}
+
+double superquadric_plane_clearance(const Superquadric& i, const Superquadric& j, const double* state) {
+  return previous_plane(i, j, state).clearance;
 }
 
 }  // namespace bagnold::dem::shapes

@@ -61,6 +61,12 @@ inline constexpr int superquadric_state_size = 4;
 
 ShapeContact superquadric_superquadric_contact(const Superquadric& i, const Superquadric& j, double* state);
 
+// The clearance of the tangent plane of i at the midway point kept in `state`: the gap between the
+// two bodies' extents along its normal, a lower bound of their distance where it is positive;
+// -infinity where the state holds no point. What the separation margins of the pair loop keep for
+// a pair proven apart (rigid/separation_margins.h).
+double superquadric_plane_clearance(const Superquadric& i, const Superquadric& j, const double* state);
+
 // The midway-point solve alone, without the separation checks: what the contact above computes for
 // a pair it cannot prove apart (and the reference its checks are tested against).
 ShapeContact superquadric_midway_contact(const Superquadric& i, const Superquadric& j, double* state);
