@@ -410,6 +410,11 @@ void write_checkpoint(const std::filesystem::path& path, const ShearCellState& s
       f.write("/candidates/height_at_build", c.height_at_build, "m");
       f.write("/candidates/builds", std::vector<std::uint64_t>{c.list_builds, c.builds, c.stale ? 1u : 0u});
     }
+    if (st.margins) {
+      write_vectors(f, "/margins/offset", st.margins->offset);
+      f.write("/margins/limit", st.margins->limit, "m");
+      f.write("/margins/turn", st.margins->turn, "m");
+    }
 
     f.write("/run/steps", std::vector<std::uint64_t>{st.steps});
     f.write("/run/initial_box_height", st.initial_box_height, "m");
@@ -508,6 +513,18 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     if (counts.size() != 3) throw std::runtime_error(where + "bad candidate counters");
     c.list_builds = counts[0], c.builds = counts[1], c.stale = counts[2] != 0;
     st.candidates = std::move(c);
+  }
+  // The pairs the loop passes over (separation_margins.h); without them (older checkpoints) every
+  // candidate is visited at the next step.
+  if (f.exists("/margins/limit")) {
+    dem::SeparationMargins::State m;
+    m.offset = vectors_of(f.doubles("/margins/offset"), "margin offsets");
+    m.limit = f.doubles("/margins/limit");
+    m.turn = f.doubles("/margins/turn");
+    if (m.offset.size() != m.limit.size() || !st.candidates || m.limit.size() != st.candidates->pair.size() ||
+        m.turn.size() != n)
+      throw std::runtime_error(where + "the separation margins do not fit the candidates");
+    st.margins = std::move(m);
   }
 
   st.steps = steps[0];

@@ -99,7 +99,10 @@ void capture_simulation(const Simulation& sim, bool with_neighbors, ShearCellSta
   st.box_strain = sim.box().strain();
   if (with_neighbors) st.neighbors = sim.neighbors().state();
   if constexpr (requires { sim.capsule_candidates(); })
-    if (with_neighbors) st.candidates = sim.capsule_candidates().state();
+    if (with_neighbors) {
+      st.candidates = sim.capsule_candidates().state();
+      st.margins = sim.separation_margins().state();
+    }
   st.steps = sim.steps();
 }
 
@@ -110,6 +113,7 @@ void release_simulation(ShearCellState& st) {
   st.angular_momentum = {};
   st.neighbors = {};
   st.candidates.reset();
+  st.margins.reset();
 }
 
 template <class Simulation>
@@ -120,7 +124,7 @@ void restore_simulation(const ShearCellState& st, Simulation& sim) {
     sim.state().bodies = st.particles;
     sim.state().orientation = st.orientation;
     sim.state().angular_momentum = st.angular_momentum;
-    sim.restore(box, st.neighbors, st.steps, st.candidates);
+    sim.restore(box, st.neighbors, st.steps, st.candidates, st.margins);
   } else {
     sim.particles() = st.particles;
     sim.restore(box, st.neighbors, st.steps);

@@ -8,6 +8,7 @@
 
 #include "bagnold/dem/neighbor_list.h"
 #include "bagnold/dem/rigid/capsule_candidates.h"
+#include "bagnold/dem/rigid/separation_margins.h"
 #include "bagnold/dem/particles.h"
 #include "bagnold/dem/quaternion.h"
 #include "shear_cell.h"
@@ -30,6 +31,7 @@ struct ShearCellState {
   double box_offset = 0, box_strain = 0;       // Lees-Edwards image offset (m) and accumulated strain
   dem::NeighborList::State neighbors;          // pairs, contact history and rebuild bookkeeping
   std::optional<dem::CapsuleCandidates::State> candidates;  // rigid bodies only: the pairs the loop visits
+  std::optional<dem::SeparationMargins::State> margins;     // rigid bodies only: those it passes over
   std::uint64_t steps = 0;
 
   // ---- the runner ----

@@ -7,7 +7,8 @@
 // by the shape's narrow-phase state (the cylinder's tracked direction), or the sub-contact slots of
 // glued spheres (pair_contacts.h). The pair loop visits the pairs of it whose bounding capsules can
 // touch (capsule_candidates.h), rebuilt before the forces when the bodies have moved or turned too
-// far, with the list's skin.
+// far, with the list's skin, and of those the ones not still proven apart (separation_margins.h:
+// the margins and the bodies' turns since are restarted with each build of the candidates).
 //
 // Order::spatial puts the bodies in spatial order at every rebuild, as the spheres are
 // (sphere_simulation.h), so that the pair loop's reads of each neighbour hit the cache; body indices
@@ -57,16 +58,24 @@ class RigidBodySimulation {
     box_.scale_height(scale);
   }
 
-  // Resumes from a checkpoint (the bodies, forces included, are restored through state()).
-  // The candidates are those of the checkpoint, or rebuilt at the next step where it has none.
+  // Resumes from a checkpoint (the bodies, forces included, are restored through state() before
+  // this call: the margins' turns start from their orientations). The candidates are those of the
+  // checkpoint, or rebuilt at the next step where it has none; the margins those of the checkpoint,
+  // or none (every candidate visited) where it has candidates without them.
   void restore(const LeesEdwardsBox& box, NeighborList::State list, std::uint64_t steps,
-               std::optional<CapsuleCandidates::State> candidates = {}) {
+               std::optional<CapsuleCandidates::State> candidates = {},
+               std::optional<SeparationMargins::State> margins = {}) {
     box_ = box;
     list_.restore(std::move(list));
-    if (candidates)
+    if (candidates) {
       candidates_.restore(std::move(*candidates), list_);
-    else
+      if (margins)
+        margins_.restore(std::move(*margins), candidates_.pairs(), state_.orientation, shape_.bounding_radius());
+      else
+        margins_.reset(candidates_.pairs(), state_.orientation, shape_.bounding_radius());
+    } else {
       candidates_.invalidate();
+    }
     scratch_ = ForceScratch{};  // its row blocks belong to the list it saw last
     steps_ = steps;
   }
@@ -92,6 +101,7 @@ class RigidBodySimulation {
     return list_;
   }
   const CapsuleCandidates& capsule_candidates() const { return candidates_; }
+  const SeparationMargins& separation_margins() const { return margins_; }
   const ContactSums& contact_sums() const { return sums_; }
   const Law& law() const { return law_; }
   double time_step() const { return dt_; }
@@ -115,16 +125,20 @@ class RigidBodySimulation {
   void compute_forces(bool gather, double time) {
     find_axes();
     const std::vector<Vec3>& u = list_.nonaffine_displacement();
-    if (candidates_.needs_rebuild(list_, box_, axis_, u))
+    if (candidates_.needs_rebuild(list_, box_, axis_, u)) {
       candidates_.build(list_, state_.bodies.position, axis_, box_, u, threads_, [this](std::uint32_t k) {
         end_pair_contacts<Law>(shape_, list_.history_data() + std::size_t(k) * std::size_t(list_.history_size()));
       });
+      margins_.reset(candidates_.pairs(), state_.orientation, shape_.bounding_radius());
+    } else {
+      margins_.add_turns(shape_, state_.orientation, threads_);
+    }
     if (gather)
-      compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, axis_.data(), box_, list_, candidates_, law_, dt_,
-                                                     threads_, scratch_, &sums_);
+      compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, axis_.data(), box_, list_, candidates_, margins_,
+                                                     law_, dt_, threads_, scratch_, &sums_);
     else
-      compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, axis_.data(), box_, list_, candidates_, law_,
-                                                      dt_, threads_, scratch_, nullptr);
+      compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, axis_.data(), box_, list_, candidates_,
+                                                      margins_, law_, dt_, threads_, scratch_, nullptr);
     for (auto& f : external_forces_) f(state_, time);
   }
 
@@ -134,6 +148,7 @@ class RigidBodySimulation {
   Law law_;
   NeighborList list_;
   CapsuleCandidates candidates_;
+  SeparationMargins margins_;
   std::vector<Vec3> axis_;  // each body's world-frame axis
   ForceScratch scratch_;
   ContactSums sums_;
