@@ -8,6 +8,7 @@ bagnold_add_test(invariants_fit_coverage LABEL invariants SOURCES test_fit_cover
 bagnold_add_test(invariants_rigid_impacts LABEL invariants SOURCES test_rigid_impacts.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_rigid_gas LABEL invariants SOURCES test_rigid_gas.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_capsule_candidates LABEL invariants SOURCES test_capsule_candidates.cpp LIBS bagnold_dem)
+bagnold_add_test(invariants_separation_margins LABEL invariants SOURCES test_separation_margins.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_pair_reversal LABEL invariants SOURCES test_pair_reversal.cpp LIBS bagnold_dem)
 bagnold_add_test(invariants_rigid_shear_cell LABEL invariants SOURCES test_rigid_shear_cell.cpp LIBS bagnold_shear_cell)
 bagnold_add_test(invariants_shear_cell_microstructure LABEL invariants SOURCES test_shear_cell_microstructure.cpp LIBS bagnold_app_io)

@@ -29,6 +29,7 @@ bagnold_add_test(unit_cylinder_contact_tracking LABEL unit SOURCES test_cylinder
 bagnold_add_test(unit_spatial_order LABEL unit SOURCES test_spatial_order.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_wall_geometry LABEL unit SOURCES test_wall_geometry.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_cylinder_tracked_contacts LABEL unit SOURCES test_cylinder_tracked_contacts.cpp LIBS bagnold_dem)
+bagnold_add_test(unit_separation_margin_bound LABEL unit SOURCES test_separation_margin_bound.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_cone_and_mesh_walls LABEL unit SOURCES test_cone_and_mesh_walls.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_segregation_index LABEL unit SOURCES test_segregation_index.cpp LIBS bagnold_homogenization)
 bagnold_add_test(unit_glued_sphere_rods LABEL unit SOURCES test_glued_sphere_rods.cpp LIBS bagnold_dem)
