@@ -158,7 +158,7 @@ TEST(SeparationMarginBound, ClearanceIsAtMostTheDistance) {
     {
       const auto i = sc.posed(ci, qi), j = sc.posed(cj, qj);
       const shapes::ShapeContact exact = SpherocylinderBody::contact(i, j, nullptr);
-      if (!exact.touching) EXPECT_LE(pair_clearance(sc, i, j, nullptr), -exact.overlap + 1e-15 * d_eq);
+      if (!exact.touching) EXPECT_LE(pair_clearance(sc, sc, i, j, nullptr), -exact.overlap + 1e-15 * d_eq);
     }
     {
       const auto i = glued.posed(ci, qi), j = glued.posed(cj, qj);
@@ -166,7 +166,7 @@ TEST(SeparationMarginBound, ClearanceIsAtMostTheDistance) {
       for (int a = 0; a < i.count; ++a)
         for (int b = 0; b < j.count; ++b)
           nearest = std::min(nearest, norm(i.sphere_centre(a) - j.sphere_centre(b)) - 2.0 * glued.radius);
-      EXPECT_NEAR(pair_clearance(glued, i, j, nullptr), nearest, 1e-15 * d_eq) << "the nearest spheres' gap";
+      EXPECT_NEAR(pair_clearance(glued, glued, i, j, nullptr), nearest, 1e-15 * d_eq) << "the nearest spheres' gap";
     }
     {
       const auto i = rod.posed(ci, qi), j = rod.posed(cj, qj);
@@ -175,7 +175,7 @@ TEST(SeparationMarginBound, ClearanceIsAtMostTheDistance) {
       const shapes::ShapeContact global = shapes::cylinder_cylinder_contact(i, j);
       if (!tracked.touching && !global.touching) {
         ++apart;
-        const double g = pair_clearance(rod, i, j, state);
+        const double g = pair_clearance(rod, rod, i, j, state);
         positive += g > 0.0;
         EXPECT_LE(g, -global.overlap + 1e-12 * d_eq) << "pose " << k;
       }
@@ -183,10 +183,10 @@ TEST(SeparationMarginBound, ClearanceIsAtMostTheDistance) {
     if (k % 10 == 0) {
       const auto i = blocky.posed(ci, qi), j = blocky.posed(cj, qj);
       double state[shapes::superquadric_state_size] = {};
-      const double boxes = pair_clearance(blocky, i, j, state);  // no midway point yet: the boxes' bound
+      const double boxes = pair_clearance(blocky, blocky, i, j, state);  // no midway point yet: the boxes' bound
       const shapes::ShapeContact c = shapes::superquadric_midway_contact(i, j, state);
       if (c.touching || !c.converged) continue;
-      const double g = pair_clearance(blocky, i, j, state);
+      const double g = pair_clearance(blocky, blocky, i, j, state);
       double nearest = std::numeric_limits<double>::infinity();
       Vec3 on_j[400];
       for (Vec3& y : on_j) y = shapes::support(j, random_unit(rng)).point;

@@ -8,7 +8,9 @@
 // glued spheres (pair_contacts.h). The pair loop visits the pairs of it whose bounding capsules can
 // touch (capsule_candidates.h), rebuilt before the forces when the bodies have moved or turned too
 // far, with the list's skin, and of those the ones not still proven apart (separation_margins.h:
-// the margins and the bodies' turns since are restarted with each build of the candidates).
+// the margins and the bodies' turns since are restarted with each build of the candidates). Bodies
+// of several sizes (RigidBodyStore::scale) take the loop compiled for them; the caller chooses the
+// time step from the smallest body.
 //
 // Order::spatial puts the bodies in spatial order at every rebuild, as the spheres are
 // (sphere_simulation.h), so that the pair loop's reads of each neighbour hit the cache; body indices
@@ -125,21 +127,33 @@ class RigidBodySimulation {
   void compute_forces(bool gather, double time) {
     find_axes();
     const std::vector<Vec3>& u = list_.nonaffine_displacement();
-    if (candidates_.needs_rebuild(list_, box_, axis_, u)) {
-      candidates_.build(list_, state_.bodies.position, axis_, box_, u, threads_, [this](std::uint32_t k) {
-        end_pair_contacts<Law>(shape_, list_.history_data() + std::size_t(k) * std::size_t(list_.history_size()));
-      });
+    const std::vector<double>& scale = state_.scale;
+    if (candidates_.needs_rebuild(list_, box_, axis_, u, scale)) {
+      candidates_.build(
+          list_, state_.bodies.position, axis_, box_, u, threads_,
+          [this](std::uint32_t k) {
+            end_pair_contacts<Law>(shape_, list_.history_data() + std::size_t(k) * std::size_t(list_.history_size()));
+          },
+          scale);
       margins_.reset(candidates_.pairs(), state_.orientation, shape_.bounding_radius());
     } else {
-      margins_.add_turns(shape_, state_.orientation, threads_);
+      margins_.add_turns(shape_, state_.orientation, scale, threads_);
     }
-    if (gather)
-      compute_rigid_contact_forces<Shape, Law, true>(state_, shape_, axis_.data(), box_, list_, candidates_, margins_,
-                                                     law_, dt_, threads_, scratch_, &sums_);
+    if (state_.sized())
+      pair_forces<true>(gather);
     else
-      compute_rigid_contact_forces<Shape, Law, false>(state_, shape_, axis_.data(), box_, list_, candidates_,
-                                                      margins_, law_, dt_, threads_, scratch_, nullptr);
+      pair_forces<false>(gather);
     for (auto& f : external_forces_) f(state_, time);
+  }
+
+  template <bool sized>
+  void pair_forces(bool gather) {
+    if (gather)
+      compute_rigid_contact_forces<Shape, Law, true, sized>(state_, shape_, axis_.data(), box_, list_, candidates_,
+                                                            margins_, law_, dt_, threads_, scratch_, &sums_);
+    else
+      compute_rigid_contact_forces<Shape, Law, false, sized>(state_, shape_, axis_.data(), box_, list_, candidates_,
+                                                             margins_, law_, dt_, threads_, scratch_, nullptr);
   }
 
   RigidBodyStore state_;

@@ -18,6 +18,11 @@
 // The contacts of each pair (one for convex shapes, sphere-pair sub-contacts for glued spheres, each
 // with its lever arms, effective mass and capped effective radius) are pair_contacts.h, shared with
 // the samplers that re-evaluate contacts. `contacts` counts sub-contacts.
+//
+// Bodies of several sizes (`sized`, rigid_bodies.h) are posed from the shape scaled by each body's
+// factor; a pair's bounding spheres reach the sum of the bodies' bounding radii, and its effective
+// radius cap and overlap scale are those of the smaller body. One size compiles to the loop with
+// the shape's own dimensions, so that it pays nothing for the feature.
 #include <algorithm>
 #include <cmath>
 
@@ -32,7 +37,7 @@
 
 namespace bagnold::dem {
 
-template <class Shape, class Law, bool gather>
+template <class Shape, class Law, bool gather, bool sized = false>
 void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const Vec3* axis,
                                   const LeesEdwardsBox& box, NeighborList& list, const CapsuleCandidates& candidates,
                                   SeparationMargins& margins, const Law& law, double dt, int threads, ForceScratch& scratch, ContactSums* sums) {
@@ -49,12 +54,19 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const V
   const double reach = 2.0 * shape.bounding_radius();
   // Where a convex pair's narrow-phase state begins in its history (a glued pair's clearance needs none).
   const std::size_t state_offset = HasSubContacts<Shape> ? 0 : std::size_t(Law::history_size);
+  const double* scale = s.scale.data();
+  const auto shape_of = [&](std::uint32_t k) {
+    if constexpr (sized)
+      return shape.scaled(scale[k]);
+    else
+      return shape;
+  };
 
   for_each_row_in_parallel<gather>(p, list, threads, scratch, sums, [&](std::uint32_t i, const BlockAccumulator& F,
                                                                           const BlockAccumulator& T,
                                                                           ContactSums& local) {
     const Quaternion* q = s.orientation.data();
-    const PosedBody<Shape> body_i{p.position[i], posed_along(shape, p.position[i], axis[i], q[i]), i};
+    const PosedBody<Shape> body_i{p.position[i], posed_along(shape_of(i), p.position[i], axis[i], q[i]), i};
     Vec3 fi{}, ti{};
     for (std::uint32_t c = row_begin[i]; c < row_begin[i + 1]; ++c) {
       // The history of the candidate `ahead` places on is requested now, unless a margin may pass
@@ -71,17 +83,19 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const V
       const MinimumImage mim = box.minimum_image(body_i.centre, p.position[j]);
       if (margins.holds(c, mim.dx, i, j)) continue;  // still apart: its history stays as it is
       double* hk = history + std::size_t(k) * h;
-      if (const double d2 = norm2(mim.dx); d2 >= reach * reach) {
-        // Bounding spheres apart: no contact, no tracking, and a gap of at least |dx| - 2 R.
+      const double reach_ij = sized ? p.radius[i] + p.radius[j] : reach;
+      if (const double d2 = norm2(mim.dx); d2 >= reach_ij * reach_ij) {
+        // Bounding spheres apart: no contact, no tracking, and a gap of at least |dx| - R_i - R_j.
         clear_pair_history<Law>(shape, hk);
-        margins.record(c, mim.dx, std::sqrt(d2) - reach, i, j);
+        margins.record(c, mim.dx, std::sqrt(d2) - reach_ij, i, j);
         continue;
       }
       const Vec3 centre_j = body_i.centre - mim.dx;  // j at the nearest image of its centre
-      const PosedBody<Shape> body_j{centre_j, posed_along(shape, centre_j, axis[j], q[j]), j};
+      const PosedBody<Shape> body_j{centre_j, posed_along(shape_of(j), centre_j, axis[j], q[j]), j};
+      const double smaller = sized ? std::min(scale[i], scale[j]) : 1.0;
       bool touching = false;
       const PairContactIssues issues = for_each_pair_contact<Law>(
-          shape, body_i, body_j, mim, s, r_eff_cap, dt, hk,
+          shape, body_i, body_j, mim, s, sized ? smaller * r_eff_cap : r_eff_cap, dt, hk,
           [&](const RigidPairContact& pc, double* law_history) {
             touching = true;
             const Vec3 bi = pc.lever_i, bj = pc.lever_j;
@@ -95,12 +109,12 @@ void compute_rigid_contact_forces(RigidBodyStore& s, const Shape& shape, const V
               // of -F_on_body (x) (c - x_body) = F (x) (b_j - b_i), the pair form F (x) (x_i - x_j).
               local.virial.add_outer(c.force, bj - bi);
               ++local.contacts;
-              local.max_overlap_ratio = std::max(local.max_overlap_ratio, pc.geometry.overlap / smallest);
+              local.max_overlap_ratio = std::max(local.max_overlap_ratio, pc.geometry.overlap / (sized ? smaller * smallest : smallest));
               local.max_approach_speed = std::max(local.max_approach_speed, -pc.geometry.normal_velocity);
             }
           });
       const bool apart = !touching && issues.unresolved == 0;
-      margins.record(c, mim.dx, apart ? pair_clearance(shape, body_i.posed, body_j.posed, hk + state_offset) : 0.0, i, j);
+      margins.record(c, mim.dx, apart ? pair_clearance(shape_of(i), shape_of(j), body_i.posed, body_j.posed, hk + state_offset) : 0.0, i, j);
       if constexpr (gather) {
         local.contacts_without_history += std::size_t(issues.without_history);
         local.unresolved_contacts += std::size_t(issues.unresolved);

@@ -49,14 +49,16 @@ namespace bagnold::dem {
 class SeparationMargins {
  public:
   // Every body's turn since the orientations seen last (at the last reset or call) added to its
-  // running sum.
+  // running sum; `scale` holds each body's size factor (empty: all of the shape's size), which
+  // scales its bounding radius.
   template <class Shape>
-  void add_turns(const Shape& shape, const std::vector<Quaternion>& orientation, int threads) {
+  void add_turns(const Shape& shape, const std::vector<Quaternion>& orientation, const std::vector<double>& scale,
+                 int threads) {
     const double rho = shape.bounding_radius();
     const std::size_t n = orientation.size();
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t k = 0; k < n; ++k) {
-      turn_[k] += rho * turn_chord(shape, seen_[k], orientation[k]);
+      turn_[k] += (scale.empty() ? rho : scale[k] * rho) * turn_chord(shape, seen_[k], orientation[k]);
       seen_[k] = orientation[k];
     }
   }
