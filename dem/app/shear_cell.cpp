@@ -449,6 +449,7 @@ ShearCellResult run_rigid_bodies(const ShearCellSettings& s, const Shape& shape,
     request.threads = s.threads;
     request.start = s.packing_start;
     request.size_spread = s.size_spread;
+    request.progress = hooks.packing;
     dem::RigidPacking packing = dem::generate_rigid_packing(shape, request);
     bodies = std::move(packing.bodies);
     box_lengths = packing.box_lengths;
@@ -526,7 +527,9 @@ ShearCellResult run_shear_cell(const ShearCellSettings& s, const ShearCellHooks&
 }
 
 ShearCellResult run_shear_cell(const ShearCellSettings& s, const std::function<void(const ShearCellProgress&)>& progress) {
-  return run_shear_cell(s, ShearCellHooks{progress, {}, {}});
+  ShearCellHooks hooks;
+  hooks.progress = progress;
+  return run_shear_cell(s, hooks);
 }
 
 }  // namespace bagnold::app

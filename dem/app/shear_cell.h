@@ -153,6 +153,7 @@ struct ShearCellState;  // shear_cell_state.h
 // `snapshots` ending in the one to write.
 struct ShearCellHooks {
   std::function<void(const ShearCellProgress&)> progress;
+  std::function<void(const dem::RigidPackingProgress&)> packing;  // non-spherical shapes' packing
   std::function<void(const ShearCellState&)> checkpoint;
   std::function<void(const ShearCellState&)> snapshot;
 };

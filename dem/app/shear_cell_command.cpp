@@ -1,6 +1,7 @@
 #include "shear_cell_command.h"
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -37,6 +38,17 @@ void report_progress(cli::ProgressLine& line, const ShearCellProgress& p, double
                 p.shear_stress / stress_unit, cli::duration_text(p.elapsed_seconds).c_str(),
                 cli::duration_text(eta).c_str());
   line.print(text, true);
+}
+
+// The packing of non-spherical shapes, which takes minutes for long rods near their jamming fraction.
+void report_packing(cli::ProgressLine& line, const dem::RigidPackingProgress& p, double elapsed_seconds) {
+  char spins[64] = "";
+  if (p.spin_rounds > 0) std::snprintf(spins, sizeof spins, "  spin rounds %d/%d", p.spin_round, p.spin_rounds);
+  char text[256];
+  std::snprintf(text, sizeof text, "packing: solid fraction %.3f/%g%s  largest overlap %.3g%% (relaxing below %.3g%%)  elapsed %s",
+                p.solid_fraction, p.target, spins, 100.0 * p.overlap, 100.0 * p.tolerance,
+                cli::duration_text(elapsed_seconds).c_str());
+  line.print(text);
 }
 
 void print_report(const ShearCellResult& r, const std::string& results) {
@@ -214,8 +226,14 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   }
   ShearCellHooks hooks;
   cli::ProgressLine progress_line;
-  if (job.show_progress)
+  const auto packing_start = std::chrono::steady_clock::now();
+  if (job.show_progress) {
     hooks.progress = [&](const ShearCellProgress& p) { report_progress(progress_line, p, stress_unit); };
+    hooks.packing = [&](const dem::RigidPackingProgress& p) {
+      report_packing(progress_line, p,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - packing_start).count());
+    };
+  }
   if (settings.checkpoint_interval_steps > 0 || settings.checkpoint_interval_minutes > 0)
     hooks.checkpoint = [&](const ShearCellState& state) { write_checkpoint(checkpoint, state, prov); };
   std::optional<ParticleSnapshotWriter> snapshots;

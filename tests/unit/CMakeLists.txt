@@ -41,6 +41,7 @@ bagnold_add_test(unit_sample_chunks LABEL unit SOURCES test_sample_chunks.cpp LI
 bagnold_add_test(unit_pair_contacts_brute_force LABEL unit SOURCES test_pair_contacts_brute_force.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_pair_contact_symmetry LABEL unit SOURCES test_pair_contact_symmetry.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_sized_rigid_bodies LABEL unit SOURCES test_sized_rigid_bodies.cpp LIBS bagnold_dem)
+bagnold_add_test(unit_rigid_packing_progress LABEL unit SOURCES test_rigid_packing_progress.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_sized_rigid_wall_contacts LABEL unit SOURCES test_sized_rigid_wall_contacts.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_wall_geometry LABEL unit SOURCES test_rigid_wall_geometry.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_convex_side_rims LABEL unit SOURCES test_rigid_convex_side_rims.cpp LIBS bagnold_dem)

@@ -84,10 +84,28 @@ RigidBodySimulation<Shape, RelaxLaw> soft_body_simulation(RigidBodyStore&& s, co
                                               0.3 * shape.smallest_dimension(), threads);
 }
 
+// The request's progress callback with the packing's state: solid fraction and target, spin rounds.
+class PackingReport {
+ public:
+  PackingReport(const RigidPackingRequest& q, double nu) : progress_(q.progress), state_{nu, q.solid_fraction, 0, 0} {}
+  void set_solid_fraction(double nu) { state_.solid_fraction = nu; }
+  void set_spin_rounds(int done, int of) { state_.spin_round = done, state_.spin_rounds = of; }
+  void operator()(double overlap, double tolerance) {
+    if (!progress_) return;
+    state_.overlap = overlap, state_.tolerance = tolerance;
+    progress_(state_);
+  }
+
+ private:
+  const std::function<void(const RigidPackingProgress&)>& progress_;
+  RigidPackingProgress state_;
+};
+
 // Quenched soft-body dynamics (velocities and angular momenta zeroed every 20 steps) until the
 // largest overlap is below the tolerance.
 template <class Shape>
-double relax_overlaps(RigidBodyStore& s, const Shape& shape, const Vec3& L, double tolerance, int threads) {
+double relax_overlaps(RigidBodyStore& s, const Shape& shape, const Vec3& L, double tolerance, int threads,
+                      PackingReport& report) {
   auto sim = soft_body_simulation(std::move(s), shape, L, threads);
   const auto quench = [&sim] {
     RigidBodyStore& q = sim.state();
@@ -101,6 +119,7 @@ double relax_overlaps(RigidBodyStore& s, const Shape& shape, const Vec3& L, doub
     sim.step(true);
     quench();
     overlap = sim.contact_sums().max_overlap_ratio;
+    report(overlap, tolerance);
     if (overlap < tolerance) break;
   }
   s = std::move(sim.state());
@@ -115,7 +134,7 @@ double relax_overlaps(RigidBodyStore& s, const Shape& shape, const Vec3& L, doub
 // quenched relaxation removes quickly.
 template <class Shape>
 void spin_orientations(RigidBodyStore& s, const Shape& shape, const Vec3& L, int rounds, double turn, Random& rng,
-                       int threads) {
+                       int threads, PackingReport& report) {
   constexpr int steps_per_round = 40, rounds_per_relaxation = 20;
   const double speed = turn / (steps_per_round * relaxation_time_step);
   for (int done = 0; done < rounds; done += rounds_per_relaxation) {
@@ -129,7 +148,8 @@ void spin_orientations(RigidBodyStore& s, const Shape& shape, const Vec3& L, int
       for (int k = 0; k < steps_per_round; ++k) sim.step(false);
     }
     s = std::move(sim.state());
-    relax_overlaps(s, shape, L, 0.02, threads);
+    report.set_spin_rounds(std::min(rounds, done + rounds_per_relaxation), rounds);
+    relax_overlaps(s, shape, L, 0.02, threads, report);
   }
 }
 
@@ -160,6 +180,7 @@ RigidPacking generate_rigid_packing(const Shape& shape, const RigidPackingReques
   Vec3 L = box_for(nu);
   RigidBodyStore s = random_sequential_addition(shape, q.number, scales, q.density, L, q.start, rng);
 
+  PackingReport report(q, nu);
   double overlap = 0.0;
   while (nu < q.solid_fraction) {
     const double nu_next = std::min(q.solid_fraction, nu + 0.02);
@@ -167,11 +188,12 @@ RigidPacking generate_rigid_packing(const Shape& shape, const RigidPackingReques
     for (Vec3& x : s.bodies.position) x *= scale;
     L *= scale;
     nu = nu_next;
-    overlap = relax_overlaps(s, shape, L, nu < q.solid_fraction ? 0.02 : q.overlap_tolerance, q.threads);
+    report.set_solid_fraction(nu);
+    overlap = relax_overlaps(s, shape, L, nu < q.solid_fraction ? 0.02 : q.overlap_tolerance, q.threads, report);
   }
   if (q.start == RigidPackingStart::nematic) {
-    spin_orientations(s, shape, L, nematic_spin_rounds, nematic_spin_turn, rng, q.threads);
-    overlap = relax_overlaps(s, shape, L, q.overlap_tolerance, q.threads);
+    spin_orientations(s, shape, L, nematic_spin_rounds, nematic_spin_turn, rng, q.threads, report);
+    overlap = relax_overlaps(s, shape, L, q.overlap_tolerance, q.threads, report);
   }
   if (overlap > q.overlap_tolerance) {
     std::ostringstream m;

@@ -13,6 +13,7 @@
 // at aspect ratio 2 (300 bodies, about 3 minutes on a loaded 2-core machine); the other aspect
 // ratios are listed in studies/performance/README.md.
 #include <cstdint>
+#include <functional>
 
 #include "bagnold/dem/rigid/rigid_bodies.h"
 
@@ -28,6 +29,16 @@ namespace bagnold::dem {
 // from the isotropic start, cylinders of that aspect ratio had not reached 0.55 in 27 minutes).
 enum class RigidPackingStart { isotropic, nematic };
 
+// Where a packing is, reported after every 20 relaxation steps (long rods near jamming take minutes).
+struct RigidPackingProgress {
+  double solid_fraction;  // of the box now
+  double target;          // requested
+  double overlap;         // largest overlap / smallest body dimension, as last measured
+  double tolerance;       // what the relaxation under way brings the overlap below
+  int spin_round = 0;     // nematic start: spin rounds done of spin_rounds (0 of 0 before the spins)
+  int spin_rounds = 0;
+};
+
 struct RigidPackingRequest {
   std::size_t number = 1000;
   double density = 2500;         // kg/m^3
@@ -40,6 +51,7 @@ struct RigidPackingRequest {
   // Each body the shape scaled by s uniform in 1 +- size_spread (RigidBodyStore::scale), in [0, 0.5);
   // 0: one size (an unsized store).
   double size_spread = 0.0;
+  std::function<void(const RigidPackingProgress&)> progress;  // optional
 };
 
 inline constexpr double max_rigid_packing_fraction = 0.6;
