@@ -50,10 +50,11 @@ void declare_shear_cell_parameters(cli::ParameterHandler& prm) {
                     "Box length ratios L_x : L_y : L_z (x flow, y gradient, z vorticity).");
   prm.declare_entry("Initial orientations", "isotropic", Pattern::selection({"isotropic", "nematic"}),
                     "Non-spherical shapes: how the packing starts. isotropic: random orientations, compressed "
-                    "(long rods jam on the way: cylinders of aspect ratio 6 had not reached 0.55 in 27 "
+                    "(long rods jam on the way: 300 cylinders of aspect ratio 6 were stuck at 0.53 after 11 "
                     "minutes); nematic: every axis along z, compressed, then turned by random spins at the "
-                    "final solid fraction (spherocylinders of aspect ratio 6 reach 0.55 with an order "
-                    "parameter of about 0.5; rigid_packing.h). Spheres ignore it.");
+                    "final solid fraction (300 rods of aspect ratio 6 reach 0.55 in about a minute, with an "
+                    "order parameter of 0.5 for spherocylinders and 0.66 for cylinders; rigid_packing.h). "
+                    "Spheres ignore it.");
   prm.declare_entry("Servo gain", "1", Pattern::real(0, 100, true),
                     "Pressure servo: relative height rate per shear rate per relative pressure error.");
   prm.leave_subsection();

@@ -1,12 +1,13 @@
-// Spherocylinder rods of aspect ratio 6 packed to nu = 0.55 (issue 3: the review's densest
-// elongated case; from the isotropic start, cylinders of this aspect ratio had not reached it in 27
-// minutes) from the nematic start (rigid_packing.h), which places and compresses aligned rods and
+// Spherocylinder and cylinder rods of aspect ratio 6 packed to nu = 0.55 (issue 3: the review's
+// densest elongated case; from the isotropic start, cylinders of this aspect ratio had not reached it
+// in 27 minutes) from the nematic start (rigid_packing.h), which places and compresses aligned rods and
 // disorders them by random spins at the final fraction. Checked independently of the packer: the
 // solid fraction from the box, and the largest overlap over every pair of periodic images by the
 // shape's exact narrow phase, within the request's tolerance of 2e-3 of the rod diameter. The
 // order parameter S (1 for the aligned start, ~N^(-1/2) for isotropic axes) must have fallen below
-// 0.7 (without the spins it stays near 1). About 16 s of CPU, a minute or two of wall time on a
-// loaded 2-core machine, hence the validation label.
+// 0.7 (without the spins it stays near 1). About 16 s of CPU for the spherocylinders and 35 s for the
+// cylinders, whose relaxation skips the tracking's global re-check of deep overlaps (rigid_packing.cpp;
+// with it, they took more than 15 minutes), hence the validation label.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -16,6 +17,7 @@
 #include "bagnold/dem/lees_edwards_box.h"
 #include "bagnold/dem/rigid/body_shape.h"
 #include "bagnold/dem/rigid/rigid_packing.h"
+#include "bagnold/dem/shapes/cylinder_cylinder.h"
 
 namespace bagnold::dem {
 namespace {
@@ -75,6 +77,13 @@ TEST(RigidPackingLongRods, SpherocylindersOfAspectRatio6ReachTheReviewsDensestFr
   expect_nematic_start_reaches(SpherocylinderBody::from_equivalent_diameter(1e-3, 6.0), 0.55,
                                [](const shapes::Spherocylinder& i, const shapes::Spherocylinder& j) {
                                  return shapes::spherocylinder_spherocylinder_contact(i, j).overlap;
+                               });
+}
+
+TEST(RigidPackingLongRods, CylindersOfAspectRatio6ReachTheReviewsDensestFraction) {
+  expect_nematic_start_reaches(CylinderBody::from_equivalent_diameter(1e-3, 6.0), 0.55,
+                               [](const shapes::Cylinder& i, const shapes::Cylinder& j) {
+                                 return shapes::cylinder_cylinder_contact(i, j).overlap;  // the global search
                                });
 }
 

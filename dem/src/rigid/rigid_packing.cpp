@@ -75,13 +75,37 @@ using RelaxLaw = contact::ContactLaw<contact::HookeNormal, contact::RestitutionD
                                      contact::NoRolling>;
 constexpr double relaxation_time_step = 0.05;
 
+// The shape as the relaxation sees it. Cylinders skip the tracking's global re-check of overlaps
+// beyond 2% of their smallest dimension (track_cylinder_contact): every contact of a compression step
+// starts deeper than that, and the re-check at every step of every such contact made long rods near
+// jamming take more than 27 minutes. The relaxation only needs the bodies pushed apart, and an
+// overestimated overlap (all that the re-check guards against) only makes it relax longer: the
+// packing's overlaps are measured by the same contacts, so they are never underestimated.
+struct RelaxedCylinder : CylinderBody {
+  static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* state) {
+    return shapes::track_cylinder_contact(i, j, state, false);
+  }
+  RelaxedCylinder scaled(double s) const { return {CylinderBody::scaled(s)}; }
+};
 template <class Shape>
-RigidBodySimulation<Shape, RelaxLaw> soft_body_simulation(RigidBodyStore&& s, const Shape& shape, const Vec3& L,
-                                                          int threads) {
+struct Relaxation {
+  using type = Shape;
+};
+template <>
+struct Relaxation<CylinderBody> {
+  using type = RelaxedCylinder;
+};
+template <class Shape>
+using RelaxationShape = typename Relaxation<Shape>::type;
+
+template <class Shape>
+RigidBodySimulation<RelaxationShape<Shape>, RelaxLaw> soft_body_simulation(RigidBodyStore&& s, const Shape& shape,
+                                                                           const Vec3& L, int threads) {
   const double m = *std::min_element(s.bodies.mass.begin(), s.bodies.mass.end());
   const RelaxLaw law{{m}, {contact::damping_for_restitution(0.3, contact::ElasticExponent::linear)}, {}, {}};
-  return RigidBodySimulation<Shape, RelaxLaw>(std::move(s), shape, LeesEdwardsBox(L, 0.0), law, relaxation_time_step,
-                                              0.3 * shape.smallest_dimension(), threads);
+  return RigidBodySimulation<RelaxationShape<Shape>, RelaxLaw>(std::move(s), RelaxationShape<Shape>{shape},
+                                                               LeesEdwardsBox(L, 0.0), law, relaxation_time_step,
+                                                               0.3 * shape.smallest_dimension(), threads);
 }
 
 // The request's progress callback with the packing's state: solid fraction and target, spin rounds.

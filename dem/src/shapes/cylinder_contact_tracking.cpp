@@ -250,7 +250,7 @@ bool cylinders_intersect(const Cylinder& i, const Cylinder& j) {
   return track_cylinder_contact(i, j, state).touching;
 }
 
-ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double* state) {
+ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double* state, bool recheck_deep) {
   const Vec3 previous{state[0], state[1], state[2]};
   const Stratum was = Stratum(int(state[3]));  // 0 (witness) for a pair not yet seen
   const DepthFunction depth{i, j};
@@ -324,7 +324,7 @@ ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double
   // A local search can only overestimate the overlap (every G(m) is above the minimum); an overlap
   // beyond what a resolved contact reaches is checked by the global search.
   const double plausible = 0.02 * std::min({2.0 * i.radius, 2.0 * i.half_length, 2.0 * j.radius, 2.0 * j.half_length});
-  if (warm && contact.overlap > plausible) {
+  if (recheck_deep && warm && contact.overlap > plausible) {
     contact = cylinder_cylinder_contact(i, j);
     stratum = witness;
   }

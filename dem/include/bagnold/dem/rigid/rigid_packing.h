@@ -24,9 +24,10 @@ namespace bagnold::dem {
 // at the final solid fraction 200 rounds of random spins, each turning a free body by 0.5 rad over
 // 40 steps of the soft-body dynamics, with the overlaps relaxed below 2% of the smallest dimension
 // every 20 rounds, then below the tolerance. The spins disorder the axes as far as the density lets
-// them: spherocylinders of aspect ratio 6 at nu = 0.55 (300 bodies) end with an order parameter
-// S = 0.47 in 16 CPU s on a loaded 2-core machine (tests/validation/test_rigid_packing_long_rods.cpp;
-// from the isotropic start, cylinders of that aspect ratio had not reached 0.55 in 27 minutes).
+// them: at aspect ratio 6 and nu = 0.55 (300 bodies) spherocylinders end with an order parameter
+// S = 0.47-0.51 in 6-16 CPU s and cylinders with S = 0.66 in 41 CPU s
+// (tests/validation/test_rigid_packing_long_rods.cpp; from the isotropic start, 300 cylinders of
+// that aspect ratio were stuck at nu = 0.53 after 11 minutes).
 enum class RigidPackingStart { isotropic, nematic };
 
 // Where a packing is, reported after every 20 relaxation steps (long rods near jamming take minutes).

@@ -60,7 +60,11 @@ ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j, con
 //      certified local minimum is kept as the minimiser, whether apart or touching; only a pair
 //      whose local search certifies nothing goes to the global search;
 //   3. a warm overlap beyond 2% of the smallest body dimension (more than a resolved contact
-//      reaches) is re-checked by the global search, which removes the one failure mode of step 2.
+//      reaches) is re-checked by the global search, which removes the one failure mode of step 2
+//      (a local minimum of G above the global one: the overlap overestimated). Off with
+//      `recheck_deep = false`, for callers whose overlaps are deep by design and for whom an
+//      overestimate is harmless (the packing's relaxation, rigid_packing.cpp: there every contact
+//      of a compression step is deeper than 2% and took the global search, ~0.15 ms, at every step).
 // A pair that is separated by step 1 reports touching = false with overlap = G(witness), an upper
 // bound of minus the gap.
 inline constexpr int cylinder_tracking_state_size = 4;
@@ -68,7 +72,7 @@ inline constexpr int cylinder_tracking_state_size = 4;
 // The stratum of G holding the stored direction (state[3]): `witness` is a separating direction that
 // is not known to minimise G; `point` a face normal or the common perpendicular of the axes.
 enum class CylinderStratum : int { witness = 0, interior = 1, side_circle_i = 2, side_circle_j = 3, point = 4 };
-ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double* state);
+ShapeContact track_cylinder_contact(const Cylinder& i, const Cylinder& j, double* state, bool recheck_deep = true);
 
 // Whether the two cylinders overlap (the minimum of G is positive), for placing bodies: alternating
 // projections onto the two bodies find a common point, which proves it, or a separating axis, which
