@@ -45,5 +45,6 @@ bagnold_add_test(unit_rigid_wall_geometry LABEL unit SOURCES test_rigid_wall_geo
 bagnold_add_test(unit_rigid_convex_side_rims LABEL unit SOURCES test_rigid_convex_side_rims.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_cone_rim_reach LABEL unit SOURCES test_rigid_cone_rim_reach.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_sheet_edge_crossing LABEL unit SOURCES test_rigid_sheet_edge_crossing.cpp LIBS bagnold_dem)
+bagnold_add_test(unit_rigid_rod_along_edge LABEL unit SOURCES test_rigid_rod_along_edge.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_rigid_fixed_sphere_geometry LABEL unit SOURCES test_rigid_fixed_sphere_geometry.cpp LIBS bagnold_dem)
 bagnold_add_test(unit_wall_contact_phases LABEL unit SOURCES test_wall_contact_phases.cpp LIBS bagnold_dem)

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <type_traits>
 #include <vector>
@@ -315,8 +316,9 @@ void check_flat_mesh_is_the_plane(const Shape& shape, std::uint64_t seed, double
     if (deepest > 0.1 * shape.smallest_dimension()) continue;
     ASSERT_EQ(on_mesh.size(), on_plane.size()) << "pose " << pose;
     const int slots = shapes::half_space_contact_slots(shape.posed(centre, q));
+    const std::uint32_t stride = mesh_feature_stride(slots, shapes::edge_contact_slots(shape.posed(centre, q)));
     for (std::size_t k = 0; k < on_plane.size(); ++k) {
-      const auto match = std::find_if(on_mesh.begin(), on_mesh.end(), [&](const Contact& m) { return m.feature % mesh_feature_stride(slots) == std::uint32_t(on_plane[k].feature); });
+      const auto match = std::find_if(on_mesh.begin(), on_mesh.end(), [&](const Contact& m) { return m.feature % stride == std::uint32_t(on_plane[k].feature); });
       ASSERT_NE(match, on_mesh.end()) << "pose " << pose;
       EXPECT_NEAR(match->c.overlap, on_plane[k].c.overlap, 1e-12 * R);
       EXPECT_LT(norm(match->c.point - on_plane[k].c.point), point_tolerance * R);
@@ -431,38 +433,76 @@ TEST(RigidEdgeContacts, SupportFunctionsAgreeWithSampledSurfaces) {
 }
 
 // A body hanging over the edge x = 0 of the half-plane sheet x < 0 (the rectangle's edge, the
-// sheet's normal +y): the edge contact's overlap is the minimum over the edge's cone of
-// h_B(-u) + v . u, here found by a scan of 2e4 directions (never below the narrow phase's, and
-// above it by at most the scan's resolution), and where the body's deepest point
-// crosses the edge the face contact hands over to it: their deepest overlap is continuous.
+// sheet's normal +y): the edge carries the minimum over the edge's cone of h_B(-u) + v . u, here
+// found by a scan of 2e4 directions (never below the narrow phase's, and above it by at most the
+// scan's resolution): one contact's overlap (a superquadric); the deepest of its spheres' (a glued
+// rod, the reference the deepest of its spheres' own minima inside the cone: the union of spheres
+// is the shape, and each sphere is carried by the edge or by a face); for a rod
+// (shapes/rod_edge_contacts.h) the tent's overlap plus the chord of its ends' minima (scanned) at
+// the tent's axial offset, or without a tent the deepest contact (an end's, or the face's where it
+// holds the body). No edge contact is deeper than the body's minimum. Where the body's deepest
+// point crosses the edge the face contact hands over to it: their deepest overlap is continuous.
 template <class Shape>
 void check_edge(const Shape& shape, std::uint64_t seed) {
+  using Posed = decltype(shape.posed({}, {}));
+  constexpr bool rod = std::is_same_v<Posed, shapes::Cylinder> || std::is_same_v<Posed, shapes::Spherocylinder>;
   const double R = shape.bounding_radius();
   const RectangleWall sheet{{-10 * R, 0, 0}, {10 * R, 0, 0}, {0, 0, 10 * R}};  // x in [-20R, 0]
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
+  // The least delta over the cone and whether it lies inside it (the edge's, not a face's).
+  const auto scanned_minimum = [](const auto& body, bool* inside = nullptr) {
+    double least = std::numeric_limits<double>::infinity();
+    int at = 0;
+    for (int j = 0; j <= 20000; ++j) {
+      const double theta = std::numbers::pi * j / 20000;
+      const Vec3 dir{std::sin(theta), std::cos(theta), 0.0};
+      if (const double d = shapes::support(body, -1.0 * dir).value; d < least) least = d, at = j;
+    }
+    if (inside) *inside = at > 0 && at < 20000;
+    return least;
+  };
   int edges = 0;
   for (int pose = 0; pose < 100; ++pose) {
     const Quaternion q = random_orientation(rng);
     const Vec3 centre{R * (u(rng) - 0.2), R * (0.2 + 0.8 * u(rng)), 0.0};
-    double deepest_edge = 0.0;
+    const Posed body = shape.posed(centre, q);
+    const int slots = shapes::half_space_contact_slots(body), edge_slots = shapes::edge_contact_slots(body);
+    double deepest_edge = 0.0, deepest = 0.0;
     int n_edge = 0;
-    rigid_touches(sheet, shape.posed(centre, q), R, [&](int k, const shapes::ShapeContact& c) {
+    std::optional<shapes::ShapeContact> tent;
+    rigid_touches(sheet, body, R, [&](int k, const shapes::ShapeContact& c) {
       ASSERT_TRUE(std::isfinite(c.overlap) && std::isfinite(norm(c.point)) && std::isfinite(norm(c.normal)));
-      if (k >= shapes::half_space_contact_slots(shape.posed(centre, q))) deepest_edge = std::max(deepest_edge, c.overlap), ++n_edge;
+      deepest = std::max(deepest, c.overlap);
+      if (k < slots) return;
+      deepest_edge = std::max(deepest_edge, c.overlap), ++n_edge;
+      if (rod && (k - slots) % edge_slots == 0) tent = c;
     });
     if (n_edge == 0) continue;
     ++edges;
-    double scanned = std::numeric_limits<double>::infinity();
-    for (int j = 0; j <= 20000; ++j) {
-      const double theta = std::numbers::pi * j / 20000;
-      const Vec3 dir{std::sin(theta), std::cos(theta), 0.0};
-      scanned = std::min(scanned, shapes::support(shape.posed(centre, q), -1.0 * dir).value);
-    }
     // The scan's directions are pi / 2e4 apart: its minimum is above the cone's by at most about
-    // that times the lever R (a kinked minimum), 1.6e-4 R.
-    EXPECT_LE(deepest_edge, scanned + 1e-12 * R) << "pose " << pose;
-    EXPECT_GE(deepest_edge, scanned - 2e-4 * R) << "pose " << pose;
+    // that times the lever R (a kinked minimum), 1.6e-4 R; a chord of such minima too.
+    double scanned = scanned_minimum(body), carried = deepest_edge;
+    if constexpr (std::is_same_v<Posed, shapes::SphereChain>) {  // the spheres the edge carries
+      scanned = -std::numeric_limits<double>::infinity();
+      for (int k = 0; k < body.count; ++k) {
+        bool inside = false;
+        const double d = scanned_minimum(shapes::Sphere{body.sphere_centre(k), body.radius}, &inside);
+        if (inside) scanned = std::max(scanned, d);
+      }
+    }
+    if constexpr (rod) {
+      carried = deepest;
+      if (tent) {
+        const double h = body.half_length;
+        const double s = dot(tent->point - 0.5 * tent->overlap * tent->normal - centre, body.axis);
+        const double d_hi = std::max(0.0, scanned_minimum(shapes::rod_end_piece(body, h)));
+        const double d_lo = std::max(0.0, scanned_minimum(shapes::rod_end_piece(body, -h)));
+        carried = tent->overlap + (d_lo * (h - s) + d_hi * (h + s)) / (2 * h);
+      }
+    }
+    EXPECT_LE(deepest_edge, scanned + 1e-12 * R) << Shape::name << " pose " << pose;
+    EXPECT_NEAR(carried, scanned, 2e-4 * R) << Shape::name << " pose " << pose << (tent ? " tent" : "");
   }
   EXPECT_GE(edges, 8);  // not vacuous: poses hanging over the edge (measured 10 to 40 of 100)
   // The handover: a body (fixed orientation) moved across the edge in steps of 1e-6 R.
@@ -740,7 +780,8 @@ void check_corner(const Shape& shape, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0, 1);
   const int slots = shapes::half_space_contact_slots(shape.posed({}, {}));
-  const std::uint32_t stride = mesh_feature_stride(slots);
+  const int edge_slots = shapes::edge_contact_slots(shape.posed({}, {}));
+  const std::uint32_t stride = mesh_feature_stride(slots, edge_slots);
   int inside = 0;
   for (int pose = 0; pose < 30; ++pose) {
     Vec3 u0;
@@ -778,7 +819,7 @@ void check_corner(const Shape& shape, std::uint64_t seed) {
     std::vector<Contact> cs;
     rigid_touches(mesh, posed, R, [&](std::uint32_t f, const shapes::ShapeContact& c) {
       ASSERT_TRUE(std::isfinite(c.overlap) && std::isfinite(norm(c.point)) && std::isfinite(norm(c.normal)));
-      if (f % stride >= std::uint32_t(slots) + 3) cs.push_back({int(f), c});
+      if (f % stride >= std::uint32_t(slots + 3 * edge_slots)) cs.push_back({int(f), c});
     });
     ASSERT_LE(cs.size(), 1u) << Shape::name << " pose " << pose;  // the corner once
     const bool interior = best_u.x > 1e-3 && best_u.y > 1e-3 && best_u.z > 1e-3;

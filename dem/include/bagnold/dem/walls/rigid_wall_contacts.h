@@ -135,7 +135,9 @@ class RigidWallContacts {
   // the same body point on a triangle sharing a vertex with its own (an edge's contact does not).
   void attach_history(const ParticleStore& p, std::vector<Pending>& found) {
     if constexpr (Law::history_size > 0) {
-      const std::uint32_t slots = std::uint32_t(feature_slots()), stride = mesh_feature_stride(int(slots));
+      const auto posed = shape_.posed(Vec3{}, Quaternion{1, 0, 0, 0});
+      const std::uint32_t slots = std::uint32_t(shapes::half_space_contact_slots(posed));
+      const std::uint32_t stride = mesh_feature_stride(int(slots), shapes::edge_contact_slots(posed));
       attach_wall_history(
           history_, p.tag, found, placed_,
           [slots, stride](const MeshWall& mesh, std::uint32_t feature, std::vector<std::uint32_t>& out) {
@@ -145,10 +147,6 @@ class RigidWallContacts {
           },
           related_);
     }
-  }
-
-  int feature_slots() const {
-    return shapes::half_space_contact_slots(shape_.posed(Vec3{}, Quaternion{1, 0, 0, 0}));
   }
 
   // Adds the contact's force and torque to its body; returns its load on the wall.

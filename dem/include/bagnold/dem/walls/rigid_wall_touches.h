@@ -22,17 +22,19 @@
 //    a neighbouring triangle may inherit its springs (wall_contact_history.h).
 //  * Edges: where a rectangle or a mesh ends (a free edge) and along a mesh's convex creases (the
 //    neighbouring face turns away from the body), the edge pokes into a body that hangs over it:
-//    edge_contact (shapes/edge_contact.h), exact, with its one support point; the face contacts
-//    hand over to it continuously as the body's deepest point crosses the edge. Feature slots + e
-//    for edge e (of the rectangle; of triangle t on a mesh: t * (slots + 3) + slots + e, and body
-//    point k on triangle t is t * (slots + 6) + k: mesh_feature_stride).
+//    shapes/rod_edge_contacts.h, exact where the body touches it at one point (edge_contact of
+//    shapes/edge_contact.h), a rod lying along it carried at both ends as on a plane; the face
+//    contacts hand over to them continuously as the body's deepest points cross the edge. Edge
+//    slot j of edge e (j < E = edge_contact_slots) is feature slots + e E + j (of the rectangle; of
+//    triangle t on a mesh: t * stride + slots + e E + j, and body point k on triangle t is
+//    t * stride + k, stride = slots + 3 E + 3: mesh_feature_stride).
 //  * Corners: past the ends of the edges, a rectangle's corner and a mesh's convex vertex poke
 //    into the body: vertex_contact (shapes/vertex_contact.h), exact, the edges handing over to it
 //    where the body's support point passes an edge's end. A mesh vertex is taken once, from the
-//    lowest-numbered triangle that has it (feature t * (slots + 6) + slots + 3 + corner), on the
+//    lowest-numbered triangle that has it (feature t * stride + slots + 3 E + corner), on the
 //    side of its pseudo-normal (the angle-weighted mean of its faces' normals, the spheres'
 //    convention: mesh_wall.h) that the body's centre is on; a rectangle's corner c is feature
-//    slots + 4 + c.
+//    slots + 4 E + c.
 // Cone walls: rigid_cone_touches.h.
 #include <algorithm>
 #include <cmath>
@@ -42,8 +44,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "bagnold/dem/shapes/edge_contact.h"
 #include "bagnold/dem/shapes/half_space_contacts.h"
+#include "bagnold/dem/shapes/rod_edge_contacts.h"
 #include "bagnold/dem/shapes/segment_closest_points.h"
 #include "bagnold/dem/shapes/vertex_contact.h"
 #include "bagnold/dem/walls/mesh_wall.h"
@@ -148,22 +150,24 @@ void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& 
     }
     if (const auto capped = sheet_contact_capped(c, cap)) touching(k, *capped);
   });
-  const int slots = shapes::half_space_contact_slots(body);
+  const int slots = shapes::half_space_contact_slots(body), edge_slots = shapes::edge_contact_slots(body);
   for (int e = 0; e < 4; ++e) {
     if (!near[e]) continue;
     const Vec3 &v0 = corner[e], &v1 = corner[(e + 1) % 4];
-    if (const auto c = shapes::edge_contact(body, v0, v1, h.normal, out[e], std::numbers::pi)) touching(slots + e, *c);
+    shapes::for_each_edge_contact(body, v0, v1, h.normal, out[e], std::numbers::pi,
+                                  [&](int j, const shapes::ShapeContact& c) { touching(slots + e * edge_slots + j, c); });
   }
   for (int k = 0; k < 4; ++k) {
     const Vec3& v = corner[k];
     if (norm(body.centre - v) >= reach) continue;
     const Vec3 edges[2] = {corner[(k + 1) % 4] - v, corner[(k + 3) % 4] - v};
-    if (const auto c = shapes::vertex_contact(body, v, edges, 2, h.normal)) touching(slots + 4 + k, *c);
+    if (const auto c = shapes::vertex_contact(body, v, edges, 2, h.normal)) touching(slots + 4 * edge_slots + k, *c);
   }
 }
 
-// The features of a mesh's contacts: those of triangle t are t * stride + [0, stride).
-constexpr std::uint32_t mesh_feature_stride(int slots) { return std::uint32_t(slots) + 6; }
+// The features of a mesh's contacts: those of triangle t are t * stride + [0, stride), for a body
+// of `slots` half-space points and `edge_slots` contacts per edge.
+constexpr std::uint32_t mesh_feature_stride(int slots, int edge_slots) { return std::uint32_t(slots + 3 * edge_slots + 3); }
 
 // A mesh, in its frame at t = 0 (the caller carries the body there and the contacts back, as for
 // spheres: PlacedMesh). `reach` bounds the distance from the body's centre to any of its points
@@ -171,8 +175,8 @@ constexpr std::uint32_t mesh_feature_stride(int slots) { return std::uint32_t(sl
 template <class Posed, class F>
 void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& touching) {
   const TriangleMesh& m = mesh.mesh();
-  const int slots = shapes::half_space_contact_slots(body);
-  const std::uint32_t stride = mesh_feature_stride(slots);
+  const int slots = shapes::half_space_contact_slots(body), edge_slots = shapes::edge_contact_slots(body);
+  const std::uint32_t stride = mesh_feature_stride(slots, edge_slots);
   // Coplanar triangles (unit normals parallel within 1e-12, offsets equal within 1e-12 of the reach)
   // share one plane, the first of them met: its half-space gives the contacts of all, so that a
   // body point over their shared edge is the same point for each (computed from each triangle's own
@@ -263,8 +267,9 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
         theta_max = std::min(theta_max, turn);
       }
       if (crease_elsewhere) continue;  // flat, concave, or taken from the neighbour
-      if (const auto contact = shapes::edge_contact(body, v0, v1, h.normal, out, theta_max))
-        touching(t * stride + std::uint32_t(slots + e), *contact);
+      shapes::for_each_edge_contact(body, v0, v1, h.normal, out, theta_max, [&](int j, const shapes::ShapeContact& c) {
+        touching(t * stride + std::uint32_t(slots + e * edge_slots + j), c);
+      });
     }
     // The corners of t that the body reaches and that no lower-numbered triangle has.
     for (int e = 0; e < 3; ++e) {
@@ -294,7 +299,7 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
       if (!lowest || !(norm(pseudo) > 0.0)) continue;
       pseudo = (dot(body.centre - v, pseudo) >= 0.0 ? 1.0 : -1.0) / norm(pseudo) * pseudo;
       if (const auto contact = shapes::vertex_contact(body, v, edges, n_edges, pseudo))
-        touching(t * stride + std::uint32_t(slots + 3 + e), *contact);
+        touching(t * stride + std::uint32_t(slots + 3 * edge_slots + e), *contact);
     }
   });
 }
