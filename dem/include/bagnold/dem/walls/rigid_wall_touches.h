@@ -11,9 +11,10 @@
 //    with that half-space, kept where the contact point lies over the face (its projection inside
 //    the closed rectangle or triangle); the side is the one whose contacts over the face are
 //    shallower (touching_side), not the centre's, which may lie beyond a free edge.
-//    Exact for a body whose contact points lie over the face. A rectangle's face contacts are
-//    capped at its edges' least separation (sheet_contact_capped), so that a body point that
-//    reached behind the plane around an edge touches no deeper than the edge does.
+//    Exact for a body whose contact points lie over the face. The face contacts are capped at the
+//    least separation of the free edges of their plane (a rectangle's four, a mesh's edges that no
+//    other triangle shares: sheet_contact_capped), so that a body point that reached behind the
+//    plane around an edge touches no deeper than the edge does.
 //    A mesh's triangles are taken together: where several triangles' planes coincide (a flat
 //    mesh), a body point over their shared edge or vertex is kept once, so a flat mesh gives the
 //    plane's contacts and a body slides across its edges without a bump or a snag; in a
@@ -100,6 +101,25 @@ inline std::optional<shapes::ShapeContact> sheet_contact_capped(shapes::ShapeCon
   return c;
 }
 
+// The cap (sheet_contact_capped) that the free edge through v0, with unit in-plane normal `out`
+// pointing out of the face, puts on a face contact c of the half-space of normal n: the edge's
+// least separation `delta` (found once, NaN until then), or infinity where it cannot bind. Its
+// delta(theta) = max over body points x of (v0 - x) . u(theta) is at least that of any one point:
+// of the contact's body point (depth d behind the plane, w inside the edge line), cos d + sin w
+// >= min(d, w) over theta in [0, pi/2]; of the centre (height z above the plane, w_c inside),
+// |cos| z + sin w_c >= min(z, w_c) over [pi/2, pi]. Where both bounds reach d the cap cannot bind
+// and its search (a hundred support evaluations) is skipped: a body lying on the face well inside
+// its edges.
+template <class Posed>
+double free_edge_cap(const Posed& body, const shapes::ShapeContact& c, const Vec3& n, const Vec3& v0, const Vec3& out,
+                     double& delta) {
+  const Vec3 x = c.point - (0.5 * c.overlap) * n;
+  const double w = dot(v0 - x, out), w_c = dot(v0 - body.centre, out), z = dot(body.centre - v0, n);
+  if (w >= c.overlap && std::min(z, w_c) >= c.overlap) return std::numeric_limits<double>::infinity();
+  if (std::isnan(delta)) delta = shapes::least_edge_separation(body, v0, n, out, std::numbers::pi).delta;
+  return delta;
+}
+
 // `reach`: the body's bounding radius (farther edges are passed over).
 template <class Posed, class F>
 void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& touching) {
@@ -122,13 +142,7 @@ void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& 
     return shapes::side_across_edge(body, corner[nearest], n, out[nearest]);
   };
   const shapes::HalfSpace h = touching_side(body, w.centre, n, over_face, nearest_edge_side);
-  // The face's contacts, capped at the edges' least separation (sheet_contact_capped). Edge e's
-  // delta(theta) = max over body points x of (v0 - x) . u(theta) is at least that of any one point:
-  // of the contact's body point (depth d behind the plane, w inside the edge line), cos d + sin w
-  // >= min(d, w) over theta in [0, pi/2]; of the centre (height z above the plane, w_c inside),
-  // |cos| z + sin w_c >= min(z, w_c) over [pi/2, pi]. Where both bounds reach d the cap cannot bind
-  // and its search (a hundred support evaluations) is skipped: a body lying on the face well inside
-  // its edges.
+  // The face's contacts, capped at the edges' least separation (free_edge_cap).
   bool near[4];
   double edge_cap[4];
   for (int e = 0; e < 4; ++e) {
@@ -137,17 +151,9 @@ void rigid_touches(const RectangleWall& w, const Posed& body, double reach, F&& 
   }
   shapes::for_each_half_space_contact(body, h, [&](int k, const shapes::ShapeContact& c) {
     if (!over_face(c.point)) return;
-    const Vec3 x = c.point - (0.5 * c.overlap) * h.normal;
     double cap = std::numeric_limits<double>::infinity();
-    for (int e = 0; e < 4; ++e) {
-      if (!near[e]) continue;
-      const double w = dot(corner[e] - x, out[e]), w_c = dot(corner[e] - body.centre, out[e]);
-      const double z = dot(body.centre - corner[e], h.normal);
-      if (w >= c.overlap && std::min(z, w_c) >= c.overlap) continue;
-      if (std::isnan(edge_cap[e]))
-        edge_cap[e] = shapes::least_edge_separation(body, corner[e], h.normal, out[e], std::numbers::pi).delta;
-      cap = std::min(cap, edge_cap[e]);
-    }
+    for (int e = 0; e < 4; ++e)
+      if (near[e]) cap = std::min(cap, free_edge_cap(body, c, h.normal, corner[e], out[e], edge_cap[e]));
     if (const auto capped = sheet_contact_capped(c, cap)) touching(k, *capped);
   });
   const int slots = shapes::half_space_contact_slots(body), edge_slots = shapes::edge_contact_slots(body);
@@ -195,6 +201,34 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
   const auto too_many = [] {
     throw std::runtime_error("a rigid body touches more than 64 mesh faces: the mesh is finer than the body");
   };
+  // The free edges within reach (no other triangle has both their vertices) cap the face contacts
+  // of their face's plane as a rectangle's edges do (free_edge_cap): a body point over a face that
+  // reached behind its plane around a free edge touches no deeper than that edge does.
+  struct FreeEdge {
+    Vec3 v0, out, normal;  // a vertex, the unit normal out of its face across it, its face's unit normal
+    double delta[2];       // its least separation from the body seen from either side (along +-normal)
+  };
+  FreeEdge free_edges[64];
+  int n_free = 0;
+  mesh.for_each_triangle_near(body.centre, [&](std::uint32_t t) {
+    const auto& tri = m.triangles[t];
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t i0 = tri[e], i1 = tri[(e + 1) % 3];
+      const Vec3 &v0 = m.vertices[i0], &v1 = m.vertices[i1], &third = m.vertices[tri[(e + 2) % 3]];
+      if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
+      bool shared = false;
+      for (auto u = mesh.neighbours_begin(t); u != mesh.neighbours_end(t); ++u) {
+        const auto& o = m.triangles[*u];
+        shared = shared || ((o[0] == i0 || o[1] == i0 || o[2] == i0) && (o[0] == i1 || o[1] == i1 || o[2] == i1));
+      }
+      if (shared) continue;
+      // (v1 - v0) x ((v1 - v0) x (third - v0)) points away from the third vertex, out of the face.
+      const Vec3 nf = cross(v1 - v0, third - v0), normal = (1.0 / norm(nf)) * nf, across = cross(v1 - v0, normal);
+      if (n_free == 64) too_many();
+      const double unknown = std::numeric_limits<double>::quiet_NaN();
+      free_edges[n_free++] = {v0, (1.0 / norm(across)) * across, normal, {unknown, unknown}};
+    }
+  });
   mesh.for_each_triangle_near(body.centre, [&](std::uint32_t t) {
     const auto& tri = m.triangles[t];
     const Vec3 &a = m.vertices[tri[0]], &b = m.vertices[tri[1]], &c = m.vertices[tri[2]];
@@ -241,7 +275,14 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
         if (kept[j].k == k && kept[j].plane == plane) return;
       if (n_kept == 64) too_many();
       kept[n_kept++] = {k, plane};
-      touching(t * stride + std::uint32_t(k), contact);
+      double cap = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < n_free; ++j) {
+        FreeEdge& edge = free_edges[j];
+        const double along = dot(edge.normal, h.normal);
+        if (std::abs(along) > 1.0 - 1e-12 && std::abs(dot(h.normal, edge.v0 - h.point)) <= 1e-12 * reach)
+          cap = std::min(cap, free_edge_cap(body, contact, h.normal, edge.v0, edge.out, edge.delta[along > 0.0 ? 0 : 1]));
+      }
+      if (const auto capped = sheet_contact_capped(contact, cap)) touching(t * stride + std::uint32_t(k), *capped);
     });
     // The edges of t that the body reaches: free ones, and convex creases once (from their
     // lower-numbered triangle), whose cone turns from this face's normal to the neighbour's.
