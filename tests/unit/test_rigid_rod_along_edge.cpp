@@ -3,13 +3,13 @@
 //  * Rocking: a rod lying on the slot hopper's gate under the orifice edge of the right bottom
 //    rectangle (sized-spread seed 2, body tag 18: axis along z, the edge pressing into its side at
 //    3% of D along (-0.62, -0.79, 0)), turned about the vertical by -1e-4 and +1e-4 rad. Between
-//    the two poses every body point moves by at most 2e-4 R (R the bounding radius, 4 r), 1.3% of
-//    the 0.06 r overlap, so each contact's overlap (a least separation, which moves no more than
+//    the two poses every body point moves by at most 2e-4 R (R the bounding radius, at most
+//    3.2 r), 1.1% of the 0.06 r overlap, so each contact's overlap (a least separation, which moves no more than
 //    the body's points) changes by at most that, and the tent (a difference of three) by three
 //    times that: the summed linear-spring load F = sum overlap n may change by a few per cent of
 //    |F| and its torque about the centre T = sum (p - x) x overlap n by a few per cent of |F| h;
 //    5% is asserted. One support point flipping from one end to the other changes T by 2 |F| h
-//    (edge_contact's one point did, failing on main by 1.5 |F| h).
+//    (edge_contact's one point did on main, for all three rods).
 //  * The line contact at a tilt: a rod lying in the sheet's plane beyond the edge, its side against
 //    the edge, pitched by alpha in that plane, so that the edge cuts its ends to different depths
 //    D(+-h) (closed form below). The rod's depth along the edge is linear in s, D(s), so a
@@ -17,8 +17,9 @@
 //    The edge must hold it by the two end contacts alone, each with its end's depth, normal and
 //    rim point, as a plane holds a rod lying on it: their summed load is the line contact's with
 //    k = K / h for a contact stiffness K; their moment about the centre is that of the plane's two
-//    rim contacts (3 times the line's h^2 (D(h) - D(-h)) / 3: the ends sit at +-h, the line's load
-//    centroid at +-h / 3). One support point carries the deeper end alone (main: one contact).
+//    rim contacts, K h (D(h) - D(-h)), 3 times the line contact's k h^2 (D(h) - D(-h)) / 3 (the
+//    line's load is spread over s with second moment h^2 / 3, the ends' at h^2). One support
+//    point carries the deeper end alone (main: one contact).
 #include <gtest/gtest.h>
 
 #include <algorithm>

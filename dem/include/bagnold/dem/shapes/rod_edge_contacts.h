@@ -38,7 +38,9 @@
 // two agree where the minimum leaves the kink: the crossing then reaches the end.
 // The face holds the whole body (edge_contact's test) where its deepest point lies over the face:
 // no tent, and each end piece is carried by the face or by the edge as its own deepest point lies.
-// Features: 0 the tent, 1 + f end f (f = 0 at +h).
+// A body wholly on its side of the face's plane (which holds the edge), or apart from the edge
+// where the face does not hold it, has no contacts and costs one support, or edge_contact's scan:
+// its end pieces are parts of it. Features: 0 the tent, 1 + f end f (f = 0 at +h).
 //
 // A glued-sphere rod is its spheres: one exact edge contact per sphere, as on a plane (feature k
 // for sphere k). A sphere and a superquadric (strictly convex: its support point moves
@@ -85,32 +87,43 @@ EndAtEdge end_at_edge(const Piece& piece, const Vec3& v0, const Vec3& e, const V
 // touching(j, contact) for the contacts (above) of `body` with the edge from v0 to v1 of a face of
 // unit normal n (towards the body), m the unit in-plane normal out of the face across the edge,
 // the cone spanning theta in [0, theta_max].
+// Whether the body lies wholly on its side of the face's plane, which holds the edge: it touches
+// no part of the edge (the common case of a body near an edge, at no cost beyond one support).
+template <class Posed>
+bool clear_of_edge_plane(const Posed& body, const Vec3& v0, const Vec3& n) {
+  return !(support(body, -1.0 * n).value + dot(v0, n) > 0.0);
+}
+
 template <class Rod, class F>
   requires(std::is_same_v<Rod, Cylinder> || std::is_same_v<Rod, Spherocylinder>)
 void for_each_edge_contact(const Rod& body, const Vec3& v0, const Vec3& v1, const Vec3& n, const Vec3& m,
                            double theta_max, F&& touching) {
+  if (clear_of_edge_plane(body, v0, n)) return;
+  // Where the face does not hold the body, its least separation; apart, so are its end pieces.
+  std::optional<EdgeSeparation> least;
+  if (!face_holds_across_edge(body, v0, n, m)) {
+    least = least_edge_separation(body, v0, n, m, theta_max, true);
+    if (!(least->delta > 0.0)) return;
+  }
   const Vec3 e = v1 - v0;
   const double h = body.half_length;
   const EndAtEdge end[2] = {end_at_edge(rod_end_piece(body, h), v0, e, n, m, theta_max),
                             end_at_edge(rod_end_piece(body, -h), v0, e, n, m, theta_max)};
   std::optional<ShapeContact> tent;
-  if (!face_holds_across_edge(body, v0, n, m)) {
-    const EdgeSeparation least = least_edge_separation(body, v0, n, m, theta_max, true);
-    if (!least.at_far_face && least.delta > 0.0) {
-      const Vec3& p = least.support.point;
-      const double at_p = dot(p - body.centre, body.axis);
-      double s = at_p;
-      if (std::abs(dot(body.axis, least.direction)) <= 1e-9) {
-        const double length = norm(e);
-        s = segment_closest_points(p - at_p * body.axis, body.axis, h, v0 + 0.5 * e, (1.0 / length) * e,
-                                   0.5 * length).s;
-      }
-      const double chord = (std::max(end[1].depth, 0.0) * (h - s) + std::max(end[0].depth, 0.0) * (h + s)) / (2.0 * h);
-      const Vec3 x = p + (s - at_p) * body.axis;
-      const double t = dot(x - v0, e) / norm2(e);
-      if (const double excess = least.delta - chord; excess > 1e-12 * body.radius && t >= 0.0 && t <= 1.0)
-        tent = sharp_feature_contact({least.support.value, x}, least.direction, excess);
+  if (least && !least->at_far_face) {
+    const Vec3& p = least->support.point;
+    const double at_p = dot(p - body.centre, body.axis);
+    double s = at_p;
+    if (std::abs(dot(body.axis, least->direction)) <= 1e-9) {
+      const double length = norm(e);
+      s = segment_closest_points(p - at_p * body.axis, body.axis, h, v0 + 0.5 * e, (1.0 / length) * e,
+                                 0.5 * length).s;
     }
+    const double chord = (std::max(end[1].depth, 0.0) * (h - s) + std::max(end[0].depth, 0.0) * (h + s)) / (2.0 * h);
+    const Vec3 x = p + (s - at_p) * body.axis;
+    const double t = dot(x - v0, e) / norm2(e);
+    if (const double excess = least->delta - chord; excess > 1e-12 * body.radius && t >= 0.0 && t <= 1.0)
+      tent = sharp_feature_contact({least->support.value, x}, least->direction, excess);
   }
   if (tent) touching(0, *tent);
   for (int f = 0; f < 2; ++f)
@@ -120,6 +133,7 @@ void for_each_edge_contact(const Rod& body, const Vec3& v0, const Vec3& v1, cons
 template <class F>
 void for_each_edge_contact(const SphereChain& body, const Vec3& v0, const Vec3& v1, const Vec3& n, const Vec3& m,
                            double theta_max, F&& touching) {
+  if (clear_of_edge_plane(body, v0, n)) return;  // (its support function is its spheres' hull's)
   for (int k = 0; k < body.count; ++k)
     if (const auto c = edge_contact(Sphere{body.sphere_centre(k), body.radius}, v0, v1, n, m, theta_max)) touching(k, *c);
 }
