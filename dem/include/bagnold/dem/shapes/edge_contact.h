@@ -95,7 +95,9 @@ struct EdgeSeparation {
 };
 
 // With `touching_only`, a scan that finds the body apart or at the far face is not refined (the
-// contact's caller has no use for it: edge_contact's cost on every body near an edge).
+// contact's caller has no use for it: edge_contact's cost on every body near an edge), and stops at
+// the first direction that separates them (its delta <= 0 is returned: apart is all the caller
+// needs to know).
 template <class Posed>
 EdgeSeparation least_edge_separation(const Posed& body, const Vec3& v0, const Vec3& n, const Vec3& m, double theta_max,
                                      bool touching_only = false) {
@@ -107,7 +109,7 @@ EdgeSeparation least_edge_separation(const Posed& body, const Vec3& v0, const Ve
   constexpr int scan = 32;
   int best = 0;
   double best_overlap = overlap(0.0);
-  for (int k = 1; k <= scan; ++k) {
+  for (int k = 1; k <= scan && !(touching_only && best_overlap <= 0.0); ++k) {
     const double o = overlap(theta_max * k / scan);
     if (o < best_overlap) best = k, best_overlap = o;
   }
