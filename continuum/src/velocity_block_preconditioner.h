@@ -36,6 +36,17 @@ namespace bagnold::continuum {
 // iterations (at most 833 a system), ILU(0) 628 (37), ILU(2) 410 (25), an exact solve with A 366 (24); without
 // continuation ILU(2) takes at most 41, 50 and (with grid sequencing) 56 a system at Refinement 0, 1 and 2, where
 // ILU(0) and ILU(1) stagnate on the finer meshes.
+//
+// This V-cycle is also what makes the FGMRES iterations grow with the mesh (studies/performance/README.md, "Why
+// the iterations grow"). With an exact solve of A (MUMPS) in its place the chute's systems take 1-2 iterations on
+// every mesh, since its flow is uniform along the slope and the mass matrix then gives the Schur complement
+// exactly, and the hopper's take a median 18.5, 17.5, 18.5 at Refinement 0, 1, 2 (21, 26, 39.5 with the
+// V-cycle): the weighted BFBT is mesh-independent. An exact Schur complement with this V-cycle changes nothing
+// on the chute. Stronger V-cycles were measured and left out, because each costs at least the CPU time it saves
+// in iterations (0-15% more in all): the rotations in the near-null space (the symmetric gradient's other rigid
+// modes) cut the chute's Newton systems by 33-39% and make the setup 40% dearer; two V-cycles per application
+// cut the iterations by a third; an inner Krylov solve of A to 1e-2 keeps the chute's outer count at 9-14 at
+// Refinement 4-6, and makes the hopper's worse.
 inline void initialize_velocity_block_amg(dealii::TrilinosWrappers::PreconditionAMG& amg,
                                           const dealii::TrilinosWrappers::SparseMatrix& velocity_block,
                                           const std::vector<std::vector<bool>>& constant_modes, bool convective) {

@@ -7,3 +7,4 @@ bagnold_add_test(invariants_hopper LABEL invariants SOURCES test_hopper.cpp LIBS
 bagnold_add_test(unit_chute_stability LABEL unit SOURCES test_chute_stability.cpp LIBS bagnold_continuum)
 bagnold_add_test(invariants_coulomb_wall LABEL invariants SOURCES test_coulomb_wall.cpp LIBS bagnold_continuum)
 bagnold_add_test(unit_numerical_viscosity_output LABEL unit SOURCES test_numerical_viscosity_output.cpp LIBS bagnold_continuum)
+bagnold_add_test(invariants_chute_preconditioner LABEL invariants SOURCES test_chute_preconditioner.cpp LIBS bagnold_continuum)
