@@ -39,9 +39,9 @@ namespace bagnold::continuum {
 //
 // This V-cycle is also what makes the FGMRES iterations grow with the mesh (studies/performance/README.md, "Why
 // the iterations grow"). With an exact solve of A (MUMPS) in its place the chute's systems take 1-2 iterations on
-// every mesh, since its flow is uniform along the slope and the mass matrix then gives the Schur complement
-// exactly, and the hopper's take a median 18.5, 17.5, 18.5 at Refinement 0, 1, 2 (21, 26, 39.5 with the
-// V-cycle): the weighted BFBT is mesh-independent. An exact Schur complement with this V-cycle changes nothing
+// every mesh (its flow is uniform along the slope, and the mass matrix is then as good as the Schur complement),
+// and the hopper's take a median 18.5, 17.5, 18.5 at Refinement 0, 1, 2 (21, 26, 39.5 with the V-cycle): the
+// weighted BFBT is mesh-independent. An exact Schur complement with this V-cycle changes nothing
 // on the chute. Stronger V-cycles were measured and left out, because each costs at least the CPU time it saves
 // in iterations (0-15% more in all): the rotations in the near-null space (the symmetric gradient's other rigid
 // modes) cut the chute's Newton systems by 33-39% and make the setup 40% dearer; two V-cycles per application

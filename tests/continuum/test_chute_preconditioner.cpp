@@ -48,8 +48,8 @@ IterationsPerSystem chute_iterations(unsigned int refinement) {
 }  // namespace
 
 // Why the counts can grow at all: with an exact solve of the velocity block the chute's systems take 1-2
-// iterations at every mesh (the flow is uniform along the slope, and the mass matrix then gives the Schur
-// complement exactly), so every iteration is the AMG V-cycle's error. Measured (2467 and 9539 unknowns): median
+// iterations at every mesh (the flow is uniform along the slope), so every further iteration is the AMG
+// V-cycle's error. Measured (2467 and 9539 unknowns): median
 // 29 -> 30, largest (the Newton systems) 64 -> 79. Bounds: the measured growth with margin (ratios 1.03 and
 // 1.23 -> 1.2 and 1.5) and the measured counts at r = 5 plus 20%. Broken on purpose, a scalar near-null space
 // for the AMG (the constant vector instead of the two translations) gives 70 -> 174.5, one Chebyshev sweep
