@@ -17,6 +17,7 @@
 #include "bagnold/dem/rigid/rigid_body_simulation.h"
 #include "bagnold/dem/rigid/rigid_packing.h"
 #include "bagnold/dem/shapes/edge_contact.h"
+#include "../support/moving_rigid_gas.h"
 
 namespace {
 
@@ -113,18 +114,7 @@ TEST(CapsuleCandidates, SpinningRodReachesItsNeighbour) {
 // overlap is a candidate after every step, and the candidates are fewer than the list's pairs.
 TEST(CapsuleCandidates, EveryTouchingPairOfAShearedGasIsACandidate) {
   const auto shape = SpherocylinderBody::from_equivalent_diameter(d_eq, 3.0);
-  RigidPackingRequest q;
-  q.number = 200;
-  q.density = rho;
-  q.solid_fraction = 0.3;
-  q.seed = 3;
-  RigidPacking p = generate_rigid_packing(shape, q);
-  Random rng(11);
-  const double speed = 1.0;
-  for (std::size_t k = 0; k < p.bodies.size(); ++k) {
-    p.bodies.bodies.velocity[k] = speed * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
-    p.bodies.set_angular_velocity(k, (speed / d_eq) * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
-  }
+  RigidPacking p = bagnold::test::moving_rigid_gas(shape, rho, d_eq, 1.0, 3, 11);
   const double dt = 2e-7;
   using Simulation = RigidBodySimulation<SpherocylinderBody, Law>;
   Simulation sim(std::move(p.bodies), shape, LeesEdwardsBox(p.box_lengths, 1000.0), glass_law(), dt,

@@ -16,6 +16,7 @@
 #include "bagnold/dem/rigid/rigid_body_simulation.h"
 #include "bagnold/dem/rigid/rigid_packing.h"
 #include "../support/glass.h"
+#include "../support/moving_rigid_gas.h"
 
 namespace {
 
@@ -90,17 +91,7 @@ TEST(SeparationMargins, APairIsVisitedOnTheStepItTouches) {
 // brute force (a glued pair's touching sphere pairs), while the margins hold for most candidates.
 template <class Shape, class CountContacts>
 void expect_every_contact_found(const Shape& shape, CountContacts&& count, const std::string& what) {
-  RigidPackingRequest q;
-  q.number = 200;
-  q.density = rho;
-  q.solid_fraction = 0.3;
-  q.seed = 5;
-  RigidPacking p = generate_rigid_packing(shape, q);
-  Random rng(13);
-  for (std::size_t k = 0; k < p.bodies.size(); ++k) {
-    p.bodies.bodies.velocity[k] = Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
-    p.bodies.set_angular_velocity(k, (1.0 / d_eq) * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
-  }
+  RigidPacking p = bagnold::test::moving_rigid_gas(shape, rho, d_eq, 1.0, 5, 13);
   using Simulation = RigidBodySimulation<Shape, Law>;
   Simulation sim(std::move(p.bodies), shape, LeesEdwardsBox(p.box_lengths, 1000.0), glass_law(), 2e-7, 0.2 * d_eq,
                  1);
