@@ -45,7 +45,9 @@ void report_packing(cli::ProgressLine& line, const dem::RigidPackingProgress& p,
   char spins[64] = "";
   if (p.spin_rounds > 0) std::snprintf(spins, sizeof spins, "  spin rounds %d/%d", p.spin_round, p.spin_rounds);
   char text[256];
-  std::snprintf(text, sizeof text, "packing: solid fraction %.3f/%g%s  largest overlap %.3g%% (relaxing below %.3g%%)  elapsed %s",
+  std::snprintf(text, sizeof text,
+                "packing: solid fraction %.3f/%g%s  largest overlap %.3g%% of the smallest dimension (relaxing below "
+                "%.3g%%)  elapsed %s",
                 p.solid_fraction, p.target, spins, 100.0 * p.overlap, 100.0 * p.tolerance,
                 cli::duration_text(elapsed_seconds).c_str());
   line.print(text);
@@ -226,12 +228,12 @@ ShearCellResult run_shear_cell_job(const ShearCellJob& job) {
   }
   ShearCellHooks hooks;
   cli::ProgressLine progress_line;
-  const auto packing_start = std::chrono::steady_clock::now();
+  const auto job_start = std::chrono::steady_clock::now();
   if (job.show_progress) {
     hooks.progress = [&](const ShearCellProgress& p) { report_progress(progress_line, p, stress_unit); };
     hooks.packing = [&](const dem::RigidPackingProgress& p) {
       report_packing(progress_line, p,
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - packing_start).count());
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - job_start).count());
     };
   }
   if (settings.checkpoint_interval_steps > 0 || settings.checkpoint_interval_minutes > 0)

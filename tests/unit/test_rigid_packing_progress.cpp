@@ -23,19 +23,21 @@ TEST(RigidPackingProgress, ClimbsToTheTargetAndEndsWithThePackingReturned) {
 
   ASSERT_FALSE(reports.empty());
   std::vector<double> fractions;
-  int spins = 0;
+  std::vector<int> spin_rounds;
   for (const RigidPackingProgress& p : reports) {
     EXPECT_EQ(p.target, q.solid_fraction);
     EXPECT_GT(p.solid_fraction, 0.25);
     EXPECT_LE(p.solid_fraction, q.solid_fraction);
     if (fractions.empty() || p.solid_fraction != fractions.back()) fractions.push_back(p.solid_fraction);
-    EXPECT_GE(p.spin_round, spins);  // spin rounds only count up
-    spins = p.spin_round;
+    if (spin_rounds.empty() || p.spin_round != spin_rounds.back()) spin_rounds.push_back(p.spin_round);
     EXPECT_TRUE(p.spin_rounds == 0 || p.spin_rounds == 200);
   }
   // 0.27, 0.29, 0.31, 0.33: steps of 0.02, each reported, in order.
   ASSERT_EQ(fractions.size(), 4u);
   for (std::size_t k = 0; k < fractions.size(); ++k) EXPECT_NEAR(fractions[k], 0.27 + 0.02 * double(k), 1e-12);
+  // None during the compression, then 20, 40, ..., 200: one report per relaxation between spins, in order.
+  ASSERT_EQ(spin_rounds.size(), 11u);
+  for (std::size_t k = 0; k < spin_rounds.size(); ++k) EXPECT_EQ(spin_rounds[k], 20 * int(k));
   const RigidPackingProgress& last = reports.back();
   EXPECT_EQ(last.spin_round, 200);
   EXPECT_EQ(last.tolerance, q.overlap_tolerance);

@@ -108,7 +108,7 @@ void check_line_contact(const Shape& rod, const Wall& sheet, const char* wall) {
     EXPECT_LT(norm(c->normal - ex), 1e-7) << Shape::name << " " << wall;
     EXPECT_LT(norm(c->point - (rim + 0.5 * depth * ex)), 1e-7 * r) << Shape::name << " " << wall;
     torque += cross(rim + 0.5 * depth * ex - x, depth * ex);
-    sum += depth;
+    sum += c->overlap;
   }
   // The line contact's load, (1/h) int D(s) ds along +x: the mean depth is the depth at the centre.
   const double mean = std::is_same_v<Shape, CylinderBody> ? r * std::cos(alpha) - x.x : r - x.x;

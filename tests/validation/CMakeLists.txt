@@ -6,6 +6,6 @@ bagnold_add_test(validation_rigid_shear_cell_superquadrics LABEL validation SOUR
 bagnold_add_test(validation_pair_contacts_brute_force LABEL validation SOURCES ../unit/test_pair_contacts_brute_force.cpp LIBS bagnold_dem)
 target_compile_definitions(validation_pair_contacts_brute_force PRIVATE BAGNOLD_BRUTE_FORCE_POSES=100000
                            BAGNOLD_BRUTE_FORCE_SUITE=PairContactsBruteForceValidation)
-# Spherocylinders and cylinders of aspect ratio 6 packed to nu = 0.55 from the nematic start (about 16 + 35 CPU s).
+# Spherocylinders and cylinders of aspect ratio 6 packed to nu = 0.55 from the nematic start (about 16 + 41 CPU s).
 bagnold_add_test(validation_rigid_packing_long_rods LABEL validation SOURCES test_rigid_packing_long_rods.cpp
                  LIBS bagnold_dem Eigen3::Eigen)

@@ -1,11 +1,11 @@
 // Spherocylinder and cylinder rods of aspect ratio 6 packed to nu = 0.55 (issue 3: the review's
-// densest elongated case; from the isotropic start, cylinders of this aspect ratio had not reached it
-// in 27 minutes) from the nematic start (rigid_packing.h), which places and compresses aligned rods and
+// densest elongated case; from the isotropic start, 300 cylinders of this aspect ratio were stuck
+// at 0.53 after 11 minutes, 2026-12-22) from the nematic start (rigid_packing.h), which places and compresses aligned rods and
 // disorders them by random spins at the final fraction. Checked independently of the packer: the
 // solid fraction from the box, and the largest overlap over every pair of periodic images by the
 // shape's exact narrow phase, within the request's tolerance of 2e-3 of the rod diameter. The
 // order parameter S (1 for the aligned start, ~N^(-1/2) for isotropic axes) must have fallen below
-// 0.7 (without the spins it stays near 1). About 16 s of CPU for the spherocylinders and 35 s for the
+// 0.7 (without the spins it stays near 1). About 6-16 s of CPU for the spherocylinders and 41 s for the
 // cylinders, whose relaxation skips the tracking's global re-check of deep overlaps (rigid_packing.cpp;
 // with it, they took more than 15 minutes), hence the validation label.
 #include <gtest/gtest.h>

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "bagnold/dem/contact/restitution.h"
@@ -76,11 +77,14 @@ using RelaxLaw = contact::ContactLaw<contact::HookeNormal, contact::RestitutionD
 constexpr double relaxation_time_step = 0.05;
 
 // The shape as the relaxation sees it. Cylinders skip the tracking's global re-check of overlaps
-// beyond 2% of their smallest dimension (track_cylinder_contact): every contact of a compression step
-// starts deeper than that, and the re-check at every step of every such contact made long rods near
-// jamming take more than 27 minutes. The relaxation only needs the bodies pushed apart, and an
-// overestimated overlap (all that the re-check guards against) only makes it relax longer: the
-// packing's overlaps are measured by the same contacts, so they are never underestimated.
+// beyond 2% of their smallest dimension (track_cylinder_contact): a compression step of 0.02 in nu
+// shortens every distance by ~1.2%, so the contacts of long rods that meet end-on or at an angle
+// start up to 1.2% of their length (7% of the diameter at aspect ratio 6) deep, and the re-check,
+// ~0.15 ms a call, ran for each at every step until the relaxation brought it below 2%: 300
+// cylinders of aspect ratio 6 from the nematic start had not reached nu = 0.55 after 15 minutes
+// (now 41 CPU s). The relaxation only needs the bodies pushed apart, and an overestimated overlap
+// (all that the re-check guards against) only makes it relax longer: the packing's overlaps are
+// measured by the same contacts, so they are never underestimated.
 struct RelaxedCylinder : CylinderBody {
   static shapes::ShapeContact contact(const Posed& i, const Posed& j, double* state) {
     return shapes::track_cylinder_contact(i, j, state, false);
@@ -88,15 +92,7 @@ struct RelaxedCylinder : CylinderBody {
   RelaxedCylinder scaled(double s) const { return {CylinderBody::scaled(s)}; }
 };
 template <class Shape>
-struct Relaxation {
-  using type = Shape;
-};
-template <>
-struct Relaxation<CylinderBody> {
-  using type = RelaxedCylinder;
-};
-template <class Shape>
-using RelaxationShape = typename Relaxation<Shape>::type;
+using RelaxationShape = std::conditional_t<std::is_same_v<Shape, CylinderBody>, RelaxedCylinder, Shape>;
 
 template <class Shape>
 RigidBodySimulation<RelaxationShape<Shape>, RelaxLaw> soft_body_simulation(RigidBodyStore&& s, const Shape& shape,
@@ -108,20 +104,23 @@ RigidBodySimulation<RelaxationShape<Shape>, RelaxLaw> soft_body_simulation(Rigid
                                                                0.3 * shape.smallest_dimension(), threads);
 }
 
-// The request's progress callback with the packing's state: solid fraction and target, spin rounds.
-class PackingReport {
+// Sends the request's progress callback the packing's state: solid fraction and target, spin rounds.
+class ProgressReporter {
  public:
-  PackingReport(const RigidPackingRequest& q, double nu) : progress_(q.progress), state_{nu, q.solid_fraction, 0, 0} {}
+  ProgressReporter(const RigidPackingRequest& q, double nu) : progress_(q.progress) {
+    state_.solid_fraction = nu;
+    state_.target = q.solid_fraction;
+  }
   void set_solid_fraction(double nu) { state_.solid_fraction = nu; }
   void set_spin_rounds(int done, int of) { state_.spin_round = done, state_.spin_rounds = of; }
-  void operator()(double overlap, double tolerance) {
+  void report(double overlap, double tolerance) {
     if (!progress_) return;
     state_.overlap = overlap, state_.tolerance = tolerance;
     progress_(state_);
   }
 
  private:
-  const std::function<void(const RigidPackingProgress&)>& progress_;
+  std::function<void(const RigidPackingProgress&)> progress_;
   RigidPackingProgress state_;
 };
 
@@ -129,7 +128,7 @@ class PackingReport {
 // largest overlap is below the tolerance.
 template <class Shape>
 double relax_overlaps(RigidBodyStore& s, const Shape& shape, const Vec3& L, double tolerance, int threads,
-                      PackingReport& report) {
+                      ProgressReporter& progress) {
   auto sim = soft_body_simulation(std::move(s), shape, L, threads);
   const auto quench = [&sim] {
     RigidBodyStore& q = sim.state();
@@ -143,7 +142,7 @@ double relax_overlaps(RigidBodyStore& s, const Shape& shape, const Vec3& L, doub
     sim.step(true);
     quench();
     overlap = sim.contact_sums().max_overlap_ratio;
-    report(overlap, tolerance);
+    progress.report(overlap, tolerance);
     if (overlap < tolerance) break;
   }
   s = std::move(sim.state());
@@ -158,7 +157,7 @@ double relax_overlaps(RigidBodyStore& s, const Shape& shape, const Vec3& L, doub
 // quenched relaxation removes quickly.
 template <class Shape>
 void spin_orientations(RigidBodyStore& s, const Shape& shape, const Vec3& L, int rounds, double turn, Random& rng,
-                       int threads, PackingReport& report) {
+                       int threads, ProgressReporter& progress) {
   constexpr int steps_per_round = 40, rounds_per_relaxation = 20;
   const double speed = turn / (steps_per_round * relaxation_time_step);
   for (int done = 0; done < rounds; done += rounds_per_relaxation) {
@@ -172,8 +171,8 @@ void spin_orientations(RigidBodyStore& s, const Shape& shape, const Vec3& L, int
       for (int k = 0; k < steps_per_round; ++k) sim.step(false);
     }
     s = std::move(sim.state());
-    report.set_spin_rounds(std::min(rounds, done + rounds_per_relaxation), rounds);
-    relax_overlaps(s, shape, L, 0.02, threads, report);
+    progress.set_spin_rounds(std::min(rounds, done + rounds_per_relaxation), rounds);
+    relax_overlaps(s, shape, L, 0.02, threads, progress);
   }
 }
 
@@ -204,7 +203,7 @@ RigidPacking generate_rigid_packing(const Shape& shape, const RigidPackingReques
   Vec3 L = box_for(nu);
   RigidBodyStore s = random_sequential_addition(shape, q.number, scales, q.density, L, q.start, rng);
 
-  PackingReport report(q, nu);
+  ProgressReporter progress(q, nu);
   double overlap = 0.0;
   while (nu < q.solid_fraction) {
     const double nu_next = std::min(q.solid_fraction, nu + 0.02);
@@ -212,12 +211,12 @@ RigidPacking generate_rigid_packing(const Shape& shape, const RigidPackingReques
     for (Vec3& x : s.bodies.position) x *= scale;
     L *= scale;
     nu = nu_next;
-    report.set_solid_fraction(nu);
-    overlap = relax_overlaps(s, shape, L, nu < q.solid_fraction ? 0.02 : q.overlap_tolerance, q.threads, report);
+    progress.set_solid_fraction(nu);
+    overlap = relax_overlaps(s, shape, L, nu < q.solid_fraction ? 0.02 : q.overlap_tolerance, q.threads, progress);
   }
   if (q.start == RigidPackingStart::nematic) {
-    spin_orientations(s, shape, L, nematic_spin_rounds, nematic_spin_turn, rng, q.threads, report);
-    overlap = relax_overlaps(s, shape, L, q.overlap_tolerance, q.threads, report);
+    spin_orientations(s, shape, L, nematic_spin_rounds, nematic_spin_turn, rng, q.threads, progress);
+    overlap = relax_overlaps(s, shape, L, q.overlap_tolerance, q.threads, progress);
   }
   if (overlap > q.overlap_tolerance) {
     std::ostringstream m;

@@ -9,9 +9,10 @@
 // the RSA jamming fraction of rods and disks up to aspect ratio 6 or 1/4). Denser packings are
 // reached by compression as for spheres (packing.h): centres and box are scaled down in steps of at
 // most 0.02 in nu and the overlaps this creates are relaxed by quenched dynamics of frictionless
-// soft bodies (velocities and angular momenta zeroed every few contact times). Cylinders reach 0.6
-// at aspect ratio 2 (300 bodies, about 3 minutes on a loaded 2-core machine); the other aspect
-// ratios are listed in studies/performance/README.md.
+// soft bodies (velocities and angular momenta zeroed every few contact times). Cylinders reached 0.6
+// at aspect ratio 2 (300 bodies, about 3 minutes on a loaded 2-core machine, measured before their
+// relaxation skipped the deep-overlap re-check, rigid_packing.cpp, which can only have made it
+// faster); the other aspect ratios are listed in studies/performance/README.md.
 #include <cstdint>
 #include <functional>
 
@@ -32,10 +33,10 @@ enum class RigidPackingStart { isotropic, nematic };
 
 // Where a packing is, reported after every 20 relaxation steps (long rods near jamming take minutes).
 struct RigidPackingProgress {
-  double solid_fraction;  // of the box now
-  double target;          // requested
-  double overlap;         // largest overlap / smallest body dimension, as last measured
-  double tolerance;       // what the relaxation under way brings the overlap below
+  double solid_fraction = 0;  // of the box now
+  double target = 0;          // requested
+  double overlap = 0;         // largest overlap / smallest body dimension, as last measured
+  double tolerance = 0;       // what the relaxation under way brings the overlap below
   int spin_round = 0;     // nematic start: spin rounds done of spin_rounds (0 of 0 before the spins)
   int spin_rounds = 0;
 };

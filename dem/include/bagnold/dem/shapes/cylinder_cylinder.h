@@ -63,8 +63,9 @@ ShapeContact cylinder_cylinder_contact(const Cylinder& i, const Cylinder& j, con
 //      reaches) is re-checked by the global search, which removes the one failure mode of step 2
 //      (a local minimum of G above the global one: the overlap overestimated). Off with
 //      `recheck_deep = false`, for callers whose overlaps are deep by design and for whom an
-//      overestimate is harmless (the packing's relaxation, rigid_packing.cpp: there every contact
-//      of a compression step is deeper than 2% and took the global search, ~0.15 ms, at every step).
+//      overestimate is harmless (the packing's relaxation, rigid_packing.cpp: a compression step leaves the contacts of
+//      long rods up to 1.2% of their length deep, and the global search, ~0.15 ms, ran for each at
+//      every step until the relaxation brought it below 2%).
 // A pair that is separated by step 1 reports touching = false with overlap = G(witness), an upper
 // bound of minus the gap.
 inline constexpr int cylinder_tracking_state_size = 4;

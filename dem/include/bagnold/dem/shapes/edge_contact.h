@@ -24,6 +24,8 @@
 // single support point, so a flat-lying rod crossing a free edge is held over the face by its rim
 // point there and, once tilted over the edge, at the edge; between the two its support at the edge
 // appears with the face contact's overlap (the documented discontinuity of a flat body on an edge).
+// Rods (cylinders, spherocylinders, glued rods) do not go through it: they touch an edge at each end
+// piece, continuously (rod_edge_contacts.h).
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -65,8 +65,9 @@ constexpr int edge_contact_slots(const SphereChain& c) { return c.count; }
 inline Cylinder rod_end_piece(const Cylinder& c, double at) { return {c.centre + at * c.axis, c.axis, 0.0, c.radius}; }
 inline Sphere rod_end_piece(const Spherocylinder& s, double at) { return {s.centre + at * s.axis, s.radius}; }
 
-// An end piece's least separation from the edge over the cone (D above) and its contact where the
-// edge carries it.
+// An end piece's least separation from the edge over the cone (D above; exact where positive, the
+// first separating sample's where the piece is apart: only max(D, 0) is used) and its contact where
+// the edge carries it.
 struct EndAtEdge {
   double depth;
   std::optional<ShapeContact> contact;
@@ -84,9 +85,6 @@ EndAtEdge end_at_edge(const Piece& piece, const Vec3& v0, const Vec3& e, const V
   return {least.delta, sharp_feature_contact(least.support, least.direction, least.delta)};
 }
 
-// touching(j, contact) for the contacts (above) of `body` with the edge from v0 to v1 of a face of
-// unit normal n (towards the body), m the unit in-plane normal out of the face across the edge,
-// the cone spanning theta in [0, theta_max].
 // Whether the body lies wholly on its side of the face's plane, which holds the edge: it touches
 // no part of the edge (the common case of a body near an edge, at no cost beyond one support).
 template <class Posed>
@@ -94,6 +92,9 @@ bool clear_of_edge_plane(const Posed& body, const Vec3& v0, const Vec3& n) {
   return !(support(body, -1.0 * n).value + dot(v0, n) > 0.0);
 }
 
+// touching(j, contact) for the contacts (above) of `body` with the edge from v0 to v1 of a face of
+// unit normal n (towards the body), m the unit in-plane normal out of the face across the edge,
+// the cone spanning theta in [0, theta_max].
 template <class Rod, class F>
   requires(std::is_same_v<Rod, Cylinder> || std::is_same_v<Rod, Spherocylinder>)
 void for_each_edge_contact(const Rod& body, const Vec3& v0, const Vec3& v1, const Vec3& n, const Vec3& m,

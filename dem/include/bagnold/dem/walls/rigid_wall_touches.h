@@ -199,7 +199,13 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
   Kept kept[64];
   int n_planes = 0, n_kept = 0;
   const auto too_many = [] {
-    throw std::runtime_error("a rigid body touches more than 64 mesh faces: the mesh is finer than the body");
+    throw std::runtime_error(
+        "a rigid body reaches more than 64 mesh faces, face planes or free edges: the mesh is finer than the body");
+  };
+  // Whether triangle o has the edge (i0, i1).
+  const auto has_edge = [&m](std::uint32_t o, std::uint32_t i0, std::uint32_t i1) {
+    const auto& v = m.triangles[o];
+    return (v[0] == i0 || v[1] == i0 || v[2] == i0) && (v[0] == i1 || v[1] == i1 || v[2] == i1);
   };
   // The free edges within reach (no other triangle has both their vertices) cap the face contacts
   // of their face's plane as a rectangle's edges do (free_edge_cap): a body point over a face that
@@ -217,10 +223,7 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
       const Vec3 &v0 = m.vertices[i0], &v1 = m.vertices[i1], &third = m.vertices[tri[(e + 2) % 3]];
       if (distance_to_segment(body.centre, v0, v1) >= reach) continue;
       bool shared = false;
-      for (auto u = mesh.neighbours_begin(t); u != mesh.neighbours_end(t); ++u) {
-        const auto& o = m.triangles[*u];
-        shared = shared || ((o[0] == i0 || o[1] == i0 || o[2] == i0) && (o[0] == i1 || o[1] == i1 || o[2] == i1));
-      }
+      for (auto u = mesh.neighbours_begin(t); u != mesh.neighbours_end(t); ++u) shared = shared || has_edge(*u, i0, i1);
       if (shared) continue;
       // (v1 - v0) x ((v1 - v0) x (third - v0)) points away from the third vertex, out of the face.
       const Vec3 nf = cross(v1 - v0, third - v0), normal = (1.0 / norm(nf)) * nf, across = cross(v1 - v0, normal);
@@ -294,9 +297,8 @@ void rigid_touches(const MeshWall& mesh, const Posed& body, double reach, F&& to
       double theta_max = std::numbers::pi;
       bool crease_elsewhere = false;
       for (auto u = mesh.neighbours_begin(t); u != mesh.neighbours_end(t); ++u) {
+        if (!has_edge(*u, i0, i1)) continue;
         const auto& o = m.triangles[*u];
-        const bool has0 = o[0] == i0 || o[1] == i0 || o[2] == i0, has1 = o[0] == i1 || o[1] == i1 || o[2] == i1;
-        if (!has0 || !has1) continue;
         const Vec3& w3 = m.vertices[o[0] != i0 && o[0] != i1 ? o[0] : (o[1] != i0 && o[1] != i1 ? o[1] : o[2])];
         // Convex seen from the body: the neighbour's third corner lies below this face's plane.
         // Its face normal, turned to the body's side of its plane, closes the cone.
